@@ -1,0 +1,33 @@
+cmake_minimum_required(VERSION 3.25)
+project(ContactAtlas VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Contact state graphs between 3D curved objects (Tang & Xiao 2008)")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(CATLAS_BUILD_TESTS "Build the test suite" ON)
+option(CATLAS_BUILD_GUI "Build the Qt desktop application" ON)
+option(CATLAS_BUILD_BENCH "Build the Google Benchmark targets" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+add_subdirectory(core)
+add_subdirectory(app)
+if(CATLAS_BUILD_GUI)
+  add_subdirectory(ui)
+endif()
+if(CATLAS_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(CATLAS_BUILD_BENCH)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  endif()
+endif()

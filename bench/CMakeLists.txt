@@ -1,0 +1,1 @@
+# Google Benchmark targets arrive with the contact geometry (issue 3).

@@ -1,0 +1,74 @@
+#pragma once
+// A parametric surface patch s(u,v) = (x(u,v), y(u,v), z(u,v)) over a rectangle [u0,u1] x [v0,v1].
+// Derivatives come from 4th-order finite-difference stencils on the compiled formulas (muparser has no
+// symbolic derivatives); stencils turn one-sided near the rectangle's sides so formulas are never
+// evaluated outside their domain. Tested against analytic derivatives of the App. C surfaces.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <array>
+#include <string>
+
+#include "geometry/expression.h"
+
+namespace catlas {
+
+using Vec3 = Eigen::Vector3d;
+using Vec2 = Eigen::Vector2d;
+
+struct Interval {
+  double lo = 0.0;
+  double hi = 1.0;
+  double length() const { return hi - lo; }
+  double mid() const { return 0.5 * (lo + hi); }
+  bool contains(double t, double tol = 0.0) const { return t >= lo - tol && t <= hi + tol; }
+  double clamp(double t) const { return t < lo ? lo : (t > hi ? hi : t); }
+};
+
+// Point and derivatives up to second order at one (u,v).
+struct SurfaceJet {
+  Vec3 p, su, sv, suu, suv, svv;
+};
+
+// The four sides of a patch's rectangle, in counter-clockwise order (that order and s_u x s_v agree).
+enum class Side { V0 = 0, U1 = 1, V1 = 2, U0 = 3 };
+const char* sideName(Side s);                 // "v=v0" style names are built by describeSide
+std::string describeSide(Side s, const Interval& u, const Interval& v);
+
+class Patch {
+ public:
+  Patch(Expression x, Expression y, Expression z, Interval u, Interval v);
+
+  const Interval& u() const { return u_; }
+  const Interval& v() const { return v_; }
+  // Orientation: the outward normal is sign * (s_u x s_v) / |s_u x s_v|.
+  double orientation() const { return flipped_ ? -1.0 : 1.0; }
+  void setFlipped(bool f) { flipped_ = f; }
+  bool flipped() const { return flipped_; }
+
+  Vec3 point(double u, double v) const;
+  Vec3 point(const Vec2& uv) const { return point(uv.x(), uv.y()); }
+  // First derivatives only (Newton / Gauss-Newton steps need no more).
+  void firstDerivatives(double u, double v, Vec3& su, Vec3& sv) const;
+  SurfaceJet jet(double u, double v) const;
+  // Unit outward normal. At a pole or other singular point (s_u x s_v = 0) the limit is taken from the
+  // second derivatives (e.g. s_uv x s_v where s_u vanishes), which is exact for surfaces of revolution.
+  Vec3 normal(double u, double v) const;
+  static Vec3 normalOf(const SurfaceJet& j, double orientation);
+
+  // Parameters of a side: the fixed coordinate and the running interval.
+  Vec2 sidePoint(Side s, double t) const;   // (u,v) on side s at running parameter t
+  Interval sideRange(Side s) const;
+  std::string sideText(Side s) const { return describeSide(s, u_, v_); }
+
+  const Expression& x() const { return x_; }
+  const Expression& y() const { return y_; }
+  const Expression& z() const { return z_; }
+
+ private:
+  Expression x_, y_, z_;
+  Interval u_, v_;
+  bool flipped_ = false;
+};
+
+}  // namespace catlas

@@ -1,0 +1,100 @@
+#include "io/scene_file.h"
+
+#include <filesystem>
+
+#include "io/object_file.h"
+#include "io/yaml_util.h"
+
+namespace catlas {
+namespace {
+
+Object readRole(const YAML::Node& root, const char* role, const std::string& file, const std::string& baseDir) {
+  const YAML::Node n = root[role];
+  if (!n) throw InputError({file, lineOf(root), "scene", ""}, std::string("the scene must name object ") + role);
+  if (n.IsScalar()) {
+    std::filesystem::path p(n.Scalar());
+    if (p.is_relative()) p = std::filesystem::path(baseDir) / p;
+    try {
+      return loadObjectFile(p.string(), role);
+    } catch (const InputError& e) {
+      if (e.where().line == 0 && e.where().file == p.string())
+        throw InputError({file, lineOf(n), std::string("object ") + role, ""}, e.what());
+      throw;
+    }
+  }
+  return objectFromNode(n, role, file);
+}
+
+void readSteps(const YAML::Node& n, StepSettings& s, const std::string& file) {
+  if (!n) return;
+  InputLocation w{file, lineOf(n), "steps", ""};
+  checkKeys(n, {"angular", "parametric", "faces"}, w);
+  const Constants none;
+  if (n["angular"]) s.angular = numberOrFormula(n["angular"], none, w, "angular");
+  if (n["parametric"]) s.parametric = numberOrFormula(n["parametric"], none, w, "parametric");
+  for (const auto& kv : n["faces"]) {
+    const std::string face = kv.first.Scalar();
+    InputLocation fw{file, lineOf(kv.second), "steps for face " + face, ""};
+    checkKeys(kv.second, {"angular", "parametric"}, fw);
+    if (kv.second["parametric"]) s.faceParametric[face] = numberOrFormula(kv.second["parametric"], none, fw, "parametric");
+    if (kv.second["angular"]) s.faceAngular[face] = numberOrFormula(kv.second["angular"], none, fw, "angular");
+  }
+  auto positive = [&](double x, const char* what) {
+    if (!(x > 0)) throw InputError(w, std::string(what) + " step must be positive");
+  };
+  positive(s.angular, "angular");
+  positive(s.parametric, "parametric");
+}
+
+}  // namespace
+
+Scene loadSceneText(const std::string& text, const std::string& file, const std::string& baseDir) {
+  const YAML::Node root = parseYaml(text, file);
+  try {
+    InputLocation top{file, 1, "scene", ""};
+    if (!root.IsMap()) throw InputError(top, "a scene must be a map naming objects A and B");
+    checkKeys(root, {"name", "description", "A", "B", "seeds", "steps", "tolerance", "source"}, top);
+    Scene s;
+    s.file = file;
+    s.name = root["name"] ? root["name"].Scalar() : std::filesystem::path(file).stem().string();
+    s.a = readRole(root, "A", file, baseDir);
+    s.b = readRole(root, "B", file, baseDir);
+    readSteps(root["steps"], s.steps, file);
+    if (root["tolerance"])
+      s.tolerance = numberOrFormula(root["tolerance"], {}, {file, lineOf(root["tolerance"]), "tolerance", ""}, "tolerance");
+    for (const YAML::Node& seed : root["seeds"]) {
+      SeedSpec ss;
+      ss.line = lineOf(seed);
+      InputLocation w{file, ss.line, "seed " + std::to_string(s.seeds.size()), ""};
+      if (seed.IsScalar()) {
+        ss.cf = seed.Scalar();
+      } else {
+        checkKeys(seed, {"cf", "pose", "note"}, w);
+        ss.cf = scalarText(seed["cf"], w, "cf");
+        if (seed["pose"]) {
+          const YAML::Node p = seed["pose"];
+          if (!p.IsSequence() || p.size() != 6)
+            throw InputError({file, lineOf(p), w.element, ""}, "pose must be [tx, ty, tz, rx, ry, rz]");
+          std::array<double, 6> pose{};
+          for (int i = 0; i < 6; ++i) pose[i] = numberOrFormula(p[i], {}, w, "pose");
+          ss.pose = pose;
+        }
+      }
+      s.seeds.push_back(ss);
+    }
+    return s;
+  } catch (const YAML::Exception& e) {
+    throw InputError({file, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", ""}, e.msg);
+  }
+}
+
+Scene loadSceneFile(const std::string& path) {
+  return loadSceneText(readTextFile(path), path, std::filesystem::path(path).parent_path().string());
+}
+
+bool isSceneFile(const std::string& path) {
+  const YAML::Node root = parseYaml(readTextFile(path), path);
+  return root.IsMap() && root["A"] && root["B"];
+}
+
+}  // namespace catlas

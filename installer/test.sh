@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# The test job on a fresh Debian 12 machine: install what is missing, build (Release), run every test.
+set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+catlas_install_missing
+catlas_build
+cd "$CATLAS_BUILD"
+ctest --output-on-failure -j "$(nproc 2>/dev/null || echo 2)"

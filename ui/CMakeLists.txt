@@ -1,0 +1,1 @@
+# The Qt desktop application arrives with the desktop authoring tool issue; nothing to build yet.
