@@ -9,7 +9,10 @@ PrincipalCurvatures principalCurvatures(const SurfaceJet& j, const Vec3& n) {
   PrincipalCurvatures pc;
   const double E = j.su.dot(j.su), F = j.su.dot(j.sv), G = j.sv.dot(j.sv);
   const double det = E * G - F * F;
-  if (!(det > 1e-14 * std::max(E * G, 1e-300))) return pc;
+  // Degenerate (a pole, an apex): |s_u x s_v|^2 = det is negligible against the metric's scale. Testing
+  // det against E * G instead would pass at a pole, where s_u is finite-difference noise (~1e-13) in a
+  // random direction, and return curvatures of order 1e15.
+  if (!(det > 1e-12 * std::max((E + G) * (E + G), 1e-300))) return pc;
   // Second fundamental form with the sign flipped so that convex bends are positive.
   const double L = -j.suu.dot(n), M = -j.suv.dot(n), N = -j.svv.dot(n);
   Eigen::Matrix2d I, II;
@@ -29,7 +32,7 @@ PrincipalCurvatures principalCurvatures(const SurfaceJet& j, const Vec3& n) {
 
 PrincipalCurvatures principalCurvatures(const Patch& patch, double u, double v) {
   SurfaceJet j = patch.jet(u, v);
-  return principalCurvatures(j, Patch::normalOf(j, patch.orientation()));
+  return principalCurvatures(j, patch.normal(j, u, v));
 }
 
 double normalCurvature(const SurfaceJet& j, const Vec3& n, double du, double dv) {

@@ -37,6 +37,9 @@ double stepFor(const Interval& r, double rel) {
   return rel * (len > 0 ? std::min(len, 1.0) : 1.0);
 }
 
+// +1 when the interior of r lies towards larger t from t (t nearer the low end), -1 otherwise.
+double intoInterior(double t, const Interval& r) { return (t - r.lo <= r.hi - t) ? 1.0 : -1.0; }
+
 Vec3 safeNormalized(const Vec3& v) {
   double n = v.norm();
   return n > 0 ? Vec3(v / n) : Vec3::Zero();
@@ -103,14 +106,19 @@ SurfaceJet Patch::jet(double u, double v) const {
   return j;
 }
 
-Vec3 Patch::normalOf(const SurfaceJet& j, double orientation) {
+Vec3 Patch::normalOf(const SurfaceJet& j, double orientation, double intoU, double intoV) {
   const double scale = std::max({j.su.norm(), j.sv.norm(), 1e-300});
   Vec3 c = j.su.cross(j.sv);
   if (c.norm() > 1e-9 * scale * scale) return orientation * c.normalized();
-  // Singular point: s_u (or s_v) vanishes along a collapsed side; s_u ~ dv * s_uv there.
-  if (j.su.norm() < j.sv.norm()) c = j.suv.cross(j.sv);
-  else c = j.su.cross(j.suv);
+  // Singular point: s_u (or s_v) vanishes along a collapsed side. Moving into the rectangle by dv,
+  // s_u ~ dv * s_uv, so s_u x s_v ~ dv * (s_uv x s_v): the sign of dv (into the interior) matters.
+  if (j.su.norm() < j.sv.norm()) c = intoV * j.suv.cross(j.sv);
+  else c = intoU * j.su.cross(j.suv);
   return orientation * safeNormalized(c);
+}
+
+Vec3 Patch::normal(const SurfaceJet& j, double u, double v) const {
+  return normalOf(j, orientation(), intoInterior(u, u_), intoInterior(v, v_));
 }
 
 Vec3 Patch::normal(double u, double v) const {
@@ -119,7 +127,7 @@ Vec3 Patch::normal(double u, double v) const {
   const double scale = std::max({su.norm(), sv.norm(), 1e-300});
   Vec3 c = su.cross(sv);
   if (c.norm() > 1e-9 * scale * scale) return orientation() * c.normalized();
-  return normalOf(jet(u, v), orientation());
+  return normal(jet(u, v), u, v);
 }
 
 Interval Patch::sideRange(Side s) const { return (s == Side::V0 || s == Side::V1) ? u_ : v_; }

@@ -54,7 +54,12 @@ class Patch {
   // Unit outward normal. At a pole or other singular point (s_u x s_v = 0) the limit is taken from the
   // second derivatives (e.g. s_uv x s_v where s_u vanishes), which is exact for surfaces of revolution.
   Vec3 normal(double u, double v) const;
-  static Vec3 normalOf(const SurfaceJet& j, double orientation);
+  // The same from a jet already computed at (u, v) of this patch.
+  Vec3 normal(const SurfaceJet& j, double u, double v) const;
+  // From a jet alone. intoU / intoV (+1 or -1) say in which direction of u / v the rectangle's interior
+  // lies: the limit at a singular point is taken from that side (s_u ~ dv * s_uv changes sign with dv),
+  // so a pole on a v = max side needs intoV = -1.
+  static Vec3 normalOf(const SurfaceJet& j, double orientation, double intoU = 1.0, double intoV = 1.0);
 
   // Parameters of a side: the fixed coordinate and the running interval.
   Vec2 sidePoint(Side s, double t) const;   // (u,v) on side s at running parameter t

@@ -52,7 +52,14 @@ Patch readPatch(const YAML::Node& n, const Constants& c, InputLocation where) {
   checkKeys(n, {"name", "x", "y", "z", "u", "v", "flip", "patches"}, where);
   Expression x = readFormula(n, "x", c, where), y = readFormula(n, "y", c, where), z = readFormula(n, "z", c, where);
   Patch p(std::move(x), std::move(y), std::move(z), readRange(n["u"], c, where, "u"), readRange(n["v"], c, where, "v"));
-  if (n["flip"]) p.setFlipped(n["flip"].as<bool>(false));
+  if (const YAML::Node f = n["flip"]) {
+    bool flip = false;
+    if (!f.IsScalar() || !YAML::convert<bool>::decode(f, flip)) {
+      where.line = lineOf(f);
+      throw InputError(where, "flip must be true or false");
+    }
+    p.setFlipped(flip);
+  }
   return p;
 }
 
@@ -92,9 +99,12 @@ Object objectFromNode(const YAML::Node& root, const std::string& role, const std
     if (f["patches"]) {
       if (!f["patches"].IsSequence() || f["patches"].size() == 0)
         throw InputError(where, "'patches' must be a non-empty list");
+      // With a 'patches' list the formulas, ranges and flip belong to each patch, not to the face.
+      checkKeys(f, {"name", "patches"}, where);
       int k = 0;
       for (const YAML::Node& p : f["patches"]) {
         InputLocation pw{file, lineOf(p), "face " + fs.name + " patch " + std::to_string(k++), ""};
+        checkKeys(p, {"name", "x", "y", "z", "u", "v", "flip"}, pw);
         fs.patches.push_back(readPatch(p, constants, pw));
         fs.patchLines.push_back(lineOf(p));
       }
@@ -110,6 +120,7 @@ Object objectFromNode(const YAML::Node& root, const std::string& role, const std
     InputLocation w{file, h.line, "edge", ""};
     h.name = scalarText(e["name"], w, "edge name");
     w.element = "edge " + h.name;
+    checkKeys(e, {"name", "faces", "near"}, w);
     const YAML::Node fl = e["faces"];
     if (!fl || !fl.IsSequence() || fl.size() != 2) throw InputError(w, "'faces' must name the edge's two faces");
     h.faces[0] = fl[0].Scalar();
@@ -123,6 +134,7 @@ Object objectFromNode(const YAML::Node& root, const std::string& role, const std
     InputLocation w{file, h.line, "vertex", ""};
     h.name = scalarText(v["name"], w, "vertex name");
     w.element = "vertex " + h.name;
+    checkKeys(v, {"name", "at"}, w);
     h.at = readVec3(v["at"], constants, w, "at");
     spec.vertexNames.push_back(h);
   }
