@@ -44,6 +44,10 @@ void readSteps(const YAML::Node& n, StepSettings& s, const std::string& file) {
   };
   positive(s.angular, "angular");
   positive(s.parametric, "parametric");
+  for (const auto& [face, x] : s.faceAngular)
+    if (!(x > 0)) throw InputError({file, lineOf(n["faces"][face]), "steps for face " + face, ""}, "angular step must be positive");
+  for (const auto& [face, x] : s.faceParametric)
+    if (!(x > 0)) throw InputError({file, lineOf(n["faces"][face]), "steps for face " + face, ""}, "parametric step must be positive");
 }
 
 }  // namespace

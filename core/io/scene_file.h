@@ -30,7 +30,7 @@ struct Scene {
   Object a, b;
   std::vector<SeedSpec> seeds;
   StepSettings steps;
-  double tolerance = 1e-4;  // contact tolerance relative to the objects' size (see contact/tolerance.h)
+  double tolerance = 2e-5;  // contact tolerance relative to the larger object's size (contact_model.h)
 };
 
 Scene loadSceneFile(const std::string& path);

@@ -1,0 +1,487 @@
+#include "contact/analyse.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "contact/pair_solver.h"
+#include "contact/projection.h"
+
+namespace catlas {
+namespace {
+
+// ---------- candidates: A samples with a B sample near them, grouped into connected patches ----------
+
+struct NearPair {
+  int sa = -1, sb = -1;
+  double dist = 1e300;
+};
+
+struct Seed {
+  int sa, sb;
+};
+
+// A samples that look deeper than eps inside B by their nearest B sample's tangent plane; confirmed
+// on the exact face when the nearest point is inside the face (where the plane's side is the solid's).
+double sampledDepth(const ContactModel& m, const Pose& pose, const std::vector<NearPair>& suspects) {
+  double depth = 0;
+  const auto& SA = m.samples(true);
+  const auto& SB = m.samples(false);
+  for (const NearPair& np : suspects) {
+    const Vec3 q = pose * SA[np.sa].p;
+    const SurfaceSample& b = SB[np.sb];
+    const Projection pr = projectToFace(m.b(), m.b().patchFace[b.patch], q, b.patch, &b.uv);
+    if (pr.onBoundary) continue;
+    const double sd = (q - pr.foot).dot(m.b().patches[pr.patch].normal(pr.uv.x(), pr.uv.y()));
+    depth = std::max(depth, -sd);
+  }
+  return depth;
+}
+
+std::vector<Seed> findSeeds(const ContactModel& m, const Pose& pose, std::vector<NearPair>& suspects) {
+  const auto& SA = m.samples(true);
+  const auto& SB = m.samples(false);
+  const double r = m.candidateRadius();
+  // Nearest B sample per (A sample, B patch), within r.
+  std::map<std::pair<int, int>, std::map<std::pair<int, int>, NearPair>> groups;  // (patchA, patchB) -> grid cell -> pair
+  for (int i = 0; i < int(SA.size()); ++i) {
+    const Vec3 q = pose * SA[i].p;
+    m.forSamplesNearB(q, [&](int j) {
+      const double d = (SB[j].p - q).norm();
+      if (d > r) return;
+      NearPair& np = groups[{SA[i].patch, SB[j].patch}][{SA[i].i, SA[i].j}];
+      if (d < np.dist) np = {i, j, d};
+    });
+    // The nearest B sample's tangent plane estimates the signed distance; deep ones are suspects.
+    int nearest = -1;
+    double nd = 1e300;
+    m.forSamplesNearB(q, [&](int j) {
+      const double d = (SB[j].p - q).squaredNorm();
+      if (d < nd) nd = d, nearest = j;
+    });
+    if (nearest >= 0 && std::sqrt(nd) <= r && (q - SB[nearest].p).dot(SB[nearest].n) < -m.epsilon())
+      suspects.push_back({i, nearest, std::sqrt(nd)});
+  }
+  std::vector<Seed> seeds;
+  for (auto& [key, cells] : groups) {
+    std::set<std::pair<int, int>> seen;
+    for (auto& [cell, np] : cells) {
+      if (seen.count(cell)) continue;
+      // Flood fill one connected component of the A grid.
+      std::vector<std::pair<int, int>> comp{cell}, stack{cell};
+      seen.insert(cell);
+      while (!stack.empty()) {
+        const auto c = stack.back();
+        stack.pop_back();
+        for (int di = -1; di <= 1; ++di)
+          for (int dj = -1; dj <= 1; ++dj) {
+            const std::pair<int, int> n{c.first + di, c.second + dj};
+            if (cells.count(n) && !seen.count(n)) seen.insert(n), comp.push_back(n), stack.push_back(n);
+          }
+      }
+      // Seeds: the closest pair, and local minima of the distance over the component (a few).
+      std::vector<NearPair> minima;
+      for (const auto& c : comp) {
+        const NearPair& here = cells.at(c);
+        bool isMin = true;
+        for (int di = -1; di <= 1 && isMin; ++di)
+          for (int dj = -1; dj <= 1 && isMin; ++dj) {
+            auto it = cells.find({c.first + di, c.second + dj});
+            if ((di || dj) && it != cells.end() && it->second.dist < here.dist) isMin = false;
+          }
+        if (isMin) minima.push_back(here);
+      }
+      std::sort(minima.begin(), minima.end(), [](const NearPair& x, const NearPair& y) { return x.dist < y.dist; });
+      for (size_t k = 0; k < minima.size() && k < 6; ++k) seeds.push_back({minima[k].sa, minima[k].sb});
+    }
+  }
+  return seeds;
+}
+
+// ---------- the elements near a seed point, with starting parameters ----------
+
+struct ElementStart {
+  Feature f;
+  std::array<double, 2> x{};
+};
+
+std::vector<ElementStart> elementsNear(const ContactModel& m, bool ofA, const SurfaceSample& s, const Pose& pose) {
+  const Object& o = ofA ? m.a() : m.b();
+  const Vec3 q = s.p;  // object frame
+  const double R = 2 * m.candidateRadius();
+  std::vector<ElementStart> out;
+  out.push_back({Feature::face(o, s.patch, pose), {s.uv.x(), s.uv.y()}});
+  std::set<int> vertices;
+  for (const EdgePieceRef& ref : m.patchEdges(ofA)[s.patch]) {
+    const SideSpan& span = o.edges[ref.edge].pieces[ref.piece].span;
+    const Patch& p = o.patches[span.patch];
+    double bestT = span.t.mid(), bd = 1e300;
+    for (int i = 0; i <= 32; ++i) {
+      const double t = span.t.lo + span.t.length() * i / 32;
+      const double d = (p.point(p.sidePoint(span.side, t)) - q).norm();
+      if (d < bd) bd = d, bestT = t;
+    }
+    if (bd > R) continue;
+    out.push_back({Feature::edgePiece(o, ref.edge, ref.piece, pose), {bestT, 0}});
+    for (int v : o.edges[ref.edge].vertices)
+      if (v >= 0 && (o.vertices[v].position - q).norm() < R) vertices.insert(v);
+  }
+  for (int v : o.faces[o.patchFace[s.patch]].vertices)
+    if ((o.vertices[v].position - q).norm() < R) vertices.insert(v);
+  for (int v : vertices) out.push_back({Feature::vertex(o, v, pose), {0, 0}});
+  return out;
+}
+
+// ---------- a solved element pair and its region ----------
+
+struct Candidate {
+  Feature fa, fb;
+  PairSolution sol;
+  ContactType type = ContactType::Point;
+  bool cross = false;
+  std::vector<Vec3> points;
+  int regionDim = 0;  // 0 point, 1 line, 2 plane
+  bool dropped = false;
+};
+
+int dimOf(const ElementRef& e) { return e.kind == ElementKind::Face ? 2 : e.kind == ElementKind::Edge ? 1 : 0; }
+
+struct Analyser {
+  const ContactModel& m;
+  const Pose& pose;
+  Pose inv;
+  double eps;
+  double L;
+
+  Analyser(const ContactModel& model, const Pose& p) : m(model), pose(p), inv(p.inverse()), eps(model.epsilon()), L(model.lengthScale()) {}
+
+  // Distance from q (B frame) to element e of A or B, and whether its nearest point is interior.
+  Projection project(bool ofA, const ElementRef& e, const Vec3& qB) const {
+    const Object& o = ofA ? m.a() : m.b();
+    const Vec3 q = ofA ? Vec3(inv * qB) : qB;
+    if (e.kind == ElementKind::Face) return projectToFace(o, e.index, q);
+    if (e.kind == ElementKind::Edge) return projectToEdge(o, e.index, q);
+    Projection pr;
+    pr.foot = o.vertices[e.index].position;
+    pr.distance = (pr.foot - q).norm();
+    return pr;
+  }
+
+  // On element e within tol (the closure counts: a point on its boundary is on it).
+  bool onElement(bool ofA, const ElementRef& e, const Vec3& qB, double tol) const { return project(ofA, e, qB).distance <= tol; }
+
+  // Follows the line through c along d while it stays on both elements and within eps: true when the
+  // contact runs all the way to the elements' ends (a line contact), with the segment's ends.
+  bool followLine(const Candidate& c, const Vec3& d, Vec3& end0, Vec3& end1) const {
+    const Vec3 c0 = 0.5 * (c.sol.pa + c.sol.pb);
+    const double step = 0.01 * L;
+    const ElementRef ea = c.fa.element(), eb = c.fb.element();
+    auto onBoth = [&](const Vec3& q) { return onElement(true, ea, q, eps) && onElement(false, eb, q, eps); };
+    Vec3 ends[2];
+    for (int sgn = 0; sgn < 2; ++sgn) {
+      const Vec3 dir = sgn ? Vec3(-d) : d;
+      double t = 0;
+      for (;;) {
+        const double tn = t + step;
+        const Vec3 q = c0 + tn * dir;
+        if (!onBoth(q)) {
+          // Off an element: a genuine end if the elements are still within eps up to here.
+          double lo = t, hi = tn;
+          for (int it = 0; it < 40; ++it) {
+            const double mid = 0.5 * (lo + hi);
+            (onBoth(c0 + mid * dir) ? lo : hi) = mid;
+          }
+          ends[sgn] = c0 + lo * dir;
+          break;
+        }
+        t = tn;
+        if (t > 2 * L) return false;
+      }
+    }
+    end0 = ends[0], end1 = ends[1];
+    return (end1 - end0).norm() > 1e-3 * L;
+  }
+
+  // The line direction two ruled elements could share at the contact, or zero.
+  Vec3 lineDirection(const Candidate& c) const {
+    Vec3 dirs[2];
+    bool planar[2] = {false, false};
+    const Feature* fs[2] = {&c.fa, &c.fb};
+    const double* xs[2] = {c.sol.xa.data(), c.sol.xb.data()};
+    for (int k = 0; k < 2; ++k) {
+      const Feature& f = *fs[k];
+      const ElementRef e = f.element();
+      const Object& o = f.object();
+      dirs[k] = Vec3::Zero();
+      if (e.kind == ElementKind::Edge) {
+        if (!o.edges[e.index].straight) return Vec3::Zero();
+        dirs[k] = f.eval(xs[k]).d[0].normalized();
+      } else if (e.kind == ElementKind::Face) {
+        if (o.faces[e.index].planar) {
+          planar[k] = true;
+          continue;
+        }
+        const int r = m.rulings(k == 0)[f.patch()];
+        if (r == 0) return Vec3::Zero();
+        dirs[k] = f.eval(xs[k]).d[r == 1 ? 1 : 0].normalized();
+      } else {
+        return Vec3::Zero();
+      }
+    }
+    if (planar[0] && planar[1]) return Vec3::Zero();
+    if (planar[0]) return dirs[1];
+    if (planar[1]) return dirs[0];
+    return std::abs(dirs[0].dot(dirs[1])) > 1 - 1e-9 ? dirs[0] : Vec3::Zero();
+  }
+
+  // Points of a planar face of one object that lie on a planar face of the other, as an outline.
+  std::vector<Vec3> planeOverlap(const Candidate& c) const {
+    std::vector<Vec3> inside;
+    const ElementRef ea = c.fa.element(), eb = c.fb.element();
+    // Only samples inside the other face's bounding box can lie on it.
+    Vec3 loA = Vec3::Constant(1e300), hiA = Vec3::Constant(-1e300), loB = loA, hiB = hiA;
+    std::vector<Vec3> fromA;
+    for (const SurfaceSample& s : m.samples(true))
+      if (m.a().patchFace[s.patch] == ea.index) {
+        const Vec3 q = pose * s.p;
+        fromA.push_back(q);
+        loA = loA.cwiseMin(q), hiA = hiA.cwiseMax(q);
+      }
+    std::vector<Vec3> fromB;
+    for (const SurfaceSample& s : m.samples(false))
+      if (m.b().patchFace[s.patch] == eb.index) fromB.push_back(s.p), loB = loB.cwiseMin(s.p), hiB = hiB.cwiseMax(s.p);
+    const Vec3 pad = Vec3::Constant(2 * m.candidateRadius());
+    auto inBox = [&](const Vec3& q, const Vec3& lo, const Vec3& hi) {
+      return (q.array() >= (lo - pad).array()).all() && (q.array() <= (hi + pad).array()).all();
+    };
+    for (const Vec3& q : fromA)
+      if (inBox(q, loB, hiB) && onElement(false, eb, q, eps)) inside.push_back(q);
+    for (const Vec3& q : fromB)
+      if (inBox(q, loA, hiA) && onElement(true, ea, q, eps)) inside.push_back(q);
+    return convexOutline(inside, c.sol.normal);
+  }
+
+  // Points of a planar curved edge of one object lying on the planar face of the other.
+  std::vector<Vec3> edgeOnPlane(const Candidate& c) const {
+    const bool edgeOfA = c.fa.element().kind == ElementKind::Edge;
+    const Feature& fe = edgeOfA ? c.fa : c.fb;
+    const ElementRef face = edgeOfA ? c.fb.element() : c.fa.element();
+    std::vector<Vec3> on;
+    const Edge& edge = fe.object().edges[fe.element().index];
+    for (int k = 0; k < int(edge.pieces.size()); ++k) {
+      const Feature piece = Feature::edgePiece(fe.object(), fe.element().index, k, fe.pose());
+      for (int i = 0; i <= 64; ++i) {
+        const double t = piece.range(0).lo + piece.range(0).length() * i / 64;
+        const Vec3 q = piece.point(&t);
+        if (onElement(!edgeOfA, face, q, eps)) on.push_back(q);
+      }
+    }
+    return on;
+  }
+
+  static std::vector<Vec3> convexOutline(std::vector<Vec3> pts, const Vec3& n) {
+    if (pts.size() < 3) return {};
+    const Vec3 ex = n.unitOrthogonal(), ey = n.cross(ex);
+    std::sort(pts.begin(), pts.end(), [&](const Vec3& a, const Vec3& b) {
+      return a.dot(ex) < b.dot(ex) || (a.dot(ex) == b.dot(ex) && a.dot(ey) < b.dot(ey));
+    });
+    auto cross = [&](const Vec3& o, const Vec3& a, const Vec3& b) {
+      return (a - o).dot(ex) * (b - o).dot(ey) - (a - o).dot(ey) * (b - o).dot(ex);
+    };
+    std::vector<Vec3> hull(2 * pts.size());
+    size_t k = 0;
+    for (size_t i = 0; i < pts.size(); ++i) {
+      while (k >= 2 && cross(hull[k - 2], hull[k - 1], pts[i]) <= 0) --k;
+      hull[k++] = pts[i];
+    }
+    for (size_t i = pts.size() - 1, t = k + 1; i > 0; --i) {
+      while (k >= t && cross(hull[k - 2], hull[k - 1], pts[i - 1]) <= 0) --k;
+      hull[k++] = pts[i - 1];
+    }
+    hull.resize(k > 0 ? k - 1 : 0);
+    return hull;
+  }
+
+  static double area(const std::vector<Vec3>& poly, const Vec3& n) {
+    double a = 0;
+    for (size_t i = 0; i + 2 < poly.size() + 1 && poly.size() >= 3; ++i) {
+      if (i + 1 >= poly.size()) break;
+      a += (poly[i] - poly[0]).cross(poly[i + 1] - poly[0]).dot(n);
+    }
+    return 0.5 * std::abs(a);
+  }
+
+  // P, L or PL, and the region; false when the stationary point stands for no region of its own.
+  bool classify(Candidate& c) const {
+    const ElementRef ea = c.fa.element(), eb = c.fb.element();
+    const Object& A = m.a();
+    const Object& B = m.b();
+    const Vec3 mid = 0.5 * (c.sol.pa + c.sol.pb);
+    c.points = {mid};
+    c.type = ContactType::Point;
+    c.regionDim = 0;
+    if (ea.kind == ElementKind::Edge && eb.kind == ElementKind::Edge) {
+      const Vec3 ta = c.fa.eval(c.sol.xa.data()).d[0].normalized(), tb = c.fb.eval(c.sol.xb.data()).d[0].normalized();
+      c.cross = ta.cross(tb).norm() > 1e-6;
+    }
+    if (ea.kind == ElementKind::Vertex || eb.kind == ElementKind::Vertex) return true;
+    const bool planarA = ea.kind == ElementKind::Face && A.faces[ea.index].planar;
+    const bool planarB = eb.kind == ElementKind::Face && B.faces[eb.index].planar;
+    if (planarA && planarB) {
+      const std::vector<Vec3> outline = planeOverlap(c);
+      if (outline.size() < 3 || area(outline, c.sol.normal) < 1e-6 * L * L) return false;
+      c.type = ContactType::Plane, c.regionDim = 2, c.points = outline;
+      return true;
+    }
+    const bool curvedEdgeA = ea.kind == ElementKind::Edge && !A.edges[ea.index].straight;
+    const bool curvedEdgeB = eb.kind == ElementKind::Edge && !B.edges[eb.index].straight;
+    if ((curvedEdgeA && planarB) || (curvedEdgeB && planarA)) {
+      const Object& eo = curvedEdgeA ? A : B;
+      const int ei = curvedEdgeA ? ea.index : eb.index;
+      if (eo.edges[ei].planarCurve) {
+        const std::vector<Vec3> on = edgeOnPlane(c);
+        if (on.size() >= 3 && (on.front() - on.back()).norm() + (on[on.size() / 2] - on.front()).norm() > 1e-3 * L) {
+          c.type = ContactType::Plane, c.regionDim = 2, c.points = on;
+          return true;
+        }
+      }
+      return true;
+    }
+    const Vec3 d = lineDirection(c);
+    if (!d.isZero()) {
+      Vec3 e0, e1;
+      if (followLine(c, d, e0, e1)) {
+        c.type = ContactType::Line, c.regionDim = 1, c.points = {e0, e1};
+        return true;
+      }
+      // A straight edge and a plane meet in a line or not at all (App. A): the point is a vertex's.
+      if ((ea.kind == ElementKind::Edge && planarB) || (eb.kind == ElementKind::Edge && planarA)) return false;
+    }
+    return true;
+  }
+
+  // Is point q (B frame) within region r (its kind of set)?
+  bool withinRegion(const Candidate& r, const Vec3& q) const {
+    const double tol = std::max(10 * eps, 1e-6 * L);
+    if (r.regionDim == 1) {
+      const Vec3 a = r.points[0], b = r.points[1];
+      const double t = std::clamp((q - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+      return (a + t * (b - a) - q).norm() <= tol;
+    }
+    if (r.regionDim == 2) {
+      if (r.points.size() >= 3 && r.fa.element().kind == ElementKind::Face && r.fb.element().kind == ElementKind::Face)
+        return onElement(true, r.fa.element(), q, tol) && onElement(false, r.fb.element(), q, tol);
+      for (const Vec3& p : r.points)
+        if ((p - q).norm() <= 2 * m.sampleSpacing()) return true;
+      return false;
+    }
+    return (r.points[0] - q).norm() <= tol;
+  }
+
+  bool related(const Object& o, const ElementRef& big, const ElementRef& small) const {
+    if (big == small) return true;
+    for (const ElementRef& r : o.boundingElements(big))
+      if (r == small) return true;
+    return false;
+  }
+
+  Analysis run() {
+    Analysis out;
+    std::vector<Candidate> cands;
+    std::vector<NearPair> suspects;
+    const std::vector<Seed> seeds = findSeeds(m, pose, suspects);
+    // Surfaces crossing at an angle: samples of A lie inside B though no stationary point is near.
+    const double crossingDepth = sampledDepth(m, pose, suspects);
+    if (seeds.empty()) {
+      // No surfaces near each other: apart, or one solid wholly inside the other.
+      const Vec3 a0 = pose * m.samples(true).front().p, b0 = m.samples(false).front().p;
+      if (m.insideSolid(false, a0) || m.insideSolid(true, inv * b0)) {
+        out.penetration = true;
+        out.depth = m.candidateRadius();  // at least: no surface point is nearer than that
+      }
+      return out;
+    }
+    for (const Seed& seed : seeds) {
+      const std::vector<ElementStart> as = elementsNear(m, true, m.samples(true)[seed.sa], pose);
+      const std::vector<ElementStart> bs = elementsNear(m, false, m.samples(false)[seed.sb], Pose::Identity());
+      for (const ElementStart& ea : as)
+        for (const ElementStart& eb : bs) {
+          const Vec3 ref = coneAt(eb.f, eb.x.data(), m.stars(false)).mean();
+          const PairSolution sol = solvePair(ea.f, eb.f, ea.x.data(), eb.x.data(), ref, L);
+          if (!sol.converged || sol.gap > eps) continue;
+          if ((sol.pa - sol.pb).norm() > 2 * m.candidateRadius() + std::abs(sol.gap)) continue;
+          const LocalCone ca = coneAt(ea.f, sol.xa.data(), m.stars(true)), cb = coneAt(eb.f, sol.xb.data(), m.stars(false));
+          if (!conesCompatible(ca, cb, sol.normal, 1e-6)) continue;
+          cands.push_back({ea.f, eb.f, sol});
+        }
+    }
+    out.depth = crossingDepth;
+    for (const Candidate& c : cands) out.depth = std::max(out.depth, -c.sol.gap);
+    out.penetration = out.depth > eps;
+    if (out.penetration) return out;
+    out.depth = 0;
+    // Classify each element pair's stationary points; a point inside a line or plane region already
+    // found for the same pair is that region again (and costs nothing to skip).
+    std::vector<Candidate> typed;
+    for (Candidate& c : cands) {
+      bool known = false;
+      for (const Candidate& t : typed)
+        if (t.regionDim > 0 && t.fa.element() == c.fa.element() && t.fb.element() == c.fb.element() &&
+            withinRegion(t, 0.5 * (c.sol.pa + c.sol.pb)))
+          known = true;
+      if (!known && classify(c)) typed.push_back(c);
+    }
+    // Larger regions first. A line or plane region belongs to the largest elements holding all of it;
+    // a point to the smallest (Def. 3.1: a point on an edge belongs to the edge, not to its faces).
+    std::stable_sort(typed.begin(), typed.end(), [](const Candidate& x, const Candidate& y) {
+      if (x.regionDim != y.regionDim) return x.regionDim > y.regionDim;
+      const int dx = dimOf(x.fa.element()) + dimOf(x.fb.element()), dy = dimOf(y.fa.element()) + dimOf(y.fb.element());
+      return x.regionDim > 0 ? dx > dy : dx < dy;
+    });
+    std::vector<Candidate> kept;
+    for (const Candidate& c : typed) {
+      bool absorbed = false;
+      for (const Candidate& k : kept) {
+        const bool relA = related(m.a(), k.fa.element(), c.fa.element()) || related(m.a(), c.fa.element(), k.fa.element());
+        const bool relB = related(m.b(), k.fb.element(), c.fb.element()) || related(m.b(), c.fb.element(), k.fb.element());
+        if (!relA || !relB) continue;
+        bool inside = true;
+        for (const Vec3& p : c.points) inside = inside && withinRegion(k, p);
+        if (c.regionDim == 0 ? withinRegion(k, c.points[0]) : inside) {
+          absorbed = true;
+          break;
+        }
+      }
+      if (!absorbed) kept.push_back(c);
+    }
+    for (const Candidate& c : kept) {
+      ContactRegion r;
+      r.pc = {c.fa.element(), c.fb.element(), c.type};
+      r.cross = c.cross;
+      r.points = c.points;
+      r.normal = c.sol.normal;
+      r.gap = c.sol.gap;
+      r.featureA = c.fa.element().kind == ElementKind::Face ? c.fa.patch() : c.fa.piece();
+      r.featureB = c.fb.element().kind == ElementKind::Face ? c.fb.patch() : c.fb.piece();
+      r.xa = c.sol.xa;
+      r.xb = c.sol.xb;
+      out.cf.add(r.pc);
+      out.regions.push_back(r);
+    }
+    // Regions in the CF's order, so equal CFs list their regions alike.
+    std::stable_sort(out.regions.begin(), out.regions.end(),
+                     [](const ContactRegion& x, const ContactRegion& y) { return x.pc < y.pc; });
+    return out;
+  }
+};
+
+}  // namespace
+
+Analysis analyse(const ContactModel& model, const Pose& pose) {
+  model.analyseCalls.fetch_add(1, std::memory_order_relaxed);
+  Analyser an(model, pose);
+  return an.run();
+}
+
+}  // namespace catlas

@@ -1,0 +1,36 @@
+#pragma once
+// analyse(pose): the contact formation that holds at a pose of A in B's frame (oracle 1 of DESIGN).
+// Candidates come from surface samples near each other; every answer comes from the exact elements:
+// the stationary points of the signed gap between element pairs (pair_solver.h), kept when the contact
+// normal suits both elements (normal_cone.h), attributed to the lowest-dimensional elements that hold
+// them (Def. 3.1), typed P / L / PL by the region's extent, and counted once per separate region.
+#include <array>
+#include <vector>
+
+#include "contact/contact_formation.h"
+#include "contact/contact_model.h"
+#include "contact/pose.h"
+
+namespace catlas {
+
+struct ContactRegion {
+  PrincipalContact pc;
+  bool cross = false;              // edge-edge: the tangents cross (else they touch)
+  std::vector<Vec3> points;        // B frame: the point (P), the segment's ends (L), an outline (PL)
+  Vec3 normal = Vec3::UnitZ();     // contact normal from B towards A
+  double gap = 0;                  // signed gap at the region's closest point
+  // Where on the elements (feature parameters), for compliant motions: patch / edge piece and x.
+  int featureA = -1, featureB = -1;
+  std::array<double, 2> xa{}, xb{};
+};
+
+struct Analysis {
+  bool penetration = false;
+  double depth = 0;                // deepest overlap found (0 when none)
+  ContactFormation cf;
+  std::vector<ContactRegion> regions;  // one per PC occurrence, in CF order
+};
+
+Analysis analyse(const ContactModel& model, const Pose& pose);
+
+}  // namespace catlas

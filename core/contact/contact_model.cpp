@@ -1,0 +1,129 @@
+#include "contact/contact_model.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "topology/element_classes.h"
+
+namespace catlas {
+namespace {
+
+constexpr int kSamplesAcross = 80;  // samples across the smaller object
+constexpr int kMaxPerSide = 400;
+
+// Longest isoline of the patch in each parameter direction, for the sample spacing.
+void isolineLengths(const Patch& p, double& lu, double& lv) {
+  lu = lv = 0;
+  for (int a = 0; a <= 8; ++a) {
+    double su = 0, sv = 0;
+    Vec3 pu = p.point(p.u().lo, p.v().lo + p.v().length() * a / 8), pv = p.point(p.u().lo + p.u().length() * a / 8, p.v().lo);
+    for (int k = 1; k <= 32; ++k) {
+      const Vec3 qu = p.point(p.u().lo + p.u().length() * k / 32, p.v().lo + p.v().length() * a / 8);
+      const Vec3 qv = p.point(p.u().lo + p.u().length() * a / 8, p.v().lo + p.v().length() * k / 32);
+      su += (qu - pu).norm(), sv += (qv - pv).norm();
+      pu = qu, pv = qv;
+    }
+    lu = std::max(lu, su), lv = std::max(lv, sv);
+  }
+}
+
+// Returns the largest spacing actually used (patches longer than kMaxPerSide * h are sampled coarser).
+double sampleObject(const Object& o, double h, std::vector<SurfaceSample>& out, std::vector<PatchGrid>& grids) {
+  double used = h;
+  for (int pi = 0; pi < int(o.patches.size()); ++pi) {
+    const Patch& p = o.patches[pi];
+    double lu, lv;
+    isolineLengths(p, lu, lv);
+    PatchGrid g;
+    g.first = int(out.size());
+    g.nu = std::clamp(int(std::ceil(lu / h)), 1, kMaxPerSide);
+    g.nv = std::clamp(int(std::ceil(lv / h)), 1, kMaxPerSide);
+    used = std::max({used, lu / g.nu, lv / g.nv});
+    for (int j = 0; j <= g.nv; ++j)
+      for (int i = 0; i <= g.nu; ++i) {
+        SurfaceSample s;
+        s.patch = pi;
+        s.uv = Vec2(p.u().lo + p.u().length() * i / g.nu, p.v().lo + p.v().length() * j / g.nv);
+        s.p = p.point(s.uv);
+        s.n = p.normal(s.uv.x(), s.uv.y());
+        s.i = i, s.j = j;
+        out.push_back(s);
+      }
+    grids.push_back(g);
+  }
+  return used;
+}
+
+std::vector<std::vector<EdgePieceRef>> edgesByPatch(const Object& o) {
+  std::vector<std::vector<EdgePieceRef>> out(o.patches.size());
+  for (int e = 0; e < int(o.edges.size()); ++e)
+    for (int k = 0; k < int(o.edges[e].pieces.size()); ++k) {
+      const SideJoin& j = o.joins[o.edges[e].pieces[k].join];
+      out[j.a.patch].push_back({e, k});
+      if (j.b.patch != j.a.patch) out[j.b.patch].push_back({e, k});
+    }
+  return out;
+}
+
+std::vector<int> rulingsOf(const Object& o) {
+  std::vector<int> r(o.patches.size(), 0);
+  const double tol = 1e-4 * std::max(o.size(), 1e-12);
+  for (int p = 0; p < int(o.patches.size()); ++p) {
+    if (!o.faces[o.patchFace[p]].ruled) continue;
+    if (isolinesStraight(o.patches[p], true, tol)) r[p] = 1;
+    else if (isolinesStraight(o.patches[p], false, tol)) r[p] = 2;
+  }
+  return r;
+}
+
+}  // namespace
+
+std::int64_t ContactModel::key(int x, int y, int z) {
+  return (std::int64_t(x) & 0x1FFFFF) | ((std::int64_t(y) & 0x1FFFFF) << 21) | ((std::int64_t(z) & 0x1FFFFF) << 42);
+}
+
+ContactModel::ContactModel(const Object& a, const Object& b, double relTol) : a_(&a), b_(&b) {
+  length_ = std::max({a.size(), b.size(), 1e-12});
+  epsilon_ = relTol * length_;
+  spacing_ = std::min(a.size(), b.size()) / kSamplesAcross;
+  const double usedA = sampleObject(a, spacing_, samplesA_, gridsA_);
+  const double usedB = sampleObject(b, spacing_, samplesB_, gridsB_);
+  // Any contact point has an A sample and a B sample within one spacing each of it.
+  radius_ = 1.5 * (usedA + usedB);
+  for (int s = 0; s < int(samplesB_.size()); ++s) {
+    const Vec3& p = samplesB_[s].p;
+    cellsB_[key(int(std::floor(p.x() / radius_)), int(std::floor(p.y() / radius_)), int(std::floor(p.z() / radius_)))].push_back(s);
+  }
+  starsA_ = vertexStars(a);
+  starsB_ = vertexStars(b);
+  patchEdgesA_ = edgesByPatch(a);
+  patchEdgesB_ = edgesByPatch(b);
+  rulingsA_ = rulingsOf(a);
+  rulingsB_ = rulingsOf(b);
+  meshA_ = tessellate(a, 1e-3 * a.size(), 120);
+  meshB_ = tessellate(b, 1e-3 * b.size(), 120);
+}
+
+bool ContactModel::insideSolid(bool ofA, const Vec3& p) const {
+  // An odd number of crossings along a fixed, generic direction: inside.
+  const Vec3 dir = Vec3(0.5773502691896258, 0.5773502691896258 + 1e-3, 0.5773502691896258 - 2e-3).normalized();
+  int crossings = 0;
+  for (const FaceMesh& m : (ofA ? meshA_ : meshB_).faces)
+    for (const Eigen::Vector3i& t : m.triangles) {
+      // Moller-Trumbore.
+      const Vec3 e1 = m.vertices[t[1]] - m.vertices[t[0]], e2 = m.vertices[t[2]] - m.vertices[t[0]];
+      const Vec3 h = dir.cross(e2);
+      const double det = e1.dot(h);
+      if (std::abs(det) < 1e-300) continue;
+      const Vec3 s = p - m.vertices[t[0]];
+      const double u = s.dot(h) / det;
+      if (u < 0 || u > 1) continue;
+      const Vec3 q = s.cross(e1);
+      const double v = dir.dot(q) / det;
+      if (v < 0 || u + v > 1) continue;
+      if (e2.dot(q) / det > 0) ++crossings;
+    }
+  return crossings % 2 == 1;
+}
+
+}  // namespace catlas

@@ -1,0 +1,93 @@
+#pragma once
+// Everything analyse() needs that does not depend on the pose, built once per scene: the tolerance,
+// surface samples of both objects (B's in a hash grid), vertex stars, rulings, edge pieces per patch.
+#include <atomic>
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+#include "contact/normal_cone.h"
+#include "geometry/tessellation.h"
+#include "topology/object.h"
+
+namespace catlas {
+
+// Contact tolerance: two points closer than epsilon are in contact, overlap deeper than epsilon is
+// penetration. Set in one place, relative to the larger object's size (scene files may override).
+constexpr double kDefaultRelativeTolerance = 2e-5;
+
+struct SurfaceSample {
+  Vec3 p;        // in the object's own frame
+  Vec3 n;        // outward normal there
+  int patch = -1;
+  Vec2 uv;
+  int i = 0, j = 0;  // grid indices on the patch
+};
+
+struct PatchGrid {
+  int first = 0;  // index of the patch's first sample
+  int nu = 0, nv = 0;
+  int at(int i, int j) const { return first + j * (nu + 1) + i; }
+};
+
+struct EdgePieceRef {
+  int edge = -1, piece = -1;
+};
+
+class ContactModel {
+ public:
+  ContactModel(const Object& a, const Object& b, double relativeTolerance = kDefaultRelativeTolerance);
+  ContactModel(const ContactModel&) = delete;
+  ContactModel& operator=(const ContactModel&) = delete;
+
+  const Object& a() const { return *a_; }
+  const Object& b() const { return *b_; }
+  double epsilon() const { return epsilon_; }
+  double lengthScale() const { return length_; }
+  double sampleSpacing() const { return spacing_; }
+  double candidateRadius() const { return radius_; }
+
+  const std::vector<SurfaceSample>& samples(bool ofA) const { return ofA ? samplesA_ : samplesB_; }
+  const std::vector<PatchGrid>& grids(bool ofA) const { return ofA ? gridsA_ : gridsB_; }
+  const std::vector<std::vector<Vec3>>& stars(bool ofA) const { return ofA ? starsA_ : starsB_; }
+  const std::vector<std::vector<EdgePieceRef>>& patchEdges(bool ofA) const { return ofA ? patchEdgesA_ : patchEdgesB_; }
+  // Per patch: 0 not ruled along an isoline, 1 the v-isolines (u fixed) are straight, 2 the u-isolines.
+  const std::vector<int>& rulings(bool ofA) const { return ofA ? rulingsA_ : rulingsB_; }
+
+  // Is the point (in the object's own frame) inside the solid? Ray parity on its tessellation; meant
+  // for points far from the surface (when no surfaces are near, one solid may hold the other).
+  bool insideSolid(bool ofA, const Vec3& p) const;
+
+  // B samples whose grid cell is near p (B frame); callers filter by distance.
+  template <typename F>
+  void forSamplesNearB(const Vec3& p, F&& f) const;
+
+  mutable std::atomic<std::uint64_t> analyseCalls{0};
+
+ private:
+  static std::int64_t key(int x, int y, int z);
+  const Object* a_;
+  const Object* b_;
+  double length_ = 1, epsilon_ = 1e-5, spacing_ = 0.1, radius_ = 0.2;
+  std::vector<SurfaceSample> samplesA_, samplesB_;
+  std::vector<PatchGrid> gridsA_, gridsB_;
+  std::vector<std::vector<Vec3>> starsA_, starsB_;
+  std::vector<std::vector<EdgePieceRef>> patchEdgesA_, patchEdgesB_;
+  std::vector<int> rulingsA_, rulingsB_;
+  std::unordered_map<std::int64_t, std::vector<int>> cellsB_;
+  ObjectTessellation meshA_, meshB_;
+};
+
+template <typename F>
+void ContactModel::forSamplesNearB(const Vec3& p, F&& f) const {
+  const int cx = int(std::floor(p.x() / radius_)), cy = int(std::floor(p.y() / radius_)), cz = int(std::floor(p.z() / radius_));
+  for (int dx = -1; dx <= 1; ++dx)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dz = -1; dz <= 1; ++dz) {
+        auto it = cellsB_.find(key(cx + dx, cy + dy, cz + dz));
+        if (it == cellsB_.end()) continue;
+        for (int s : it->second) f(s);
+      }
+}
+
+}  // namespace catlas

@@ -1,0 +1,50 @@
+#pragma once
+// One element of an object (a face patch, one piece of an edge, a vertex) evaluated in B's frame under
+// a pose: the point and its parameter derivatives the contact solvers need. A has the pose of the
+// configuration, B the identity.
+#include <array>
+
+#include "contact/pose.h"
+#include "topology/object.h"
+
+namespace catlas {
+
+struct FeatureEval {
+  Vec3 p;
+  std::array<Vec3, 2> d;  // derivatives with respect to the (up to two) parameters
+};
+
+class Feature {
+ public:
+  static Feature face(const Object& o, int patch, const Pose& pose);
+  static Feature edgePiece(const Object& o, int edge, int piece, const Pose& pose);
+  static Feature vertex(const Object& o, int vertex, const Pose& pose);
+
+  int dim() const { return dim_; }
+  ElementRef element() const { return element_; }
+  int patch() const { return patch_; }
+  int piece() const { return piece_; }  // edge features: which piece of the edge
+  const Object& object() const { return *object_; }
+  const Pose& pose() const { return pose_; }
+  Interval range(int k) const { return range_[k]; }
+
+  Vec3 point(const double* x) const;
+  FeatureEval eval(const double* x) const;  // point and derivatives (B frame)
+  Vec3 faceNormal(const double* x) const;   // outward normal of a face feature (B frame)
+  // Patch and (u, v) of the feature point at x (for faces and edges); a vertex returns false.
+  bool surfaceLocation(const double* x, int& patch, Vec2& uv) const;
+  // Clamps x into the parameter box; returns true when it was already inside (with slack).
+  bool clamp(double* x, double slack = 0) const;
+
+ private:
+  const Object* object_ = nullptr;
+  Pose pose_ = Pose::Identity();
+  int dim_ = 0;
+  ElementRef element_;
+  int patch_ = -1;
+  int piece_ = -1;
+  Side side_ = Side::V0;
+  std::array<Interval, 2> range_{};
+};
+
+}  // namespace catlas

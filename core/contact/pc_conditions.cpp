@@ -1,0 +1,305 @@
+#include "contact/pc_conditions.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "contact/element_feature.h"
+#include "contact/projection.h"
+
+namespace catlas {
+namespace {
+
+int dimOf(const ElementRef& e) { return e.kind == ElementKind::Face ? 2 : e.kind == ElementKind::Edge ? 1 : 0; }
+
+Feature makeFeature(const Object& o, const ElementRef& e, int feature, const Pose& pose) {
+  if (e.kind == ElementKind::Face) return Feature::face(o, feature, pose);
+  if (e.kind == ElementKind::Edge) return Feature::edgePiece(o, e.index, feature, pose);
+  return Feature::vertex(o, e.index, pose);
+}
+
+struct ElementSample {
+  int feature;
+  std::array<double, 2> x;
+  Vec3 p;  // B frame
+};
+
+std::vector<ElementSample> sampleElement(const ContactModel& m, bool ofA, const ElementRef& e, const Pose& pose) {
+  const Object& o = ofA ? m.a() : m.b();
+  std::vector<ElementSample> out;
+  if (e.kind == ElementKind::Vertex) {
+    out.push_back({-1, {0, 0}, pose * o.vertices[e.index].position});
+  } else if (e.kind == ElementKind::Edge) {
+    for (int k = 0; k < int(o.edges[e.index].pieces.size()); ++k) {
+      const Feature f = Feature::edgePiece(o, e.index, k, pose);
+      for (int i = 0; i <= 32; ++i) {
+        const double t = f.range(0).lo + f.range(0).length() * i / 32;
+        out.push_back({k, {t, 0}, f.point(&t)});
+      }
+    }
+  } else {
+    std::vector<const SurfaceSample*> mine;
+    for (const SurfaceSample& s : m.samples(ofA))
+      if (o.patchFace[s.patch] == e.index) mine.push_back(&s);
+    const size_t stride = std::max<size_t>(1, mine.size() / 400);
+    for (size_t i = 0; i < mine.size(); i += stride) out.push_back({mine[i]->patch, {mine[i]->uv.x(), mine[i]->uv.y()}, pose * mine[i]->p});
+  }
+  return out;
+}
+
+struct NearestPair {
+  double d;
+  ElementSample a, b;
+};
+
+// Nearest sample pairs between two elements, the closest first, keeping pairs apart from each other.
+std::vector<NearestPair> nearestPairs(const ContactModel& m, const PrincipalContact& pc, const Pose& pose, int count) {
+  const std::vector<ElementSample> sa = sampleElement(m, true, pc.a, pose), sb = sampleElement(m, false, pc.b, Pose::Identity());
+  std::vector<NearestPair> all;
+  for (const ElementSample& a : sa) {
+    NearestPair best{1e300, a, sb.front()};
+    for (const ElementSample& b : sb) {
+      const double d = (a.p - b.p).squaredNorm();
+      if (d < best.d) best = {d, a, b};
+    }
+    all.push_back(best);
+  }
+  std::sort(all.begin(), all.end(), [](const NearestPair& x, const NearestPair& y) { return x.d < y.d; });
+  std::vector<NearestPair> chosen;
+  const double apart = 0.2 * m.a().size();
+  for (const NearestPair& p : all) {
+    bool far = true;
+    for (const NearestPair& c : chosen) far = far && (c.a.p - p.a.p).norm() > apart;
+    if (far) chosen.push_back(p);
+    if (int(chosen.size()) == count) break;
+  }
+  while (int(chosen.size()) < count) chosen.push_back(all[chosen.size() % all.size()]);
+  return chosen;
+}
+
+// The start of B's parameters for a point q (B frame) on element e of B.
+void projectParams(const ContactModel& m, const ElementRef& e, const Vec3& q, int& feature, std::array<double, 2>& x) {
+  if (e.kind == ElementKind::Face) {
+    const Projection pr = projectToFace(m.b(), e.index, q);
+    feature = pr.patch, x = {pr.uv.x(), pr.uv.y()};
+  } else if (e.kind == ElementKind::Edge) {
+    const Projection pr = projectToEdge(m.b(), e.index, q);
+    feature = pr.piece, x = {pr.uv.x(), 0};
+  }
+}
+
+// Parameters spread along a line element (straight edge or ruling) over the part that faces the other
+// element at this pose; fractions of that part.
+std::vector<double> spreadAlong(const Feature& line, int k, const std::array<double, 2>& at, const ContactModel& m,
+                                const ElementRef& other, bool otherIsB, const std::vector<double>& fractions) {
+  const Interval r = line.range(k);
+  double lo = r.hi, hi = r.lo;
+  for (int i = 0; i <= 32; ++i) {
+    std::array<double, 2> x = at;
+    x[k] = r.lo + r.length() * i / 32;
+    const Vec3 q = line.point(x.data());
+    const Object& o = otherIsB ? m.b() : m.a();
+    const Vec3 ql = otherIsB ? q : Vec3(line.pose().inverse() * q);
+    const Projection pr = other.kind == ElementKind::Face ? projectToFace(o, other.index, ql) : projectToEdge(o, other.index, ql);
+    if (!pr.onBoundary) lo = std::min(lo, x[k]), hi = std::max(hi, x[k]);
+  }
+  if (!(hi > lo)) lo = r.lo, hi = r.hi;
+  std::vector<double> out;
+  for (double f : fractions) out.push_back(lo + f * (hi - lo));
+  return out;
+}
+
+Tangency pointTangency(const PrincipalContact& pc, const Feature& fa, const Feature& fb, const NearestPair& np) {
+  const ElementKind ka = pc.a.kind, kb = pc.b.kind;
+  if (ka == ElementKind::Face && kb == ElementKind::Face) return Tangency::FaceFace;
+  if (ka == ElementKind::Edge && kb == ElementKind::Face) return Tangency::EdgeFace;
+  if (ka == ElementKind::Face && kb == ElementKind::Edge) return Tangency::FaceEdge;
+  if (ka == ElementKind::Edge && kb == ElementKind::Edge) {
+    const Vec3 ta = fa.eval(np.a.x.data()).d[0].normalized(), tb = fb.eval(np.b.x.data()).d[0].normalized();
+    return ta.cross(tb).norm() < 0.1 ? Tangency::EdgeEdge : Tangency::None;
+  }
+  return Tangency::None;
+}
+
+PCCondition lineCondition(const ContactModel& m, const PrincipalContact& pc, const Pose& pose, const NearestPair& np) {
+  PCCondition c{pc, {}};
+  const Object& A = m.a();
+  const Object& B = m.b();
+  // Which side carries the line: a straight edge, or a non-planar ruled face (planar faces take any).
+  const bool aEdge = pc.a.kind == ElementKind::Edge, bEdge = pc.b.kind == ElementKind::Edge;
+  const bool aPlanar = pc.a.kind == ElementKind::Face && A.faces[pc.a.index].planar;
+  const bool lineOnA = aEdge || (!bEdge && !aPlanar);
+  const Feature fa = makeFeature(A, pc.a, np.a.feature, pose), fb = makeFeature(B, pc.b, np.b.feature, Pose::Identity());
+  const Feature& line = lineOnA ? fa : fb;
+  const ElementRef lineEl = lineOnA ? pc.a : pc.b;
+  const int ruling = lineEl.kind == ElementKind::Face ? m.rulings(lineOnA)[line.patch()] : 0;
+  const int along = lineEl.kind == ElementKind::Edge ? 0 : (ruling == 1 ? 1 : 0);  // parameter along the line
+  const std::array<double, 2> at = lineOnA ? np.a.x : np.b.x;
+  const std::vector<double> ts = spreadAlong(line, along, at, m, lineOnA ? pc.b : pc.a, lineOnA, {0.2, 0.8});
+  for (int k = 0; k < 2; ++k) {
+    PointPair pp;
+    pp.featureA = np.a.feature, pp.featureB = np.b.feature;
+    pp.xa = np.a.x, pp.xb = np.b.x;
+    std::array<double, 2>& lx = lineOnA ? pp.xa : pp.xb;
+    std::array<bool, 2>& fixed = lineOnA ? pp.fixedA : pp.fixedB;
+    lx[along] = ts[k];
+    fixed[along] = true;
+    if (k == 1 && lineEl.kind == ElementKind::Face) pp.sameRulingAs = 0;
+    // The other side starts at the projection of the line point.
+    const Vec3 q = line.point(lx.data());
+    if (lineOnA) projectParams(m, pc.b, q, pp.featureB, pp.xb);
+    else {
+      const Projection pr = pc.a.kind == ElementKind::Face ? projectToFace(A, pc.a.index, pose.inverse() * q)
+                                                            : projectToEdge(A, pc.a.index, pose.inverse() * q);
+      pp.featureA = pc.a.kind == ElementKind::Face ? pr.patch : pr.piece;
+      pp.xa = {pr.uv.x(), pr.uv.y()};
+    }
+    if (k == 0 && pc.a.kind == ElementKind::Face && pc.b.kind == ElementKind::Face) pp.tangency = Tangency::FaceFace;
+    if (k == 0 && pc.a.kind == ElementKind::Edge && pc.b.kind == ElementKind::Face && !B.faces[pc.b.index].planar)
+      pp.tangency = Tangency::EdgeFace;
+    if (k == 0 && pc.a.kind == ElementKind::Face && pc.b.kind == ElementKind::Edge && !A.faces[pc.a.index].planar)
+      pp.tangency = Tangency::FaceEdge;
+    c.pairs.push_back(pp);
+  }
+  return c;
+}
+
+PCCondition planeCondition(const ContactModel& m, const PrincipalContact& pc, const Pose& pose, const NearestPair& np) {
+  PCCondition c{pc, {}};
+  const Object& A = m.a();
+  if (pc.a.kind == ElementKind::Face && pc.b.kind == ElementKind::Face) {
+    // A point of A's face that lies over B's face (nearest to the middle of the overlap), fixed.
+    const std::vector<ElementSample> sa = sampleElement(m, true, pc.a, pose);
+    std::vector<const ElementSample*> over;
+    Vec3 centre = Vec3::Zero();
+    for (const ElementSample& s : sa) {
+      const Projection pr = projectToFace(m.b(), pc.b.index, s.p);
+      if (!pr.onBoundary) over.push_back(&s), centre += s.p;
+    }
+    const ElementSample* pick = &np.a;
+    if (!over.empty()) {
+      centre /= double(over.size());
+      for (const ElementSample* s : over)
+        if ((s->p - centre).norm() < (pick->p - centre).norm() || pick == &np.a) pick = s;
+    }
+    PointPair pp;
+    pp.featureA = pick->feature, pp.xa = pick->x, pp.fixedA = {true, true};
+    projectParams(m, pc.b, pick->p, pp.featureB, pp.xb);
+    pp.tangency = Tangency::FaceFace;
+    c.pairs.push_back(pp);
+    return c;
+  }
+  // A planar curved edge on a planar face: three of its points.
+  const bool edgeOnA = pc.a.kind == ElementKind::Edge;
+  const Feature fe = edgeOnA ? makeFeature(A, pc.a, np.a.feature, pose) : makeFeature(m.b(), pc.b, np.b.feature, Pose::Identity());
+  const std::vector<double> ts = spreadAlong(fe, 0, edgeOnA ? np.a.x : np.b.x, m, edgeOnA ? pc.b : pc.a, edgeOnA, {0.1, 0.5, 0.9});
+  for (double t : ts) {
+    PointPair pp;
+    pp.featureA = np.a.feature, pp.featureB = np.b.feature, pp.xa = np.a.x, pp.xb = np.b.x;
+    const Vec3 q = fe.point(&t);
+    if (edgeOnA) {
+      pp.xa = {t, 0}, pp.fixedA = {true, true};
+      projectParams(m, pc.b, q, pp.featureB, pp.xb);
+    } else {
+      pp.xb = {t, 0}, pp.fixedB = {true, true};
+      const Projection pr = projectToFace(A, pc.a.index, pose.inverse() * q);
+      pp.featureA = pr.patch, pp.xa = {pr.uv.x(), pr.uv.y()};
+    }
+    c.pairs.push_back(pp);
+  }
+  return c;
+}
+
+}  // namespace
+
+std::vector<PCCondition> buildConditions(const ContactModel& m, const ContactFormation& cf, const Pose& pose) {
+  std::vector<PCCondition> out;
+  for (const auto& [pc, n] : cf.entries()) {
+    const std::vector<NearestPair> starts = nearestPairs(m, pc, pose, n);
+    for (int k = 0; k < n; ++k) {
+      const NearestPair& np = starts[k];
+      if (pc.type == ContactType::Line) {
+        out.push_back(lineCondition(m, pc, pose, np));
+      } else if (pc.type == ContactType::Plane) {
+        out.push_back(planeCondition(m, pc, pose, np));
+      } else {
+        PointPair pp;
+        pp.featureA = np.a.feature, pp.featureB = np.b.feature, pp.xa = np.a.x, pp.xb = np.b.x;
+        const Feature fa = makeFeature(m.a(), pc.a, np.a.feature, pose), fb = makeFeature(m.b(), pc.b, np.b.feature, Pose::Identity());
+        pp.tangency = pointTangency(pc, fa, fb, np);
+        out.push_back({pc, {pp}});
+      }
+    }
+  }
+  return out;
+}
+
+void conditionResiduals(const ContactModel& m, const std::vector<PCCondition>& conds, const Pose& pose, std::vector<double>& out) {
+  out.clear();
+  const double L = m.lengthScale();
+  for (const PCCondition& c : conds) {
+    for (size_t k = 0; k < c.pairs.size(); ++k) {
+      const PointPair& pp = c.pairs[k];
+      const Feature fa = makeFeature(m.a(), c.pc.a, pp.featureA, pose), fb = makeFeature(m.b(), c.pc.b, pp.featureB, Pose::Identity());
+      const FeatureEval ea = fa.eval(pp.xa.data()), eb = fb.eval(pp.xb.data());
+      const Vec3 r = (ea.p - eb.p) / L;
+      out.insert(out.end(), {r.x(), r.y(), r.z()});
+      switch (pp.tangency) {
+        case Tangency::FaceFace: {
+          const Vec3 s = fa.faceNormal(pp.xa.data()) + fb.faceNormal(pp.xb.data());
+          out.insert(out.end(), {s.x(), s.y(), s.z()});
+          break;
+        }
+        case Tangency::EdgeFace: out.push_back(ea.d[0].normalized().dot(fb.faceNormal(pp.xb.data()))); break;
+        case Tangency::FaceEdge: out.push_back(eb.d[0].normalized().dot(fa.faceNormal(pp.xa.data()))); break;
+        case Tangency::EdgeEdge: {
+          const Vec3 x = ea.d[0].normalized().cross(eb.d[0].normalized());
+          out.insert(out.end(), {x.x(), x.y(), x.z()});
+          break;
+        }
+        case Tangency::None: break;
+      }
+      if (pp.sameRulingAs >= 0) {
+        // Both points on one ruling: the parameter across the rulings agrees.
+        const PointPair& first = c.pairs[pp.sameRulingAs];
+        const bool onA = pp.fixedA[0] || pp.fixedA[1];
+        const int across = onA ? (pp.fixedA[0] ? 1 : 0) : (pp.fixedB[0] ? 1 : 0);
+        const Feature& f = onA ? fa : fb;
+        const double a = onA ? pp.xa[across] : pp.xb[across], b = onA ? first.xa[across] : first.xb[across];
+        out.push_back((a - b) / std::max(f.range(across).length(), 1e-12));
+      }
+    }
+  }
+}
+
+std::vector<double> freeParameters(const std::vector<PCCondition>& conds) {
+  std::vector<double> x;
+  for (const PCCondition& c : conds)
+    for (const PointPair& pp : c.pairs) {
+      for (int k = 0; k < dimOf(c.pc.a); ++k)
+        if (!pp.fixedA[k]) x.push_back(pp.xa[k]);
+      for (int k = 0; k < dimOf(c.pc.b); ++k)
+        if (!pp.fixedB[k]) x.push_back(pp.xb[k]);
+    }
+  return x;
+}
+
+void setFreeParameters(std::vector<PCCondition>& conds, const std::vector<double>& x) {
+  size_t i = 0;
+  for (PCCondition& c : conds)
+    for (PointPair& pp : c.pairs) {
+      for (int k = 0; k < dimOf(c.pc.a); ++k)
+        if (!pp.fixedA[k]) pp.xa[k] = x[i++];
+      for (int k = 0; k < dimOf(c.pc.b); ++k)
+        if (!pp.fixedB[k]) pp.xb[k] = x[i++];
+    }
+}
+
+void clampParameters(const ContactModel& m, std::vector<PCCondition>& conds) {
+  for (PCCondition& c : conds)
+    for (PointPair& pp : c.pairs) {
+      makeFeature(m.a(), c.pc.a, pp.featureA, Pose::Identity()).clamp(pp.xa.data());
+      makeFeature(m.b(), c.pc.b, pp.featureB, Pose::Identity()).clamp(pp.xb.data());
+    }
+}
+
+}  // namespace catlas

@@ -1,0 +1,47 @@
+#pragma once
+// The conditions a principal contact puts on a pose (DESIGN "Contact geometry"): each PC becomes one or
+// more point pairs (a point of A's element on B's element, r = p_A - p_B = 0) plus tangency terms:
+//   f-f point: r = 0 and n_A = -n_B            e-f point: r = 0 and t_A . n_B = 0
+//   v-f, v-e, v-v, e-e cross: r = 0            e-e touch: r = 0 and t_A x t_B = 0
+//   L: two points of the straight edge / ruling on the other element (+ tangency for ruled faces)
+//   PL: a point of A's plane on B's plane and opposite normals; a planar edge: three of its points.
+// Parameters along a line (or at a plane's point) are fixed so the points stay apart; the rest are
+// unknowns of the solve, next to the pose.
+#include <vector>
+
+#include "contact/contact_formation.h"
+#include "contact/contact_model.h"
+#include "contact/pose.h"
+
+namespace catlas {
+
+enum class Tangency { None, FaceFace, EdgeFace, FaceEdge, EdgeEdge };
+
+struct PointPair {
+  int featureA = -1, featureB = -1;   // patch (faces), piece (edges); ignored for vertices
+  std::array<double, 2> xa{}, xb{};
+  std::array<bool, 2> fixedA{}, fixedB{};
+  Tangency tangency = Tangency::None;
+  int sameRulingAs = -1;              // index of the pair whose free A (or B) parameter this one shares
+};
+
+struct PCCondition {
+  PrincipalContact pc;
+  std::vector<PointPair> pairs;
+};
+
+// Conditions for every PC occurrence of cf, with parameters initialised from the pose (nearest points;
+// repeated PCs start at separate places).
+std::vector<PCCondition> buildConditions(const ContactModel& m, const ContactFormation& cf, const Pose& pose);
+
+// Residuals of all conditions at a pose (lengths divided by the length scale).
+void conditionResiduals(const ContactModel& m, const std::vector<PCCondition>& conds, const Pose& pose,
+                        std::vector<double>& out);
+
+// Free parameters, gathered into / scattered from a flat vector (in condition order).
+std::vector<double> freeParameters(const std::vector<PCCondition>& conds);
+void setFreeParameters(std::vector<PCCondition>& conds, const std::vector<double>& x);
+// Clamps every parameter into its element's domain.
+void clampParameters(const ContactModel& m, std::vector<PCCondition>& conds);
+
+}  // namespace catlas

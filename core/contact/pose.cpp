@@ -1,0 +1,76 @@
+#include "contact/pose.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "io/input_error.h"
+
+namespace catlas {
+
+Pose poseFromVector(const std::array<double, 6>& v) {
+  Pose p = Pose::Identity();
+  const Eigen::Vector3d r(v[3], v[4], v[5]);
+  const double angle = r.norm();
+  if (angle > 0) p.linear() = Eigen::AngleAxisd(angle, r / angle).toRotationMatrix();
+  p.translation() = Eigen::Vector3d(v[0], v[1], v[2]);
+  return p;
+}
+
+std::array<double, 6> poseToVector(const Pose& p) {
+  const Eigen::AngleAxisd aa(p.linear());
+  const Eigen::Vector3d r = aa.axis() * aa.angle();
+  const Eigen::Vector3d t = p.translation();
+  return {t.x(), t.y(), t.z(), r.x(), r.y(), r.z()};
+}
+
+Pose parsePose(const std::string& text) {
+  std::istringstream in(text);
+  std::array<double, 6> v{};
+  InputLocation where{"", 0, "pose", text};
+  for (int i = 0; i < 6; ++i) {
+    std::string tok;
+    if (!(in >> tok)) throw InputError(where, "a pose needs six numbers: tx ty tz rx ry rz");
+    try {
+      size_t used = 0;
+      v[i] = std::stod(tok, &used);
+      if (used != tok.size()) throw std::invalid_argument(tok);
+    } catch (const std::exception&) {
+      throw InputError(where, "'" + tok + "' is not a number");
+    }
+    if (!std::isfinite(v[i])) throw InputError(where, "value " + std::to_string(i + 1) + " is not finite");
+  }
+  std::string extra;
+  if (in >> extra) throw InputError(where, "a pose has exactly six numbers; '" + extra + "' is one too many");
+  return poseFromVector(v);
+}
+
+std::array<double, 16> poseToRowMajor(const Pose& p) {
+  std::array<double, 16> m{};
+  const Eigen::Matrix4d mat = p.matrix();
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) m[r * 4 + c] = mat(r, c);
+  return m;
+}
+
+Pose poseFromRowMajor(const std::array<double, 16>& m) {
+  Eigen::Matrix4d mat;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) mat(r, c) = m[r * 4 + c];
+  Pose p = Pose::Identity();
+  // Re-orthonormalise: files carry rounded numbers.
+  Eigen::JacobiSVD<Eigen::Matrix3d> svd(mat.topLeftCorner<3, 3>(), Eigen::ComputeFullU | Eigen::ComputeFullV);
+  p.linear() = svd.matrixU() * svd.matrixV().transpose();
+  p.translation() = mat.topRightCorner<3, 1>();
+  return p;
+}
+
+Pose applyTwist(const Pose& p, const Eigen::Vector3d& dt, const Eigen::Vector3d& dr, const Eigen::Vector3d& c) {
+  Pose step = Pose::Identity();
+  const double angle = dr.norm();
+  if (angle > 0) step.linear() = Eigen::AngleAxisd(angle, dr / angle).toRotationMatrix();
+  const Eigen::Vector3d pivot = c + dt;
+  step.translation() = pivot - step.linear() * pivot + dt;
+  return step * p;
+}
+
+}  // namespace catlas

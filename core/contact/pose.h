@@ -1,0 +1,22 @@
+#pragma once
+// A pose: A's placement in B's frame (x_B = R x_A + t). Written on the command line as
+// "tx ty tz rx ry rz": the translation, then the rotation vector (axis times angle, radians).
+#include <Eigen/Geometry>
+#include <array>
+#include <string>
+
+namespace catlas {
+
+using Pose = Eigen::Isometry3d;
+
+Pose poseFromVector(const std::array<double, 6>& v);
+std::array<double, 6> poseToVector(const Pose& p);
+// Parses "tx ty tz rx ry rz"; throws InputError on a malformed or non-finite value.
+Pose parsePose(const std::string& text);
+// Row-major 4x4, the form graph files and the CLI's JSON use.
+std::array<double, 16> poseToRowMajor(const Pose& p);
+Pose poseFromRowMajor(const std::array<double, 16>& m);
+// Small motion: first translate by dt, then rotate by the rotation vector dr about the point c (B frame).
+Pose applyTwist(const Pose& p, const Eigen::Vector3d& dt, const Eigen::Vector3d& dr, const Eigen::Vector3d& c);
+
+}  // namespace catlas

@@ -1,0 +1,100 @@
+#include "contact/projection.h"
+
+#include <Eigen/Dense>
+#include <cmath>
+
+namespace catlas {
+namespace {
+
+Projection projectToPatch(const Patch& p, const Vec3& q, Vec2 uv) {
+  for (int it = 0; it < 30; ++it) {
+    Vec3 su, sv;
+    p.firstDerivatives(uv.x(), uv.y(), su, sv);
+    const Vec3 r = p.point(uv) - q;
+    Eigen::Matrix2d A;
+    A << su.dot(su), su.dot(sv), su.dot(sv), sv.dot(sv);
+    const Eigen::Vector2d g(su.dot(r), sv.dot(r));
+    A(0, 0) += 1e-12 + 1e-9 * A(0, 0);
+    A(1, 1) += 1e-12 + 1e-9 * A(1, 1);
+    const Eigen::Vector2d step = -A.ldlt().solve(g);
+    const Vec2 next(p.u().clamp(uv.x() + step.x()), p.v().clamp(uv.y() + step.y()));
+    const double moved = (next - uv).norm();
+    uv = next;
+    if (moved < 1e-14 * (p.u().length() + p.v().length())) break;
+  }
+  Projection pr;
+  pr.uv = uv;
+  pr.foot = p.point(uv);
+  pr.distance = (pr.foot - q).norm();
+  const double eu = 1e-9 * p.u().length(), ev = 1e-9 * p.v().length();
+  pr.onBoundary = uv.x() <= p.u().lo + eu || uv.x() >= p.u().hi - eu || uv.y() <= p.v().lo + ev || uv.y() >= p.v().hi - ev;
+  return pr;
+}
+
+// A start for Newton: the best of a coarse grid.
+Vec2 coarseStart(const Patch& p, const Vec3& q) {
+  Vec2 best(p.u().mid(), p.v().mid());
+  double bd = 1e300;
+  for (int i = 0; i <= 8; ++i)
+    for (int k = 0; k <= 8; ++k) {
+      const Vec2 uv(p.u().lo + p.u().length() * i / 8, p.v().lo + p.v().length() * k / 8);
+      const double d = (p.point(uv) - q).squaredNorm();
+      if (d < bd) bd = d, best = uv;
+    }
+  return best;
+}
+
+}  // namespace
+
+Projection projectToFace(const Object& o, int face, const Vec3& q, int hintPatch, const Vec2* hintUV) {
+  Projection best;
+  for (int pi : o.faces[face].patches) {
+    const Patch& p = o.patches[pi];
+    Projection pr = projectToPatch(p, q, (pi == hintPatch && hintUV) ? *hintUV : coarseStart(p, q));
+    if (pr.onBoundary && pi == hintPatch && hintUV) {
+      // A hint can lead into a local minimum on the boundary: retry from the coarse grid.
+      const Projection again = projectToPatch(p, q, coarseStart(p, q));
+      if (again.distance < pr.distance) pr = again;
+    }
+    pr.patch = pi;
+    if (pr.distance < best.distance - 1e-15 || (!pr.onBoundary && best.onBoundary && pr.distance <= best.distance + 1e-12))
+      best = pr;
+  }
+  return best;
+}
+
+Projection projectToEdge(const Object& o, int edge, const Vec3& q) {
+  Projection best;
+  const Edge& e = o.edges[edge];
+  for (int k = 0; k < int(e.pieces.size()); ++k) {
+    const SideSpan& s = e.pieces[k].span;
+    const Patch& p = o.patches[s.patch];
+    double t = s.t.mid(), bd = 1e300;
+    for (int i = 0; i <= 32; ++i) {
+      const double ti = s.t.lo + s.t.length() * i / 32;
+      const double d = (p.point(p.sidePoint(s.side, ti)) - q).squaredNorm();
+      if (d < bd) bd = d, t = ti;
+    }
+    for (int it = 0; it < 30; ++it) {
+      const Vec2 uv = p.sidePoint(s.side, t);
+      Vec3 su, sv;
+      p.firstDerivatives(uv.x(), uv.y(), su, sv);
+      const Vec3 d = (s.side == Side::V0 || s.side == Side::V1) ? su : sv;
+      const double step = (p.point(uv) - q).dot(d) / std::max(d.squaredNorm(), 1e-300);
+      t = s.t.clamp(t - step);
+      if (std::abs(step) < 1e-14 * s.t.length()) break;
+    }
+    Projection pr;
+    pr.patch = s.patch;
+    pr.piece = k;
+    pr.uv = Vec2(t, 0);
+    pr.foot = p.point(p.sidePoint(s.side, t));
+    pr.distance = (pr.foot - q).norm();
+    const double et = 1e-9 * s.t.length();
+    pr.onBoundary = t <= s.t.lo + et || t >= s.t.hi - et;
+    if (pr.distance < best.distance) best = pr;
+  }
+  return best;
+}
+
+}  // namespace catlas

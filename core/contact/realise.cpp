@@ -1,0 +1,181 @@
+#include "contact/realise.h"
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <random>
+#include <sstream>
+
+#include "contact/pc_conditions.h"
+
+namespace catlas {
+namespace {
+
+// z = (translation / L, rotation vector, contact parameters): translations in units of the length
+// scale so that a minimum-norm step weighs turning and shifting alike.
+Pose poseFrom(const Pose& base, const Eigen::VectorXd& z, double L) {
+  Pose p = Pose::Identity();
+  const Vec3 dr(z[3], z[4], z[5]);
+  const double a = dr.norm();
+  const Eigen::Matrix3d R = a > 0 ? Eigen::AngleAxisd(a, dr / a).toRotationMatrix() : Eigen::Matrix3d::Identity();
+  p.linear() = R * base.linear();
+  p.translation() = base.translation() + L * Vec3(z[0], z[1], z[2]);
+  return p;
+}
+
+struct Solve {
+  const ContactModel& m;
+  std::vector<PCCondition> conds;
+  Pose base;
+
+  Eigen::VectorXd residual(const Eigen::VectorXd& z) {
+    std::vector<double> params(z.data() + 6, z.data() + z.size());
+    setFreeParameters(conds, params);
+    std::vector<double> r;
+    conditionResiduals(m, conds, poseFrom(base, z, m.lengthScale()), r);
+    return Eigen::Map<Eigen::VectorXd>(r.data(), Eigen::Index(r.size()));
+  }
+
+  void clampZ(Eigen::VectorXd& z) {
+    std::vector<double> params(z.data() + 6, z.data() + z.size());
+    setFreeParameters(conds, params);
+    clampParameters(m, conds);
+    const std::vector<double> back = freeParameters(conds);
+    for (size_t i = 0; i < back.size(); ++i) z[6 + Eigen::Index(i)] = back[i];
+  }
+
+  // Levenberg-Marquardt with plain (identity) damping: the conditions rarely fix all unknowns, and
+  // identity damping makes each step the smallest move that reduces them (minimum-norm Gauss-Newton
+  // as the damping shrinks), so the solution stays near the start. Returns the final residual norm.
+  double run(Pose& pose, int iterations) {
+    base = pose;
+    const std::vector<double> p0 = freeParameters(conds);
+    Eigen::VectorXd z = Eigen::VectorXd::Zero(6 + Eigen::Index(p0.size()));
+    for (size_t i = 0; i < p0.size(); ++i) z[6 + Eigen::Index(i)] = p0[i];
+    Eigen::VectorXd F = residual(z);
+    double cost = F.squaredNorm(), lambda = 1e-3;
+    for (int it = 0; it < iterations && std::sqrt(cost) > 1e-12; ++it) {
+      Eigen::MatrixXd J(F.size(), z.size());
+      for (Eigen::Index k = 0; k < z.size(); ++k) {
+        const double h = 1e-7;
+        Eigen::VectorXd zp = z, zm = z;
+        zp[k] += h, zm[k] -= h;
+        J.col(k) = (residual(zp) - residual(zm)) / (2 * h);
+      }
+      residual(z);  // restore the parameters of z
+      const Eigen::MatrixXd JtJ = J.transpose() * J;
+      const Eigen::VectorXd g = J.transpose() * F;
+      bool improved = false;
+      for (int tries = 0; tries < 10 && !improved; ++tries) {
+        Eigen::MatrixXd A = JtJ;
+        A.diagonal().array() += lambda * (JtJ.diagonal().maxCoeff() + 1e-12);
+        Eigen::VectorXd zn = z - A.ldlt().solve(g);
+        // Keep each step's rotation small: the linearisation holds only near the current pose.
+        const double rot = zn.segment<3>(3).norm();
+        if (rot > 0.5) zn.segment<3>(3) *= 0.5 / rot;
+        clampZ(zn);
+        const Eigen::VectorXd Fn = residual(zn);
+        if (Fn.squaredNorm() < cost) {
+          // Re-base on the accepted pose so rotations compose exactly.
+          base = poseFrom(base, zn, m.lengthScale());
+          zn.head<6>().setZero();
+          z = zn, F = Fn, cost = Fn.squaredNorm();
+          lambda = std::max(lambda / 5, 1e-12);
+          improved = true;
+        } else {
+          lambda *= 8;
+          residual(z);
+        }
+      }
+      if (!improved) break;
+    }
+    residual(z);
+    pose = poseFrom(base, z, m.lengthScale());
+    return std::sqrt(cost);
+  }
+};
+
+Pose perturbed(const Pose& p, std::mt19937& rng, double transScale) {
+  std::normal_distribution<double> n(0.0, 1.0);
+  const Vec3 dr(n(rng), n(rng), n(rng)), dt(n(rng), n(rng), n(rng));
+  Eigen::VectorXd z(6);
+  z << transScale * dt, 0.25 * dr;
+  return poseFrom(p, z, 1.0);
+}
+
+}  // namespace
+
+RealiseResult realise(const ContactModel& m, const ContactFormation& cf, const Pose& start, const RealiseOptions& opt) {
+  RealiseResult best;
+  best.residual = 1e300;
+  std::mt19937 rng(opt.seed);
+  Pose from = start;
+  for (int s = 0; s < opt.starts; ++s) {
+    if (s > 0) from = perturbed(start, rng, 0.05 * m.a().size() * (1 + s / 4));
+    Solve solve{m, buildConditions(m, cf, from), from};
+    Pose pose = from;
+    const double res = solve.run(pose, opt.iterations);
+    ++best.startsTried;
+    if (res > 1e-8) {
+      if (res < best.residual) best.residual = res, best.pose = pose;
+      continue;
+    }
+    const Analysis an = analyse(m, pose);
+    if (!an.penetration && an.cf == cf) {
+      best.ok = true, best.pose = pose, best.residual = res, best.analysis = an;
+      return best;
+    }
+    if (res < best.residual) best.residual = res, best.pose = pose, best.analysis = an;
+  }
+  std::ostringstream os;
+  os << "not realisable from here: " << best.startsTried << " starts tried, best residual " << best.residual;
+  if (best.residual <= 1e-8)
+    os << " (the conditions hold, but analyse finds " << (best.analysis.penetration ? "penetration" : best.analysis.cf.text(m.a(), m.b())) << ")";
+  best.message = os.str();
+  best.analysis = analyse(m, best.pose);
+  return best;
+}
+
+RealiseResult realiseAnywhere(const ContactModel& m, const ContactFormation& cf, const RealiseOptions& opt) {
+  // Orientations: the 24 rotations of a cube, then A is put just above B.
+  RealiseResult last;
+  std::vector<Eigen::Matrix3d> rotations;
+  for (int i = 0; i < 3; ++i)
+    for (int s : {1, -1})
+      for (int k = 0; k < 4; ++k) {
+        Vec3 up = Vec3::Zero();
+        up[i] = s;
+        const Eigen::Matrix3d toUp = Eigen::Quaterniond::FromTwoVectors(Vec3::UnitZ(), up).toRotationMatrix();
+        rotations.push_back(toUp * Eigen::AngleAxisd(M_PI / 2 * k, Vec3::UnitZ()).toRotationMatrix());
+      }
+  const Vec3 cB = 0.5 * (m.b().boxMin + m.b().boxMax);
+  const Vec3 cA = 0.5 * (m.a().boxMin + m.a().boxMax);
+  for (const Eigen::Matrix3d& R : rotations) {
+    Pose p = Pose::Identity();
+    p.linear() = R;
+    const Vec3 ext = (R * (m.a().boxMax - m.a().boxMin)).cwiseAbs();
+    p.translation() = Vec3(cB.x(), cB.y(), m.b().boxMax.z() + 0.5 * ext.z()) - R * cA;
+    RealiseOptions one = opt;
+    one.starts = 2;
+    last = realise(m, cf, p, one);
+    if (last.ok) return last;
+  }
+  last.message = "no pose found for " + cf.text(m.a(), m.b()) + " from 24 orientations above B";
+  return last;
+}
+
+int contactDof(const ContactFormation& cf, const Object&, const Object&) {
+  int codim = 0;
+  for (const auto& [pc, n] : cf.entries()) {
+    int c = 1;
+    if (pc.type == ContactType::Line) c = 2;
+    else if (pc.type == ContactType::Plane) c = 3;
+    else if (pc.a.kind == ElementKind::Vertex && pc.b.kind == ElementKind::Vertex) c = 3;
+    else if ((pc.a.kind == ElementKind::Vertex && pc.b.kind == ElementKind::Edge) ||
+             (pc.a.kind == ElementKind::Edge && pc.b.kind == ElementKind::Vertex))
+      c = 2;
+    codim += c * n;
+  }
+  return std::max(0, 6 - codim);
+}
+
+}  // namespace catlas

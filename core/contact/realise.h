@@ -1,0 +1,36 @@
+#pragma once
+// realise(CF, start): a pose where exactly that CF holds (oracle 2 of DESIGN). Every PC contributes
+// conditions on the pose and its own contact parameters (pc_conditions.h); damped least squares
+// (Levenberg-Marquardt) solves them all at once; analyse() then confirms that exactly the CF holds,
+// without penetration. Several starts are tried when asked: one CF may have several separate regions.
+#include <string>
+
+#include "contact/analyse.h"
+
+namespace catlas {
+
+struct RealiseOptions {
+  int starts = 12;       // starts tried (the given pose first, then deterministic perturbations)
+  int iterations = 150;  // Levenberg-Marquardt iterations per start
+  unsigned seed = 1;     // for the perturbations: same seed, same answer
+};
+
+struct RealiseResult {
+  bool ok = false;
+  Pose pose = Pose::Identity();
+  double residual = 0;   // of the best start, in units of the length scale
+  Analysis analysis;     // analyse() at pose
+  int startsTried = 0;
+  std::string message;   // why not, when !ok
+};
+
+RealiseResult realise(const ContactModel& model, const ContactFormation& cf, const Pose& start,
+                      const RealiseOptions& options = {});
+// Without a start: A placed above B in a set of orientations, each tried in turn.
+RealiseResult realiseAnywhere(const ContactModel& model, const ContactFormation& cf, const RealiseOptions& options = {});
+
+// The generic number of degrees of freedom of the CF's contact manifold: 6 minus the codimensions of
+// its PCs (v-f 1, v-e 2, v-v 3, e-e cross 1, e-e touch 3, f-f / e-f point 1, line 2, plane 3).
+int contactDof(const ContactFormation& cf, const Object& a, const Object& b);
+
+}  // namespace catlas

@@ -1,0 +1,112 @@
+// analyse(pose): closed-form contacts (issue 3 "Done when"), the paper's Example 1 offsets, and for
+// every case the penetration verdict 1e-3 lower and the empty CF 1e-3 higher.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "contact/analyse.h"
+#include "test_helpers.h"
+
+namespace catlas {
+namespace {
+
+struct Case {
+  const char* sample;
+  Pose pose;
+  Vec3 approach;  // unit direction that moves A into B
+  const char* cf;
+  double depth = 1e-3;  // overlap 1e-3 along the approach gives (the deepest face normal's share of it)
+};
+
+Pose translated(const Pose& p, const Vec3& d) {
+  Pose q = p;
+  q.translation() += d;
+  return q;
+}
+
+void expectCase(const Case& c) {
+  const Scene s = test::loadSample(c.sample);
+  const ContactModel model(s.a, s.b, s.tolerance);
+  const Analysis at = analyse(model, c.pose);
+  EXPECT_FALSE(at.penetration) << c.sample << " depth " << at.depth;
+  EXPECT_EQ(at.cf.text(s.a, s.b), c.cf) << c.sample;
+  const Analysis lower = analyse(model, translated(c.pose, 1e-3 * c.approach));
+  EXPECT_TRUE(lower.penetration) << c.sample << ": 1e-3 into B must penetrate, got " << lower.cf.text(s.a, s.b);
+  EXPECT_NEAR(lower.depth, c.depth, 1e-5) << c.sample;
+  const Analysis higher = analyse(model, translated(c.pose, -1e-3 * c.approach));
+  EXPECT_FALSE(higher.penetration) << c.sample;
+  EXPECT_EQ(higher.cf.text(s.a, s.b), "{}") << c.sample;
+}
+
+Pose pose6(double tx, double ty, double tz, double rx, double ry, double rz) { return poseFromVector({tx, ty, tz, rx, ry, rz}); }
+
+TEST(Analyse, SphereRestingOnAPlaneIsAPointContact) {
+  expectCase({"sphere_on_slab", pose6(0.3, -1.2, 1, 0.4, 0.1, 2), -Vec3::UnitZ(), "{(fA0-P-fB0,1)}"});
+}
+
+TEST(Analyse, CylinderLyingOnAPlaneIsALineContact) {
+  expectCase({"cylinder_on_slab", pose6(0, 0, 1, 0, 0, 0.3), -Vec3::UnitZ(), "{(fA0-L-fB0,1)}"});
+}
+
+TEST(Analyse, CubeFaceOnAPlaneIsAPlaneContact) {
+  expectCase({"cube_on_slab", pose6(1, 2, 0.5, 0, 0, 0.7), -Vec3::UnitZ(), "{(fA1-PL-fB0,1)}"});
+}
+
+TEST(Analyse, CubeEdgeOnAPlaneIsALineContact) {
+  expectCase({"cube_on_slab", pose6(0, 0, std::sqrt(0.5), M_PI / 4, 0, 0), -Vec3::UnitZ(), "{(eA4-L-fB0,1)}"});
+}
+
+TEST(Analyse, CubeVertexOnAPlaneIsAPointContact) {
+  // The diagonal (-1,-1,-1) turned to point straight down: vertex vA4 at (-.5,-.5,-.5) touches.
+  const Vec3 axis = Vec3(1, -1, 0).normalized();
+  const double angle = std::acos(1 / std::sqrt(3.0));
+  Pose p = Pose::Identity();
+  p.linear() = Eigen::AngleAxisd(angle, axis).toRotationMatrix();
+  p.translation() = Vec3(0.2, 0.1, std::sqrt(3.0) / 2);
+  expectCase({"cube_on_slab", p, -Vec3::UnitZ(), "{(vA4-P-fB0,1)}"});
+}
+
+TEST(Analyse, CrossingStraightEdges) {
+  // The cube's lowest edge eA4 (along x after a quarter turn about x) tilted down by beta about y so it
+  // rests across the slab's edge eB1 (top face / x = 5 face) at (5, 0, 0).
+  const double beta = 0.3;
+  Pose p = Pose::Identity();
+  p.linear() = (Eigen::AngleAxisd(beta, Vec3::UnitY()) * Eigen::AngleAxisd(M_PI / 4, Vec3::UnitX())).toRotationMatrix();
+  p.translation() = Vec3(5 + std::sqrt(0.5) * std::sin(beta), 0, std::sqrt(0.5) * std::cos(beta));
+  // Overlap is measured along the common normal of the two edges, which leans by beta.
+  expectCase({"cube_on_slab", p, -Vec3::UnitZ(), "{(eA4-P-eB1,1)}", 1e-3 * std::cos(beta)});
+  const Scene s = test::loadSample("cube_on_slab");
+  const ContactModel model(s.a, s.b, s.tolerance);
+  const Analysis an = analyse(model, p);
+  ASSERT_EQ(an.regions.size(), 1u);
+  EXPECT_TRUE(an.regions[0].cross);
+  EXPECT_LT((an.regions[0].points[0] - Vec3(5, 0, 0)).norm(), 1e-6);
+}
+
+TEST(Analyse, SphereInAConcaveCornerTouchesAllThreeFaces) {
+  expectCase({"sphere_in_corner", pose6(1, 1, 1, 0, 0, 0), -Vec3(1, 1, 1).normalized(),
+              "{(fA0-P-fB0,1),(fA0-P-fB1,1),(fA0-P-fB2,1)}", 1e-3 / std::sqrt(3.0)});
+}
+
+TEST(Analyse, Example1LensAtTheBottomOfTheDish) {
+  const Scene s = test::loadSample("example1");
+  const ContactModel model(s.a, s.b, s.tolerance);
+  EXPECT_EQ(analyse(model, parsePose("0 0 0.43505 0 0 0")).cf.text(s.a, s.b), "{(fA1-P-fB0,1)}");
+  const Analysis higher = analyse(model, parsePose("0 0 0.44505 0 0 0"));
+  EXPECT_FALSE(higher.penetration);
+  EXPECT_EQ(higher.cf.text(s.a, s.b), "{}");
+  EXPECT_TRUE(analyse(model, parsePose("0 0 0.42505 0 0 0")).penetration);
+}
+
+TEST(Analyse, AttributionFollowsDefinition31) {
+  // A sphere touching the slab's top face 0.01 inside its edge is a face contact; beyond the edge,
+  // resting on the edge itself, it is an edge contact.
+  const Scene s = test::loadSample("sphere_on_slab");
+  const ContactModel model(s.a, s.b, s.tolerance);
+  EXPECT_EQ(analyse(model, pose6(4.99, 0, 1, 0, 0, 0)).cf.text(s.a, s.b), "{(fA0-P-fB0,1)}");
+  const double off = 0.3;  // centre beyond x = 5 so the sphere rests on the edge eB1
+  EXPECT_EQ(analyse(model, pose6(5 + off, 0, std::sqrt(1 - off * off), 0, 0, 0)).cf.text(s.a, s.b), "{(fA0-P-eB1,1)}");
+}
+
+}  // namespace
+}  // namespace catlas

@@ -1,0 +1,111 @@
+// realise(CF, start): the paper's seeds, and the property that realise(analyse(pose).cf, pose) gives
+// back a pose with the same CF for random first-contact poses.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "contact/analyse.h"
+#include "contact/realise.h"
+#include "test_helpers.h"
+
+namespace catlas {
+namespace {
+
+Pose seedPose(const Scene& s) { return poseFromVector(*s.seeds.at(0).pose); }
+
+TEST(Realise, Example2SeedHasTwoSeparatePoints) {
+  const Scene s = test::loadSample("example2");
+  const ContactModel model(s.a, s.b, s.tolerance);
+  const ContactFormation cf = parseContactFormation("{(fA0-P-fB0,2)}", s.a, s.b);
+  const RealiseResult r = realise(model, cf, seedPose(s));
+  ASSERT_TRUE(r.ok) << r.message;
+  ASSERT_EQ(r.analysis.regions.size(), 2u);
+  EXPECT_GT((r.analysis.regions[0].points[0] - r.analysis.regions[1].points[0]).norm(), 1.0);
+  EXPECT_EQ(contactDof(cf, s.a, s.b), 4);
+}
+
+TEST(Realise, Example3SeedHasThreePlaneContacts) {
+  const Scene s = test::loadSample("example3");
+  const ContactModel model(s.a, s.b, s.tolerance);
+  const ContactFormation cf = parseContactFormation(s.seeds[0].cf, s.a, s.b);
+  // Start away from the seed: turned and lifted out of the notch a little.
+  const Pose start = poseFromVector({0.05, -0.05, 0.08, 0.05, -0.03, -M_PI / 2 + 0.06});
+  const RealiseResult r = realise(model, cf, start);
+  ASSERT_TRUE(r.ok) << r.message;
+  EXPECT_EQ(r.analysis.cf.text(s.a, s.b), "{(fA1-PL-fB2,1),(fA2-PL-fB1,1),(fA3-PL-fB3,1)}");
+  EXPECT_EQ(contactDof(cf, s.a, s.b), 0);
+}
+
+TEST(Realise, Example1SeedFromTheScene) {
+  const Scene s = test::loadSample("example1");
+  const ContactModel model(s.a, s.b, s.tolerance);
+  const ContactFormation cf = parseContactFormation(s.seeds[0].cf, s.a, s.b);
+  const RealiseResult r = realise(model, cf, seedPose(s));
+  ASSERT_TRUE(r.ok) << r.message;
+  EXPECT_EQ(r.analysis.cf, cf);
+}
+
+TEST(Realise, ReportsWhyNotWhenImpossible) {
+  // The sphere cannot touch the slab's top face twice.
+  const Scene s = test::loadSample("sphere_on_slab");
+  const ContactModel model(s.a, s.b, s.tolerance);
+  RealiseOptions few;
+  few.starts = 2;
+  const RealiseResult r = realise(model, parseContactFormation("{(fA0-P-fB0,2)}", s.a, s.b), seedPose(s), few);
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.message.find("not realisable from here"), std::string::npos) << r.message;
+}
+
+// A random orientation, pushed along a random direction until it first touches B.
+Pose firstContact(const ContactModel& m, std::mt19937& rng) {
+  std::normal_distribution<double> n(0, 1);
+  const Vec3 axis(n(rng), n(rng), n(rng));
+  Pose p = Pose::Identity();
+  p.linear() = Eigen::AngleAxisd(std::uniform_real_distribution<double>(0, M_PI)(rng), axis.normalized()).toRotationMatrix();
+  Vec3 dir(n(rng), n(rng), std::abs(n(rng)) + 0.5);
+  dir.normalize();
+  const Vec3 cB = 0.5 * (m.b().boxMin + m.b().boxMax), cA = 0.5 * (m.a().boxMin + m.a().boxMax);
+  // lo: overlapping (A's centre inside B's box), hi: clear of B.
+  double lo = 0, hi = 2 * (m.a().size() + m.b().size());
+  auto at = [&](double t) {
+    Pose q = p;
+    q.translation() = cB + t * dir - p.linear() * cA;
+    return q;
+  };
+  for (int it = 0; it < 60 && hi - lo > 0.3 * m.epsilon(); ++it) {
+    const double mid = 0.5 * (lo + hi);
+    const Analysis an = analyse(m, at(mid));
+    (an.penetration ? lo : hi) = mid;
+  }
+  return at(hi);
+}
+
+TEST(Realise, RealiseOfAnalyseGivesTheSameCF) {
+  std::mt19937 rng(7);
+  int checked = 0;
+  for (const char* sample : {"example1", "example2", "example3", "cube_on_slab"}) {
+    const Scene s = test::loadSample(sample);
+    const ContactModel model(s.a, s.b, s.tolerance);
+    for (int k = 0; k < 5; ++k) {
+      const Pose pose = firstContact(model, rng);
+      const Analysis an = analyse(model, pose);
+      if (an.penetration || an.cf.empty()) {
+        ADD_FAILURE() << sample << ": first contact found no contact at the touching pose: "
+                      << (an.penetration ? "penetration" : "{}") << " pose " << poseToVector(pose)[0] << " " << poseToVector(pose)[1] << " " << poseToVector(pose)[2] << " " << poseToVector(pose)[3] << " " << poseToVector(pose)[4] << " " << poseToVector(pose)[5];
+        continue;
+      }
+      RealiseOptions few;
+      few.starts = 3;
+      const RealiseResult r = realise(model, an.cf, pose, few);
+      const auto v = poseToVector(pose);
+      EXPECT_TRUE(r.ok) << sample << " " << an.cf.text(s.a, s.b) << ": " << r.message << " from pose " << v[0] << " "
+                        << v[1] << " " << v[2] << " " << v[3] << " " << v[4] << " " << v[5];
+      if (r.ok) EXPECT_EQ(r.analysis.cf, an.cf);
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 15);
+}
+
+}  // namespace
+}  // namespace catlas
