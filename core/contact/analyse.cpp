@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <iostream>
 #include <map>
 #include <set>
 
@@ -28,12 +30,22 @@ double sampledDepth(const ContactModel& m, const Pose& pose, const std::vector<N
   double depth = 0;
   const auto& SA = m.samples(true);
   const auto& SB = m.samples(false);
+  const double r = m.candidateRadius();
   for (const NearPair& np : suspects) {
     const Vec3 q = pose * SA[np.sa].p;
-    const SurfaceSample& b = SB[np.sb];
-    const Projection pr = projectToFace(m.b(), m.b().patchFace[b.patch], q, b.patch, &b.uv);
-    if (pr.onBoundary) continue;
-    const double sd = (q - pr.foot).dot(m.b().patches[pr.patch].normal(pr.uv.x(), pr.uv.y()));
+    // The nearest point of B's surface over every face with samples near q: its side is the solid's
+    // only when it lies inside that face (near an edge or vertex the stationary points decide).
+    std::map<int, const SurfaceSample*> faces;
+    m.forSamplesNearB(q, [&](int j) {
+      if ((SB[j].p - q).norm() <= r) faces.emplace(m.b().patchFace[SB[j].patch], &SB[j]);
+    });
+    Projection best;
+    for (const auto& [face, smp] : faces) {
+      const Projection pr = projectToFace(m.b(), face, q, smp->patch, &smp->uv);
+      if (pr.distance < best.distance) best = pr;
+    }
+    if (best.patch < 0 || best.onBoundary) continue;
+    const double sd = (q - best.foot).dot(m.b().patches[best.patch].normal(best.uv.x(), best.uv.y()));
     depth = std::max(depth, -sd);
   }
   return depth;
@@ -43,11 +55,32 @@ std::vector<Seed> findSeeds(const ContactModel& m, const Pose& pose, std::vector
   const auto& SA = m.samples(true);
   const auto& SB = m.samples(false);
   const double r = m.candidateRadius();
+  // Broad phase: which B patches each A patch's (posed) box comes within r of.
+  const auto& GA = m.grids(true);
+  const auto& GB = m.grids(false);
+  std::vector<std::vector<char>> near(GA.size(), std::vector<char>(GB.size(), 0));
+  std::vector<char> anyNear(GA.size(), 0);
+  for (size_t pa = 0; pa < GA.size(); ++pa) {
+    Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
+    for (int c = 0; c < 8; ++c) {
+      const Vec3 corner((c & 1) ? GA[pa].boxMax.x() : GA[pa].boxMin.x(), (c & 2) ? GA[pa].boxMax.y() : GA[pa].boxMin.y(),
+                        (c & 4) ? GA[pa].boxMax.z() : GA[pa].boxMin.z());
+      const Vec3 q = pose * corner;
+      lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
+    }
+    for (size_t pb = 0; pb < GB.size(); ++pb) {
+      const bool apart = ((lo.array() - r) > GB[pb].boxMax.array()).any() || ((hi.array() + r) < GB[pb].boxMin.array()).any();
+      near[pa][pb] = !apart;
+      anyNear[pa] |= !apart;
+    }
+  }
   // Nearest B sample per (A sample, B patch), within r.
   std::map<std::pair<int, int>, std::map<std::pair<int, int>, NearPair>> groups;  // (patchA, patchB) -> grid cell -> pair
   for (int i = 0; i < int(SA.size()); ++i) {
+    if (!anyNear[SA[i].patch]) continue;
     const Vec3 q = pose * SA[i].p;
     m.forSamplesNearB(q, [&](int j) {
+      if (!near[SA[i].patch][SB[j].patch]) return;
       const double d = (SB[j].p - q).norm();
       if (d > r) return;
       NearPair& np = groups[{SA[i].patch, SB[j].patch}][{SA[i].i, SA[i].j}];
@@ -57,6 +90,7 @@ std::vector<Seed> findSeeds(const ContactModel& m, const Pose& pose, std::vector
     int nearest = -1;
     double nd = 1e300;
     m.forSamplesNearB(q, [&](int j) {
+      if (!near[SA[i].patch][SB[j].patch]) return;
       const double d = (SB[j].p - q).squaredNorm();
       if (d < nd) nd = d, nearest = j;
     });
@@ -93,7 +127,15 @@ std::vector<Seed> findSeeds(const ContactModel& m, const Pose& pose, std::vector
         if (isMin) minima.push_back(here);
       }
       std::sort(minima.begin(), minima.end(), [](const NearPair& x, const NearPair& y) { return x.dist < y.dist; });
-      for (size_t k = 0; k < minima.size() && k < 6; ++k) seeds.push_back({minima[k].sa, minima[k].sb});
+            // Local minima closer together than r are one start.
+      std::vector<const NearPair*> picked;
+      for (const NearPair& mn : minima) {
+        bool close = false;
+        for (const NearPair* p : picked) close |= (SA[p->sa].p - SA[mn.sa].p).norm() < 2 * r;
+        if (!close) picked.push_back(&mn);
+        if (picked.size() == 4) break;
+      }
+      for (const NearPair* p : picked) seeds.push_back({p->sa, p->sb});
     }
   }
   return seeds;
@@ -255,10 +297,16 @@ struct Analyser {
     auto inBox = [&](const Vec3& q, const Vec3& lo, const Vec3& hi) {
       return (q.array() >= (lo - pad).array()).all() && (q.array() <= (hi + pad).array()).all();
     };
-    for (const Vec3& q : fromA)
-      if (inBox(q, loB, hiB) && onElement(false, eb, q, eps)) inside.push_back(q);
+    // A few hundred points decide "has area" and outline it well enough.
+    const size_t strideA = std::max<size_t>(1, fromA.size() / 200), strideB = std::max<size_t>(1, fromB.size() / 200);
+    for (size_t i = 0; i < fromA.size(); i += strideA)
+      if (inBox(fromA[i], loB, hiB) && onElement(false, eb, fromA[i], eps)) inside.push_back(fromA[i]);
+    std::vector<Vec3> nearB;
     for (const Vec3& q : fromB)
-      if (inBox(q, loA, hiA) && onElement(true, ea, q, eps)) inside.push_back(q);
+      if (inBox(q, loA, hiA)) nearB.push_back(q);
+    const size_t strideNB = std::max<size_t>(1, nearB.size() / 200);
+    for (size_t i = 0; i < nearB.size(); i += strideNB)
+      if (onElement(true, ea, nearB[i], eps)) inside.push_back(nearB[i]);
     return convexOutline(inside, c.sol.normal);
   }
 
@@ -409,6 +457,10 @@ struct Analyser {
         for (const ElementStart& eb : bs) {
           const Vec3 ref = coneAt(eb.f, eb.x.data(), m.stars(false)).mean();
           const PairSolution sol = solvePair(ea.f, eb.f, ea.x.data(), eb.x.data(), ref, L);
+          if (std::getenv("CATLAS_DEBUG_ANALYSE"))
+            std::cerr << m.a().elementName(ea.f.element()) << "-" << m.b().elementName(eb.f.element()) << " conv " << sol.converged
+                      << " gap " << sol.gap << " res " << sol.residual << " xa " << sol.xa[0] << "," << sol.xa[1] << " xb " << sol.xb[0] << "," << sol.xb[1] << " at " << sol.pb.transpose() << " from "
+                      << ea.f.point(ea.x.data()).transpose() << " / " << eb.f.point(eb.x.data()).transpose() << "\n";
           if (!sol.converged || sol.gap > eps) continue;
           if ((sol.pa - sol.pb).norm() > 2 * m.candidateRadius() + std::abs(sol.gap)) continue;
           const LocalCone ca = coneAt(ea.f, sol.xa.data(), m.stars(true)), cb = coneAt(eb.f, sol.xb.data(), m.stars(false));

@@ -8,7 +8,7 @@
 namespace catlas {
 namespace {
 
-constexpr int kSamplesAcross = 80;  // samples across the smaller object
+constexpr int kSamplesAcross = 40;  // samples across the smaller object
 constexpr int kMaxPerSide = 400;
 
 // Longest isoline of the patch in each parameter direction, for the sample spacing.
@@ -88,6 +88,14 @@ ContactModel::ContactModel(const Object& a, const Object& b, double relTol) : a_
   spacing_ = std::min(a.size(), b.size()) / kSamplesAcross;
   const double usedA = sampleObject(a, spacing_, samplesA_, gridsA_);
   const double usedB = sampleObject(b, spacing_, samplesB_, gridsB_);
+  for (auto* pair : {&gridsA_, &gridsB_}) {
+    const auto& smp = pair == &gridsA_ ? samplesA_ : samplesB_;
+    for (PatchGrid& g : *pair) {
+      g.boxMin = Vec3::Constant(1e300), g.boxMax = Vec3::Constant(-1e300);
+      for (int k = g.first; k < g.first + (g.nu + 1) * (g.nv + 1); ++k)
+        g.boxMin = g.boxMin.cwiseMin(smp[k].p), g.boxMax = g.boxMax.cwiseMax(smp[k].p);
+    }
+  }
   // Any contact point has an A sample and a B sample within one spacing each of it.
   radius_ = 1.5 * (usedA + usedB);
   for (int s = 0; s < int(samplesB_.size()); ++s) {

@@ -27,6 +27,7 @@ struct SurfaceSample {
 struct PatchGrid {
   int first = 0;  // index of the patch's first sample
   int nu = 0, nv = 0;
+  Vec3 boxMin, boxMax;  // of the samples, in the object's frame
   int at(int i, int j) const { return first + j * (nu + 1) + i; }
 };
 

@@ -1,5 +1,7 @@
 #include "contact/element_feature.h"
 
+#include <cmath>
+
 namespace catlas {
 
 Feature Feature::face(const Object& o, int patch, const Pose& pose) {
@@ -10,6 +12,16 @@ Feature Feature::face(const Object& o, int patch, const Pose& pose) {
   f.element_ = {ElementKind::Face, o.patchFace[patch]};
   f.patch_ = patch;
   f.range_ = {o.patches[patch].u(), o.patches[patch].v()};
+  // A seam: the patch's u=min side joined smoothly to its own u=max side (or v likewise), all along.
+  for (const SideJoin& j : o.joins) {
+    if (j.a.patch != patch || j.b.patch != patch || !j.smooth) continue;
+    const bool uSeam = (j.a.side == Side::U0 && j.b.side == Side::U1) || (j.a.side == Side::U1 && j.b.side == Side::U0);
+    const bool vSeam = (j.a.side == Side::V0 && j.b.side == Side::V1) || (j.a.side == Side::V1 && j.b.side == Side::V0);
+    const Interval full = o.patches[patch].sideRange(j.a.side);
+    if (j.a.t.length() < 0.999 * full.length()) continue;
+    if (uSeam) f.periodic_[0] = true;
+    if (vSeam) f.periodic_[1] = true;
+  }
   return f;
 }
 
@@ -81,11 +93,37 @@ Vec3 Feature::faceNormal(const double* x) const {
   return pose_.linear() * object_->patches[patch_].normal(x[0], x[1]);
 }
 
+bool Feature::atPole(const double* x, int& across) const {
+  if (dim_ != 2) return false;
+  const Patch& p = object_->patches[patch_];
+  const double tol = 1e-9 * std::max(object_->size(), 1e-12);
+  for (int k = 0; k < 2; ++k) {
+    const Interval& r = range_[k];
+    const double e = 1e-7 * r.length();
+    for (double at : {r.lo, r.hi}) {
+      if (std::abs(x[k] - at) > e) continue;
+      const Interval& o = range_[1 - k];
+      const Vec3 a = k == 0 ? p.point(at, o.lo) : p.point(o.lo, at);
+      const Vec3 b = k == 0 ? p.point(at, o.hi) : p.point(o.hi, at);
+      const Vec3 c = k == 0 ? p.point(at, o.mid()) : p.point(o.mid(), at);
+      if ((a - b).norm() < tol && (a - c).norm() < tol) {
+        across = 1 - k;
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
 bool Feature::clamp(double* x, double slack) const {
   bool inside = true;
   for (int k = 0; k < dim_; ++k) {
     const Interval& r = range_[k];
     const double s = slack * r.length();
+    if (periodic_[k]) {
+      x[k] = r.lo + std::fmod(std::fmod(x[k] - r.lo, r.length()) + r.length(), r.length());
+      continue;
+    }
     if (x[k] < r.lo - s || x[k] > r.hi + s) inside = false;
     x[k] = r.clamp(x[k]);
   }

@@ -33,6 +33,9 @@ class Feature {
   Vec3 faceNormal(const double* x) const;   // outward normal of a face feature (B frame)
   // Patch and (u, v) of the feature point at x (for faces and edges); a vertex returns false.
   bool surfaceLocation(const double* x, int& patch, Vec2& uv) const;
+  // Face features: is x on a side of the rectangle that collapses to a point (a pole)? across gets the
+  // parameter that runs along that side (the angular one, for a surface of revolution).
+  bool atPole(const double* x, int& across) const;
   // Clamps x into the parameter box; returns true when it was already inside (with slack).
   bool clamp(double* x, double slack = 0) const;
 
@@ -45,6 +48,7 @@ class Feature {
   int piece_ = -1;
   Side side_ = Side::V0;
   std::array<Interval, 2> range_{};
+  std::array<bool, 2> periodic_{};  // the two sides across this parameter are one seam: wrap, not clamp
 };
 
 }  // namespace catlas

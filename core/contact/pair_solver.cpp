@@ -6,46 +6,62 @@
 namespace catlas {
 namespace {
 
-using VecX = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 4, 1>;
-using MatX = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 4, 4>;
+using VecX = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;
+using VecP = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 4, 1>;
+using MatP = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 4, 4>;
+using MatX = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 4>;
 
 struct Problem {
   const Feature& a;
   const Feature& b;
   int da, db;
+  bool distanceOnly = false;  // phase 1: closest points (minimise |r|^2), phase 2: stationary gap
 
   void split(const VecX& x, double* xa, double* xb) const {
     for (int i = 0; i < da; ++i) xa[i] = x[i];
     for (int j = 0; j < db; ++j) xb[j] = x[da + j];
   }
 
-  static double along(const Vec3& v, const Vec3& d) {
+  // v's component along d. At a pole one parameter derivative vanishes (its direction is noise):
+  // it then sets no condition, and the other derivative (or the other element) fixes the point.
+  static double along(const Vec3& v, const Vec3& d, const Vec3& other) {
     const double n = d.norm();
-    return n > 1e-300 ? v.dot(d) / n : 0.0;
+    return n > 1e-7 * other.norm() && n > 1e-300 ? v.dot(d) / n : 0.0;
   }
 
+  // Parametrisation-free where a face is involved (the paper's surfaces have poles, where per-parameter
+  // conditions degenerate): the gap vector's part tangent to the face, and opposite normals.
   VecX residual(const VecX& x) const {
     double xa[2] = {0, 0}, xb[2] = {0, 0};
     split(x, xa, xb);
     const FeatureEval ea = a.eval(xa), eb = b.eval(xb);
     const Vec3 r = ea.p - eb.p;
-    VecX F(da + db);
+    VecX F(rows());
     int k = 0;
-    if (db == 2) {
+    auto put3 = [&](const Vec3& v) { F[k++] = v.x(), F[k++] = v.y(), F[k++] = v.z(); };
+    if (distanceOnly) {
+      put3(r);
+    } else if (db == 2) {
       const Vec3 n = b.faceNormal(xb);
-      F[k++] = along(r, eb.d[0]);
-      F[k++] = along(r, eb.d[1]);
-      for (int i = 0; i < da; ++i) F[k++] = along(n, ea.d[i]);
+      put3(r - r.dot(n) * n);
+      if (da == 2) put3(a.faceNormal(xa) + n);
+      if (da == 1) F[k++] = along(n, ea.d[0], Vec3::Zero());
     } else if (da == 2) {
       const Vec3 n = a.faceNormal(xa);
-      F[k++] = along(r, ea.d[0]);
-      F[k++] = along(r, ea.d[1]);
-      for (int j = 0; j < db; ++j) F[k++] = along(n, eb.d[j]);
+      put3(r - r.dot(n) * n);
+      if (db == 1) F[k++] = along(n, eb.d[0], Vec3::Zero());
     } else {
-      for (int i = 0; i < da; ++i) F[k++] = along(r, ea.d[i]);
-      for (int j = 0; j < db; ++j) F[k++] = along(r, eb.d[j]);
+      for (int i = 0; i < da; ++i) F[k++] = along(r, ea.d[i], ea.d[1 - i]);
+      for (int j = 0; j < db; ++j) F[k++] = along(r, eb.d[j], eb.d[1 - j]);
     }
     return F;
+  }
+
+  int rows() const {
+    if (distanceOnly) return 3;
+    if (db == 2) return 3 + (da == 2 ? 3 : da);
+    if (da == 2) return 3 + db;
+    return da + db;
   }
 
   double rangeOf(int k) const { return k < da ? a.range(k).length() : b.range(k - da).length(); }
@@ -62,27 +78,19 @@ struct Problem {
 
 }  // namespace
 
-PairSolution solvePair(const Feature& a, const Feature& b, const double* xa0, const double* xb0, const Vec3& refNormal,
-                       double L) {
-  Problem P{a, b, a.dim(), b.dim()};
+namespace {
+
+// Levenberg-Marquardt on P's residual from x, inside the parameter boxes; returns the residual norm.
+double levenbergMarquardt(const Problem& P, VecX& x, int iterations, double tolF) {
   const int m = P.da + P.db;
-  VecX x(m);
-  for (int i = 0; i < P.da; ++i) x[i] = xa0[i];
-  for (int j = 0; j < P.db; ++j) x[P.da + j] = xb0[j];
-  P.clamp(x);
-  PairSolution s;
-  VecX F = m ? P.residual(x) : VecX();
-  double cost = m ? F.squaredNorm() : 0;
-  const double tolF = 1e-11 * std::max(1.0, L);
-  double lambda = 1e-6;
-  s.converged = m == 0 || std::sqrt(cost) < tolF;
-  for (int it = 0; it < 60 && !s.converged; ++it) {
-    MatX J(m, m);
+  VecX F = P.residual(x);
+  double cost = F.squaredNorm(), lambda = 1e-6;
+  for (int it = 0; it < iterations && std::sqrt(cost) >= tolF; ++it) {
+    MatX J(P.rows(), m);
     for (int k = 0; k < m; ++k) {
       const double h = 1e-7 * std::max(P.rangeOf(k), 1e-9);
-      VecX xp = x;
+      VecX xp = x, xm = x;
       xp[k] += h;
-      VecX xm = x;
       xm[k] -= h;
       J.col(k) = (P.residual(xp) - P.residual(xm)) / (2 * h);
     }
@@ -92,26 +100,67 @@ PairSolution solvePair(const Feature& a, const Feature& b, const double* xa0, co
     for (int tries = 0; tries < 12 && !improved; ++tries) {
       MatX A = JtJ;
       for (int k = 0; k < m; ++k) A(k, k) += lambda * (JtJ(k, k) + 1e-12);
-      VecX step = -A.ldlt().solve(g);
-      VecX xn = x + step;
+      VecX xn = x - A.ldlt().solve(g);
       P.clamp(xn);
       const VecX Fn = P.residual(xn);
-      const double cn = Fn.squaredNorm();
-      if (cn < cost) {
+      if (Fn.squaredNorm() < cost) {
         const double moved = (xn - x).norm();
-        x = xn, F = Fn, cost = cn;
+        x = xn, F = Fn, cost = Fn.squaredNorm();
         lambda = std::max(lambda * 0.2, 1e-12);
         improved = true;
-        if (std::sqrt(cost) < tolF || moved < 1e-15) s.converged = std::sqrt(cost) < 1e-7 * std::max(1.0, L);
+        if (moved < 1e-15) return std::sqrt(cost);
       } else {
         lambda *= 10;
       }
     }
-    if (!improved) {
-      s.converged = std::sqrt(cost) < 1e-7 * std::max(1.0, L);
-      break;
+    if (!improved) break;
+  }
+  return std::sqrt(cost);
+}
+
+}  // namespace
+
+PairSolution solvePair(const Feature& a, const Feature& b, const double* xa0, const double* xb0, const Vec3& refNormal,
+                       double L) {
+  Problem P{a, b, a.dim(), b.dim()};
+  const int m = P.da + P.db;
+  VecX x(m);
+  for (int i = 0; i < P.da; ++i) x[i] = xa0[i];
+  for (int j = 0; j < P.db; ++j) x[P.da + j] = xb0[j];
+  P.clamp(x);
+  PairSolution s;
+  const double tolF = 1e-11 * std::max(1.0, L);
+  double cost = 0;
+  if (m > 0) {
+    // Phase 1: closest points, a minimisation, so it descends to the nearest local minimum of the
+    // distance rather than to whichever stationary point is nearest (a maximum of the gap, say).
+    P.distanceOnly = true;
+    levenbergMarquardt(P, x, 40, tolF);
+    // Phase 2: the stationary gap from there: the touching point, or the deepest point of an overlap.
+    P.distanceOnly = false;
+    cost = levenbergMarquardt(P, x, 60, tolF);
+    // A face's pole is no boundary of the surface, only of its rectangle: a solution pinned there may
+    // lie just across it, at the other side of the angular parameter. Try from there too.
+    for (int side = 0; side < 2 && cost > 1e-7 * std::max(1.0, L); ++side) {
+      const Feature& f = side == 0 ? a : b;
+      const int off = side == 0 ? 0 : P.da;
+      if (f.dim() != 2) continue;
+      double y[2] = {x[off], x[off + 1]};
+      int across = -1;
+      if (!f.atPole(y, across)) continue;
+      VecX x2 = x;
+      const Interval r = f.range(across);
+      const double turned = y[across] + 0.5 * r.length();
+      x2[off + across] = turned <= r.hi ? turned : turned - r.length();
+      const int along = 1 - across;
+      const Interval ra = f.range(along);
+      x2[off + along] = y[along] <= ra.mid() ? ra.lo + 1e-3 * ra.length() : ra.hi - 1e-3 * ra.length();
+      const double c2 = levenbergMarquardt(P, x2, 60, tolF);
+      if (c2 < cost) cost = c2, x = x2;
     }
   }
+  cost = cost * cost;
+  s.converged = std::sqrt(cost) < 1e-7 * std::max(1.0, L);
   s.residual = std::sqrt(cost);
   double xa[2] = {0, 0}, xb[2] = {0, 0};
   P.split(x, xa, xb);

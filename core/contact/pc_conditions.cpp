@@ -211,10 +211,21 @@ PCCondition planeCondition(const ContactModel& m, const PrincipalContact& pc, co
 
 }  // namespace
 
-std::vector<PCCondition> buildConditions(const ContactModel& m, const ContactFormation& cf, const Pose& pose) {
+std::vector<PCCondition> buildConditions(const ContactModel& m, const ContactFormation& cf, const Pose& pose,
+                                         const Analysis* hint) {
   std::vector<PCCondition> out;
   for (const auto& [pc, n] : cf.entries()) {
-    const std::vector<NearestPair> starts = nearestPairs(m, pc, pose, n);
+    std::vector<NearestPair> starts = nearestPairs(m, pc, pose, n);
+    // Exact contact points of the same PC found by analyse() replace the sampled starts.
+    if (hint) {
+      int k = 0;
+      for (const ContactRegion& r : hint->regions) {
+        if (!(r.pc == pc) || k >= n) continue;
+        NearestPair& np = starts[k++];
+        np.a.feature = r.featureA, np.a.x = r.xa;
+        np.b.feature = r.featureB, np.b.x = r.xb;
+      }
+    }
     for (int k = 0; k < n; ++k) {
       const NearestPair& np = starts[k];
       if (pc.type == ContactType::Line) {

@@ -9,6 +9,7 @@
 // unknowns of the solve, next to the pose.
 #include <vector>
 
+#include "contact/analyse.h"
 #include "contact/contact_formation.h"
 #include "contact/contact_model.h"
 #include "contact/pose.h"
@@ -32,7 +33,9 @@ struct PCCondition {
 
 // Conditions for every PC occurrence of cf, with parameters initialised from the pose (nearest points;
 // repeated PCs start at separate places).
-std::vector<PCCondition> buildConditions(const ContactModel& m, const ContactFormation& cf, const Pose& pose);
+// When hint (analyse() at pose) already holds some of the PCs, their exact contact points start them.
+std::vector<PCCondition> buildConditions(const ContactModel& m, const ContactFormation& cf, const Pose& pose,
+                                         const Analysis* hint = nullptr);
 
 // Residuals of all conditions at a pose (lengths divided by the length scale).
 void conditionResiduals(const ContactModel& m, const std::vector<PCCondition>& conds, const Pose& pose,

@@ -111,7 +111,8 @@ RealiseResult realise(const ContactModel& m, const ContactFormation& cf, const P
   Pose from = start;
   for (int s = 0; s < opt.starts; ++s) {
     if (s > 0) from = perturbed(start, rng, 0.05 * m.a().size() * (1 + s / 4));
-    Solve solve{m, buildConditions(m, cf, from), from};
+    const Analysis here = analyse(m, from);
+    Solve solve{m, buildConditions(m, cf, from, &here), from};
     Pose pose = from;
     const double res = solve.run(pose, opt.iterations);
     ++best.startsTried;
