@@ -9,7 +9,10 @@
 #include "contact/appendix_a.h"
 #include "contact/realise.h"
 #include "contact/pose.h"
+#include "graph/generator.h"
+#include "io/graph_json.h"
 #include "io/inspect_report.h"
+#include "graph/audit.h"
 #include "io/input_error.h"
 #include "io/object_file.h"
 #include "io/scene_file.h"
@@ -22,7 +25,13 @@ constexpr const char* kUsage =
     "  classify SCENE --pose \"tx ty tz rx ry rz\" [--json]\n"
     "                            the contact formation at a pose of A in B's frame\n"
     "  realise SCENE --cf \"{...}\" [--pose \"tx ty tz rx ry rz\"] [--json]\n"
-    "                            a pose where exactly that contact formation holds\n";
+    "                            a pose where exactly that contact formation holds\n"
+    "  generate SCENE [--seed CF]... [--out graph.json] [--graphml F] [--dot F]\n"
+    "           [--angular-step X] [--parametric-step X] [--M m] [--N n] [--threads t] [--auto-seeds K]\n"
+    "                            grow the contact state graph from the seeds (Alg. 1), merged\n"
+    "  verify SCENE graph.json   re-analyse every state, replay every arc (exit 1 on any failure)\n"
+    "  audit SCENE graph.json [--samples N] [--seed S]\n"
+    "                            random contact configurations: list every CF the graph lacks\n";
 
 int usage(const std::string& why) {
   std::cerr << "catlas: " << why << "\n" << kUsage;
@@ -151,6 +160,119 @@ int realiseCommand(std::vector<std::string> args) {
   return r.ok ? 0 : 1;
 }
 
+std::vector<std::string> takeAll(std::vector<std::string>& args, const std::string& name) {
+  std::vector<std::string> out;
+  for (std::string v = takeOption(args, name); !v.empty(); v = takeOption(args, name)) out.push_back(v);
+  return out;
+}
+
+double numberOption(std::vector<std::string>& args, const std::string& name, double fallback) {
+  const std::string v = takeOption(args, name);
+  if (v.empty()) return fallback;
+  try {
+    return catlas::evaluateConstant(v, {});
+  } catch (const std::exception& e) {
+    throw catlas::InputError({"", 0, name, v}, e.what());
+  }
+}
+
+catlas::GenerationParameters parametersFor(const catlas::Scene& s, std::vector<std::string>& args) {
+  catlas::GenerationParameters p;
+  p.angularStep = numberOption(args, "--angular-step", s.steps.angular);
+  p.parametricStep = numberOption(args, "--parametric-step", s.steps.parametric);
+  p.faceParametric = s.steps.faceParametric;
+  p.faceAngular = s.steps.faceAngular;
+  p.tolerance = s.tolerance;
+  p.M = int(numberOption(args, "--M", p.M));
+  p.N = int(numberOption(args, "--N", p.N));
+  p.threads = int(numberOption(args, "--threads", 0));
+  return p;
+}
+
+std::vector<catlas::SeedState> seedsFor(const catlas::Scene& s, const std::vector<std::string>& texts) {
+  std::vector<catlas::SeedState> seeds;
+  auto poseOf = [&](const catlas::ContactFormation& cf) -> std::optional<catlas::Pose> {
+    for (const auto& seed : s.seeds)
+      if (seed.pose && catlas::parseContactFormation(seed.cf, s.a, s.b) == cf) return catlas::poseFromVector(*seed.pose);
+    return std::nullopt;
+  };
+  if (texts.empty())
+    for (const auto& seed : s.seeds) {
+      const catlas::ContactFormation cf = catlas::parseContactFormation(seed.cf, s.a, s.b);
+      seeds.push_back({cf, seed.pose ? std::optional<catlas::Pose>(catlas::poseFromVector(*seed.pose)) : std::nullopt});
+    }
+  for (const std::string& t : texts) {
+    const catlas::ContactFormation cf = catlas::parseContactFormation(t, s.a, s.b);
+    seeds.push_back({cf, poseOf(cf)});
+  }
+  for (const auto& seed : seeds) {
+    std::string why;
+    if (!catlas::possibleContactFormation(seed.cf, s.a, s.b, &why))
+      throw catlas::InputError({s.file, 0, "seed", seed.cf.text(s.a, s.b)}, "ruled out by App. A: " + why);
+  }
+  return seeds;
+}
+
+int generateCommand(std::vector<std::string> args) {
+  const std::string out = takeOption(args, "--out"), graphml = takeOption(args, "--graphml"), dot = takeOption(args, "--dot");
+  const std::vector<std::string> seedTexts = takeAll(args, "--seed");
+  const std::string autoSeeds = takeOption(args, "--auto-seeds");
+  if (args.empty()) return usage("generate needs SCENE");
+  const std::string scenePath = args.front();
+  args.erase(args.begin());
+  const catlas::Scene s = catlas::loadSceneFile(scenePath);
+  catlas::GenerationParameters params = parametersFor(s, args);
+  if (!args.empty()) return usage("unknown option '" + args.front() + "'");
+  const catlas::ContactModel model(s.a, s.b, s.tolerance);
+  std::vector<catlas::SeedState> seeds = seedsFor(s, seedTexts);
+  if (!autoSeeds.empty()) {
+    const int count = int(catlas::evaluateConstant(autoSeeds, {}));
+    for (const auto& cf : catlas::automaticSeeds(model, count, 1)) seeds.push_back({cf.cf, cf.pose});
+  }
+  if (seeds.empty()) return usage("no seeds: the scene has none and no --seed was given");
+  const catlas::ContactGraph g = catlas::generateGraph(model, seeds, params);
+  std::cout << "states " << g.states.size() << ", arcs " << g.arcs.size() << ", hypothesized " << g.stats.hypothesized
+            << ", analyse calls " << g.stats.analyseCalls << ", " << g.stats.seconds << " s\n";
+  for (const auto& n : g.notes) std::cout << "note: " << n << "\n";
+  for (const auto& st : g.states)
+    std::cout << "  " << st.id << (st.seed ? "*" : " ") << " " << st.cf.text(s.a, s.b) << " dof " << st.dof << "\n";
+  if (!out.empty()) catlas::writeFileAtomically(out, catlas::graphToJson(g, s.name, s.a, s.b).dump(1) + "\n");
+  if (!graphml.empty()) catlas::writeFileAtomically(graphml, catlas::graphToGraphML(g, s.a, s.b));
+  if (!dot.empty()) catlas::writeFileAtomically(dot, catlas::graphToDot(g, s.a, s.b));
+  return 0;
+}
+
+int verifyCommand(std::vector<std::string> args) {
+  if (args.size() != 2) return usage("verify needs SCENE and graph.json");
+  const catlas::Scene s = catlas::loadSceneFile(args[0]);
+  const catlas::ContactGraph g = catlas::loadGraphFile(args[1], s.a, s.b);
+  const catlas::ContactModel model(s.a, s.b, g.parameters.tolerance);
+  const catlas::VerifyReport r = catlas::verifyGraph(model, g);
+  for (const auto& f : r.failures) std::cout << "FAIL " << f << "\n";
+  std::cout << r.statesChecked << " states, " << r.arcsChecked << " arcs (" << r.posesChecked << " poses) checked, "
+            << r.failures.size() << " failures\n";
+  return r.failures.empty() ? 0 : 1;
+}
+
+int auditCommand(std::vector<std::string> args) {
+  const int samples = int(numberOption(args, "--samples", 1000));
+  const unsigned seed = unsigned(numberOption(args, "--seed", 1));
+  if (args.size() != 2) return usage("audit needs SCENE and graph.json");
+  const catlas::Scene s = catlas::loadSceneFile(args[0]);
+  const catlas::ContactGraph g = catlas::loadGraphFile(args[1], s.a, s.b);
+  const catlas::ContactModel model(s.a, s.b, g.parameters.tolerance);
+  const catlas::AuditReport r = catlas::auditGraph(model, g, samples, seed);
+  std::cout << r.samples << " contact configurations, " << r.distinct.size() << " distinct CFs, " << r.missing.size()
+            << " missing from the graph\n";
+  for (const auto& mcf : r.missing) {
+    const auto v = catlas::poseToVector(mcf.pose);
+    std::cout << "MISSING " << mcf.cf.text(s.a, s.b) << " (seen " << mcf.count << "x) at pose";
+    for (double x : v) std::cout << " " << x;
+    std::cout << "\n";
+  }
+  return r.missing.empty() ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -162,6 +284,9 @@ int main(int argc, char** argv) {
     if (cmd == "inspect") return inspect(args);
     if (cmd == "classify") return classify(args);
     if (cmd == "realise" || cmd == "realize") return realiseCommand(args);
+    if (cmd == "generate") return generateCommand(args);
+    if (cmd == "verify") return verifyCommand(args);
+    if (cmd == "audit") return auditCommand(args);
     if (cmd == "--help" || cmd == "help") {
       std::cout << kUsage;
       return 0;

@@ -76,6 +76,15 @@ std::vector<NearestPair> nearestPairs(const ContactModel& m, const PrincipalCont
   return chosen;
 }
 
+// Moves face parameters at a pole a little inside the rectangle.
+void offPole(const Feature& f, std::array<double, 2>& x) {
+  int across = -1;
+  if (!f.atPole(x.data(), across)) return;
+  const int k = 1 - across;
+  const Interval r = f.range(k);
+  x[k] = x[k] <= r.mid() ? r.lo + 1e-2 * r.length() : r.hi - 1e-2 * r.length();
+}
+
 // The start of B's parameters for a point q (B frame) on element e of B.
 void projectParams(const ContactModel& m, const ElementRef& e, const Vec3& q, int& feature, std::array<double, 2>& x) {
   if (e.kind == ElementKind::Face) {
@@ -224,7 +233,17 @@ std::vector<PCCondition> buildConditions(const ContactModel& m, const ContactFor
         NearestPair& np = starts[k++];
         np.a.feature = r.featureA, np.a.x = r.xa;
         np.b.feature = r.featureB, np.b.x = r.xb;
+        // B's side from A's contact point where A is now (the hint may be from a nearby pose).
+        if (pc.b.kind != ElementKind::Vertex && pc.a.kind != ElementKind::Vertex) {
+          const Vec3 q = makeFeature(m.a(), pc.a, np.a.feature, pose).point(np.a.x.data());
+          projectParams(m, pc.b, q, np.b.feature, np.b.x);
+        }
       }
+    }
+    // Off the poles: there one parameter does nothing and the solve would stall.
+    for (NearestPair& np : starts) {
+      if (pc.a.kind == ElementKind::Face) offPole(Feature::face(m.a(), np.a.feature, pose), np.a.x);
+      if (pc.b.kind == ElementKind::Face) offPole(Feature::face(m.b(), np.b.feature, Pose::Identity()), np.b.x);
     }
     for (int k = 0; k < n; ++k) {
       const NearestPair& np = starts[k];

@@ -67,7 +67,11 @@ struct Solve {
       bool improved = false;
       for (int tries = 0; tries < 10 && !improved; ++tries) {
         Eigen::MatrixXd A = JtJ;
-        A.diagonal().array() += lambda * (JtJ.diagonal().maxCoeff() + 1e-12);
+        // Damp the pose, hardly the contact parameters: the nearest pose is wanted, wherever on the
+        // elements the contact then lies.
+        const double mu = lambda * (JtJ.diagonal().maxCoeff() + 1e-12);
+        A.diagonal().head<6>().array() += mu;
+        A.diagonal().tail(A.rows() - 6).array() += 1e-6 * mu;
         Eigen::VectorXd zn = z - A.ldlt().solve(g);
         // Keep each step's rotation small: the linearisation holds only near the current pose.
         const double rot = zn.segment<3>(3).norm();
@@ -104,6 +108,13 @@ Pose perturbed(const Pose& p, std::mt19937& rng, double transScale) {
 
 }  // namespace
 
+double solveConditions(const ContactModel& m, std::vector<PCCondition>& conds, Pose& pose, int iterations) {
+  Solve solve{m, std::move(conds), pose};
+  const double res = solve.run(pose, iterations);
+  conds = std::move(solve.conds);
+  return res;
+}
+
 RealiseResult realise(const ContactModel& m, const ContactFormation& cf, const Pose& start, const RealiseOptions& opt) {
   RealiseResult best;
   best.residual = 1e300;
@@ -116,7 +127,7 @@ RealiseResult realise(const ContactModel& m, const ContactFormation& cf, const P
     Pose pose = from;
     const double res = solve.run(pose, opt.iterations);
     ++best.startsTried;
-    if (res > 1e-8) {
+    if (res * m.lengthScale() > 0.05 * m.epsilon()) {
       if (res < best.residual) best.residual = res, best.pose = pose;
       continue;
     }
@@ -129,7 +140,7 @@ RealiseResult realise(const ContactModel& m, const ContactFormation& cf, const P
   }
   std::ostringstream os;
   os << "not realisable from here: " << best.startsTried << " starts tried, best residual " << best.residual;
-  if (best.residual <= 1e-8)
+  if (best.residual * m.lengthScale() <= 0.05 * m.epsilon())
     os << " (the conditions hold, but analyse finds " << (best.analysis.penetration ? "penetration" : best.analysis.cf.text(m.a(), m.b())) << ")";
   best.message = os.str();
   best.analysis = analyse(m, best.pose);

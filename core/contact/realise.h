@@ -4,6 +4,7 @@
 // (Levenberg-Marquardt) solves them all at once; analyse() then confirms that exactly the CF holds,
 // without penetration. Several starts are tried when asked: one CF may have several separate regions.
 #include <string>
+#include <vector>
 
 #include "contact/analyse.h"
 
@@ -28,6 +29,12 @@ RealiseResult realise(const ContactModel& model, const ContactFormation& cf, con
                       const RealiseOptions& options = {});
 // Without a start: A placed above B in a set of orientations, each tried in turn.
 RealiseResult realiseAnywhere(const ContactModel& model, const ContactFormation& cf, const RealiseOptions& options = {});
+
+struct PCCondition;
+// Solves the conditions from pose by Levenberg-Marquardt with minimum-norm steps (the pose moves as
+// little as the conditions need); pose and the conditions' parameters are updated. Returns the final
+// residual (length scale units).
+double solveConditions(const ContactModel& model, std::vector<PCCondition>& conds, Pose& pose, int iterations);
 
 // The generic number of degrees of freedom of the CF's contact manifold: 6 minus the codimensions of
 // its PCs (v-f 1, v-e 2, v-v 3, e-e cross 1, e-e touch 3, f-f / e-f point 1, line 2, plane 3).

@@ -1,0 +1,40 @@
+#pragma once
+// Trust (DESIGN): verify re-analyses every state and replays every arc; audit samples random contact
+// configurations and lists every CF the graph lacks; automatic seeds are the sampled CFs of locally
+// greatest cardinality.
+#include <random>
+#include <string>
+#include <vector>
+
+#include "graph/contact_graph.h"
+
+namespace catlas {
+
+struct VerifyReport {
+  int statesChecked = 0, arcsChecked = 0, posesChecked = 0;
+  std::vector<std::string> failures;
+};
+VerifyReport verifyGraph(const ContactModel& m, const ContactGraph& g);
+
+// A random orientation, pushed along a random direction into first contact (bisection on the
+// translation between overlapping and clear, to a third of the tolerance).
+Pose randomFirstContact(const ContactModel& m, std::mt19937& rng);
+
+struct SampledCF {
+  ContactFormation cf;
+  Pose pose;
+  int count = 0;
+};
+
+struct AuditReport {
+  int samples = 0;
+  std::vector<SampledCF> distinct;  // every CF seen
+  std::vector<SampledCF> missing;   // those no state of the graph has
+};
+// samples: first-contact configurations; each also takes a few random compliant perturbations.
+AuditReport auditGraph(const ContactModel& m, const ContactGraph& g, int samples, unsigned seed);
+
+// Seeds found by sampling: CFs of greatest cardinality among those sampled (count of them).
+std::vector<SampledCF> automaticSeeds(const ContactModel& m, int count, unsigned seed, int samples = 200);
+
+}  // namespace catlas

@@ -1,0 +1,62 @@
+#pragma once
+// The contact state graph (Sec. 3.5): nodes are contact states <CF, C> (a CF and a representative pose
+// of one CF-connected region; several nodes may share a CF), arcs are neighbouring transitions with
+// the compliant motion that realises them (a list of poses the GUI animates and verify replays).
+#include <map>
+#include <string>
+#include <vector>
+
+#include "contact/analyse.h"
+#include "contact/contact_formation.h"
+#include "contact/pose.h"
+
+namespace catlas {
+
+struct GraphState {
+  int id = -1;
+  ContactFormation cf;
+  Pose pose = Pose::Identity();         // representative configuration, A in B's frame
+  std::vector<ContactRegion> regions;   // analyse() at pose
+  int dof = 0;                          // 6 - sum of the PCs' codimensions (contactDof)
+  bool seed = false;
+  int graph = 0;                        // which LN graph (seed) found it first
+};
+
+struct GraphArc {
+  int from = -1, to = -1;
+  std::string motion;                   // e.g. "slidingA+rotation", "remove", "obstacle-trace"
+  std::vector<Pose> poses;              // the transition motion, from's pose to to's pose
+};
+
+struct GenerationParameters {
+  double angularStep = 3.14159265358979323846 / 24;  // radians (paper: pi/24)
+  double parametricStep = 1.0 / 25;                  // fraction of a face's parameter range (paper: 1/25)
+  std::map<std::string, double> faceParametric;      // per-face overrides
+  std::map<std::string, double> faceAngular;
+  double tolerance = 2e-5;                           // contact tolerance, relative to the objects' size
+  int M = 4;                                         // Alg. 2: re-encounters of the first obstacle
+  int N = 400;                                       // Alg. 2: collisions with one obstacle only
+  int threads = 0;                                   // 0: all cores
+};
+
+struct GenerationStats {
+  long hypothesized = 0;  // LN CFs hypothesised (Sec. 4.2), over all nodes
+  long valid = 0;         // states in the graph
+  long analyseCalls = 0;
+  double seconds = 0;
+  bool cancelled = false;
+};
+
+struct ContactGraph {
+  std::vector<GraphState> states;
+  std::vector<GraphArc> arcs;
+  GenerationParameters parameters;
+  GenerationStats stats;
+  bool partial = false;  // cancelled before the queue emptied
+  std::vector<std::string> notes;  // e.g. a seed that could not be realised
+
+  int findState(const ContactFormation& cf) const;  // first state with this CF, or -1
+  bool hasArc(int a, int b) const;
+};
+
+}  // namespace catlas

@@ -1,0 +1,37 @@
+#pragma once
+// Generation of LN graphs (Alg. 1) from seed states, and their merging (Sec. 4): the API the CLI and
+// the GUI's worker thread call. Runs on the calling thread; progress is reported through the
+// callback (from that thread) and the run stops early, leaving a consistent partial graph, when the
+// cancel flag is set.
+#include <atomic>
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "contact/contact_model.h"
+#include "graph/contact_graph.h"
+
+namespace catlas {
+
+struct SeedState {
+  ContactFormation cf;
+  std::optional<Pose> pose;  // a start for realise (or the exact pose, when it holds the CF)
+};
+
+struct GenerationProgress {
+  int states = 0;
+  int queue = 0;
+  long hypotheses = 0;
+  double elapsed = 0;
+};
+
+struct GenerationControl {
+  std::atomic<bool> cancel{false};
+  // Called after every expanded node with the graph so far (copy what you need).
+  std::function<void(const GenerationProgress&, const ContactGraph&)> progress;
+};
+
+ContactGraph generateGraph(const ContactModel& model, const std::vector<SeedState>& seeds,
+                           const GenerationParameters& parameters, GenerationControl* control = nullptr);
+
+}  // namespace catlas

@@ -1,0 +1,144 @@
+// Algorithm 1 (generating an LN graph), run from each seed in turn on one shared graph: a seed whose
+// CF-connected region is already a node joins it, which is the merging of LN graphs (Sec. 4).
+#include <chrono>
+
+#include "contact/realise.h"
+#include "graph/generator.h"
+#include "graph/ln_hypothesis.h"
+#include "motion/transition_motion.h"
+
+namespace catlas {
+namespace {
+
+struct Generation {
+  const ContactModel& m;
+  const GenerationParameters& params;
+  GenerationControl* control;
+  TransitionSettings settings;
+  ContactGraph g;
+  std::vector<int> queue;  // FIFO (Alg. 1 line 2), as indices into g.states
+  size_t head = 0;
+  std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
+  std::uint64_t callsAtStart = m.analyseCalls.load();
+
+  bool cancelled() const { return control && control->cancel.load(); }
+
+  double elapsed() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); }
+
+  int addState(const ContactFormation& cf, const Pose& pose, const Analysis& an, bool seed, int graph) {
+    GraphState s;
+    s.id = int(g.states.size());
+    s.cf = cf;
+    s.pose = pose;
+    s.regions = an.regions;
+    s.dof = contactDof(cf, m.a(), m.b());
+    s.seed = seed;
+    s.graph = graph;
+    g.states.push_back(s);
+    queue.push_back(s.id);
+    return s.id;
+  }
+
+  void addArc(int from, int to, const std::string& kind, std::vector<Pose> motion) {
+    if (from == to || g.hasArc(from, to)) return;
+    g.arcs.push_back({from, to, kind, std::move(motion)});
+  }
+
+  Analysis analysisOf(const GraphState& s) const {
+    Analysis a;
+    a.cf = s.cf;
+    a.regions = s.regions;
+    return a;
+  }
+
+  // The existing node of cf whose region holds `pose` (CF-connected to its representative), or -1.
+  int regionOf(const ContactFormation& cf, const Pose& pose, const Analysis& an, std::vector<Pose>* path) {
+    for (const GraphState& s : g.states)
+      if (s.cf == cf && cfConnected(m, cf, pose, an, s.pose, settings, path)) return s.id;
+    return -1;
+  }
+
+  void addSeed(const SeedState& seed, int index) {
+    RealiseResult r = seed.pose ? realise(m, seed.cf, *seed.pose) : realiseAnywhere(m, seed.cf);
+    if (!r.ok) {
+      g.notes.push_back("seed " + seed.cf.text(m.a(), m.b()) + " not realised: " + r.message);
+      return;
+    }
+    const int existing = regionOf(seed.cf, r.pose, r.analysis, nullptr);
+    if (existing >= 0) {
+      g.states[existing].seed = true;
+      return;
+    }
+    addState(seed.cf, r.pose, r.analysis, true, index);
+  }
+
+  // Alg. 1 lines 4-21 for one node.
+  void expand(int i, int graphIndex) {
+    const std::vector<Hypothesis> hyps = hypothesiseLN(g.states[i].cf, m.a(), m.b());
+    g.stats.hypothesized += long(hyps.size());
+    for (const Hypothesis& h : hyps) {
+      if (cancelled()) return;
+      const GraphState from = g.states[i];  // copy: g.states may grow
+      const TransitionResult tr = findTransition(m, from, h, settings);
+      if (!tr.feasible) continue;
+      bool linked = false;
+      for (const GraphState& s : std::vector<GraphState>(g.states)) {
+        if (!(s.cf == h.cf)) continue;
+        std::vector<Pose> path;
+        if (!cfConnected(m, h.cf, tr.reached, tr.analysis, s.pose, settings, &path)) continue;
+        std::vector<Pose> motion = tr.motion;
+        motion.insert(motion.end(), path.begin(), path.end());
+        motion.push_back(s.pose);
+        addArc(i, s.id, tr.kind, motion);
+        linked = true;
+        break;
+      }
+      if (!linked) {
+        // No node of CF_h yet, or a new CF_h-connected region (Alg. 1 lines 8-9 and 17-18).
+        const int id = addState(h.cf, tr.reached, tr.analysis, false, graphIndex);
+        addArc(i, id, tr.kind, tr.motion);
+      }
+    }
+  }
+
+  void report() {
+    if (!control || !control->progress) return;
+    GenerationProgress p;
+    p.states = int(g.states.size());
+    p.queue = int(queue.size() - head);
+    p.hypotheses = g.stats.hypothesized;
+    p.elapsed = elapsed();
+    control->progress(p, g);
+  }
+
+  ContactGraph run(const std::vector<SeedState>& seeds) {
+    g.parameters = params;
+    settings.step = stepSizeFor(m, params);
+    settings.M = params.M;
+    settings.N = params.N;
+    for (size_t k = 0; k < seeds.size() && !cancelled(); ++k) {
+      addSeed(seeds[k], int(k));
+      while (head < queue.size() && !cancelled()) {
+        const int i = queue[head++];
+        expand(i, int(k));
+        report();
+      }
+    }
+    g.partial = cancelled();
+    g.stats.cancelled = cancelled();
+    g.stats.valid = long(g.states.size());
+    g.stats.analyseCalls = long(m.analyseCalls.load() - callsAtStart);
+    g.stats.seconds = elapsed();
+    return g;
+  }
+};
+
+}  // namespace
+
+ContactGraph generateGraph(const ContactModel& model, const std::vector<SeedState>& seeds, const GenerationParameters& params,
+                           GenerationControl* control) {
+  Generation gen{model, params, control, {}, {}, {}};
+  return gen.run(seeds);
+}
+
+}  // namespace catlas

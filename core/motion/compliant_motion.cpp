@@ -1,0 +1,87 @@
+#include "motion/compliant_motion.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "contact/pc_conditions.h"
+#include "contact/realise.h"
+
+namespace catlas {
+
+StepSize stepSizeFor(const ContactModel& m, const GenerationParameters& p) {
+  StepSize s;
+  s.angular = p.angularStep;
+  // The paper's 1/25 unit of the parametric domain, as a length: that fraction of half the smaller
+  // object's size (per-face overrides narrow it where those faces are in contact).
+  double param = p.parametricStep;
+  for (const auto& [face, v] : p.faceParametric) param = std::min(param, v);
+  s.length = param * 0.5 * std::min(m.a().size(), m.b().size());
+  return s;
+}
+
+Pose applyTwist(const Pose& p, const Twist& t) { return catlas::applyTwist(p, t.translation, t.rotation, t.pivot); }
+
+std::optional<Pose> projectOntoCF(const ContactModel& m, const ContactFormation& cf, const Pose& pose, const Analysis* hint) {
+  if (cf.empty()) return pose;
+  std::vector<PCCondition> conds = buildConditions(m, cf, pose, hint);
+  Pose out = pose;
+  const double res = solveConditions(m, conds, out, 80);
+  // Good to a small fraction of the contact tolerance (analyse() checks the result anyway).
+  if (res * m.lengthScale() > 0.2 * m.epsilon()) return std::nullopt;
+  return out;
+}
+
+double stepDistance(const Pose& a, const Pose& b, const StepSize& step) {
+  const double angle = Eigen::AngleAxisd(b.linear() * a.linear().transpose()).angle();
+  const double dist = (b.translation() - a.translation()).norm();
+  return std::max(angle / step.angular, dist / step.length);
+}
+
+std::vector<Pose> interpolate(const Pose& a, const Pose& b, const StepSize& step) {
+  const int n = std::max(1, int(std::ceil(stepDistance(a, b, step) - 1e-9)));
+  const Eigen::Quaterniond qa(a.linear()), qb(b.linear());
+  std::vector<Pose> out;
+  for (int k = 1; k <= n; ++k) {
+    const double t = double(k) / n;
+    Pose p = Pose::Identity();
+    p.linear() = qa.slerp(t, qb).toRotationMatrix();
+    p.translation() = (1 - t) * a.translation() + t * b.translation();
+    out.push_back(p);
+  }
+  return out;
+}
+
+StepResult compliantStep(const ContactModel& m, const ContactFormation& cf, const Pose& target, const Analysis* hint) {
+  StepResult r;
+  const std::optional<Pose> p = projectOntoCF(m, cf, target, hint);
+  if (!p) return r;
+  r.pose = *p;
+  r.analysis = analyse(m, r.pose);
+  r.ok = !r.analysis.penetration && r.analysis.cf == cf;
+  return r;
+}
+
+std::string motionKind(const Analysis& start, const Analysis& end, const Pose& a, const Pose& b) {
+  // Contact points of the PCs both ends share: did A's (in A's frame) and B's move?
+  bool movedA = false, movedB = false;
+  const double tol = 1e-6;
+  for (const ContactRegion& r0 : start.regions)
+    for (const ContactRegion& r1 : end.regions) {
+      if (!(r0.pc == r1.pc) || r0.points.empty() || r1.points.empty()) continue;
+      const Vec3 pb0 = r0.points[0], pb1 = r1.points[0];
+      const Vec3 pa0 = a.inverse() * pb0, pa1 = b.inverse() * pb1;
+      movedB |= (pb1 - pb0).norm() > tol;
+      movedA |= (pa1 - pa0).norm() > tol;
+    }
+  const double angle = Eigen::AngleAxisd(b.linear() * a.linear().transpose()).angle();
+  const bool rotated = angle > 1e-6;
+  std::string kind;
+  if (movedA && movedB) kind = "slidingA+slidingB";
+  else if (movedB) kind = "slidingA";
+  else if (movedA) kind = "slidingB";
+  if (kind.empty()) kind = rotated ? "rotation" : "translation";
+  else if (rotated && kind != "slidingA+slidingB") kind += "+rotation";
+  return kind;
+}
+
+}  // namespace catlas

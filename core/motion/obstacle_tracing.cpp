@@ -1,0 +1,219 @@
+#include "motion/obstacle_tracing.h"
+
+#include <cmath>
+
+#include "contact/realise.h"
+
+namespace catlas {
+namespace {
+
+// The pose one step from p towards `to` (or `to` itself when nearer).
+Pose stepToward(const Pose& p, const Pose& to, const StepSize& step) { return interpolate(p, to, step).front(); }
+
+// A contact of `an` that is not in keep: the obstacle.
+ElementRef obstacleOf(const Analysis& an, const ContactFormation& keep) {
+  for (const ContactRegion& r : an.regions)
+    if (!keep.contains(r.pc)) return r.pc.b;
+  return {};
+}
+
+Vec3 pivotOf(const Analysis& an) { return an.regions.empty() ? Vec3::Zero() : an.regions.front().points.front(); }
+Vec3 normalOf(const Analysis& an) { return an.regions.empty() ? Vec3::UnitZ() : an.regions.front().normal; }
+
+// A pose displaced sideways from tau (the direction to the goal), by one step, in sense +1 or -1:
+// A's translation turned by a quarter about the contact normal.
+Pose sideways(const Pose& p, const Pose& goal, const Analysis& an, int sense, const StepSize& step) {
+  const Vec3 n = normalOf(an);
+  Vec3 d = goal.translation() - p.translation();
+  d -= d.dot(n) * n;
+  if (d.norm() < 1e-12) d = n.unitOrthogonal();
+  const Vec3 side = n.cross(d.normalized()) * double(sense);
+  Pose q = p;
+  q.translation() += step.length * side;
+  return q;
+}
+
+bool sameElement(const ElementRef& a, const ElementRef& b) { return a.kind == b.kind && a.index == b.index; }
+
+}  // namespace
+
+StepOutcome tryPossibleStepMotions(const TraceProblem& pb, const TracePoint& p, const Pose& to) {
+  StepOutcome out;
+  const ContactModel& m = *pb.model;
+  // Plain slidingA (a translation on a flat face), then combined with a rotation either way about the
+  // axis through the contact point normal to the contact plane.
+  const Vec3 pivot = pivotOf(p.analysis), n = normalOf(p.analysis);
+  for (int variant = 0; variant < 3; ++variant) {
+    Pose target = to;
+    if (variant > 0) {
+      Twist t;
+      t.rotation = (variant == 1 ? 1.0 : -1.0) * pb.step.angular * n;
+      t.pivot = pivot;
+      target = applyTwist(to, t);
+    }
+    const std::optional<Pose> q = projectOntoCF(m, pb.keep, target, &p.analysis);
+    if (!q) continue;
+    const Analysis an = analyse(m, *q);
+    if (an.penetration) continue;
+    if (an.cf == pb.target) {
+      out.reached = true;
+      out.next = {*q, an};
+      return out;
+    }
+    if (an.cf == pb.keep) {
+      out.ok = true;
+      out.next = {*q, an};
+      return out;
+    }
+    if (out.obstacle.index < 0) out.obstacle = obstacleOf(an, pb.keep);
+  }
+  return out;
+}
+
+bool changeHere(const TraceProblem& pb, TracePoint& p, std::vector<Pose>& path) {
+  if (pb.target == pb.keep) return false;
+  RealiseOptions opt;
+  opt.starts = 1;
+  opt.iterations = 60;
+  const RealiseResult r = realise(*pb.model, pb.target, p.pose, opt);
+  if (!r.ok || stepDistance(p.pose, r.pose, pb.step) > 2.0) return false;
+  p = {r.pose, r.analysis};
+  path.push_back(r.pose);
+  return true;
+}
+
+StepOutcome followPath(const TraceProblem& pb, TracePoint& p, std::vector<Pose>& path, int& budget) {
+  StepOutcome last;
+  while (budget-- > 0) {
+    const bool atGoal = stepDistance(p.pose, pb.goal, pb.step) < 1e-6;
+    if (atGoal) break;
+    last = tryPossibleStepMotions(pb, p, stepToward(p.pose, pb.goal, pb.step));
+    if (last.reached) {
+      p = last.next, path.push_back(p.pose);
+      return last;
+    }
+    if (!last.ok) {
+      // The CF_i region ends here (no new contact): the change may happen at its boundary.
+      if (last.obstacle.index < 0 && changeHere(pb, p, path)) last.reached = true;
+      return last;
+    }
+    p = last.next;
+    path.push_back(p.pose);
+  }
+  // At the goal with CF_i still holding: the change happens here, by the rotation or step that
+  // turns CF_i into CF_h.
+  last.ok = false;
+  last.reached = changeHere(pb, p, path);
+  return last;
+}
+
+StepOutcome obstacleTrace(const TraceProblem& pb, TracePoint& p, std::vector<Pose>& path, ElementRef first, int sense,
+                          int& m, int& n, int& budget) {
+  StepOutcome out;
+  ElementRef g1 = first, g2 = first;
+  while (budget > 0 && m < pb.M && n < pb.N) {
+    // Trace step: sideways (turning D1).
+    --budget;
+    out = tryPossibleStepMotions(pb, p, sideways(p.pose, pb.goal, p.analysis, sense, pb.step));
+    if (out.reached) {
+      p = out.next, path.push_back(p.pose);
+      return out;
+    }
+    if (!out.ok) {
+      // Blocked sideways too: turn D1 again (the other way round the obstacle).
+      g1 = g2;
+      g2 = out.obstacle;
+      sense = -sense;
+      if (!sameElement(g2, g1) && sameElement(g2, first)) ++m;
+      else if (m == 1 && sameElement(g2, first)) ++n;
+      ++n;
+      continue;
+    }
+    p = out.next, path.push_back(p.pose);
+    // Approach steps (turning D2): towards the goal again while they succeed.
+    bool feasible = true;
+    int approaches = 0;
+    while (feasible && budget-- > 0) {
+      out = tryPossibleStepMotions(pb, p, stepToward(p.pose, pb.goal, pb.step));
+      if (out.reached) {
+        p = out.next, path.push_back(p.pose);
+        return out;
+      }
+      if (!out.ok) {
+        feasible = false;
+        g1 = g2;
+        g2 = out.obstacle;
+        break;
+      }
+      p = out.next, path.push_back(p.pose);
+      if (++approaches >= 2) return out;  // clear of the obstacle: back to FollowPath
+    }
+    if (!sameElement(g2, g1) && sameElement(g2, first)) ++m;
+    else if (m == 1 && sameElement(g2, first)) ++n;
+  }
+  out.ok = false;
+  return out;
+}
+
+StepOutcome followEdge(const TraceProblem& pb, TracePoint& p, std::vector<Pose>& path, int sense, int& budget) {
+  // The region's boundary acts like an obstacle that cannot be crossed: trace along it.
+  int m = 0, n = 0;
+  return obstacleTrace(pb, p, path, {}, sense, m, n, budget);
+}
+
+TraceResult traceFrom(const TraceProblem& pb, const TracePoint& start) {
+  TraceResult r;
+  TracePoint p = start;
+  int budget = pb.N;
+  for (int round = 0; round < pb.M && budget > 0; ++round) {
+    StepOutcome s = followPath(pb, p, r.path, budget);
+    if (s.reached) {
+      r.reached = true;
+      break;
+    }
+    if (s.obstacle.index < 0 && !s.ok) {
+      // Blocked with no other contact: the edge of the CF_i region.
+      s = followEdge(pb, p, r.path, round % 2 ? -1 : 1, budget);
+    } else {
+      int m = 1, n = 1;
+      s = obstacleTrace(pb, p, r.path, s.obstacle, round % 2 ? -1 : 1, m, n, budget);
+    }
+    if (s.reached) {
+      r.reached = true;
+      break;
+    }
+    if (!s.ok) break;
+  }
+  r.last = p.analysis;
+  r.steps = int(r.path.size());
+  return r;
+}
+
+std::vector<TracePoint> findNewStarts(const TraceProblem& pb, const TracePoint& start, int count) {
+  std::vector<TracePoint> out;
+  const Vec3 pivot = pivotOf(start.analysis), n = normalOf(start.analysis);
+  for (int k = 1; int(out.size()) < count && k <= count; ++k)
+    for (int sgn : {1, -1}) {
+      Twist t;
+      t.rotation = double(sgn * k) * 2 * pb.step.angular * n;
+      t.pivot = pivot;
+      const StepResult s = compliantStep(*pb.model, pb.keep, applyTwist(start.pose, t), &start.analysis);
+      if (s.ok) out.push_back({s.pose, s.analysis});
+    }
+  return out;
+}
+
+TraceResult obstacleTracing(const TraceProblem& pb, const TracePoint& start) {
+  TraceResult r = traceFrom(pb, start);
+  if (r.reached) return r;
+  for (const TracePoint& s : findNewStarts(pb, start, 3)) {
+    TraceResult again = traceFrom(pb, s);
+    if (again.reached) {
+      again.path.insert(again.path.begin(), s.pose);
+      return again;
+    }
+  }
+  return r;
+}
+
+}  // namespace catlas

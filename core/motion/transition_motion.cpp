@@ -1,0 +1,207 @@
+#include "motion/transition_motion.h"
+
+#include <cmath>
+
+#include "contact/projection.h"
+#include "contact/realise.h"
+#include "motion/obstacle_tracing.h"
+
+namespace catlas {
+
+bool immediatelyInfeasible(const Hypothesis& h, const Object&, const Object&) {
+  if (h.removal) return false;
+  bool keepsVertexVertex = false;
+  for (const auto& [pc, n] : h.kept.entries())
+    keepsVertexVertex |= pc.a.kind == ElementKind::Vertex && pc.b.kind == ElementKind::Vertex;
+  if (!keepsVertexVertex) return false;
+  // Only a pure rotation keeps a v-v PC; an edge-edge PC becoming edge-vertex / vertex-edge needs sliding.
+  for (size_t k = 0; k < h.changedFrom.size(); ++k) {
+    const PrincipalContact& f = h.changedFrom[k];
+    const PrincipalContact& t = h.changedTo[k];
+    const bool eeToEv = f.a.kind == ElementKind::Edge && f.b.kind == ElementKind::Edge &&
+                        (t.a.kind == ElementKind::Vertex) != (t.b.kind == ElementKind::Vertex);
+    if (eeToEv) return true;
+  }
+  return false;
+}
+
+TransitionResult tryRemove(const ContactModel& m, const GraphState& from, const ContactFormation& keep, const StepSize& step) {
+  TransitionResult r;
+  // Directions: away along each removed contact's normal; turned about each kept contact (about its
+  // normal and about the two axes across it); and along the coordinate axes.
+  std::vector<Twist> tries;
+  const double d = std::max(4 * m.epsilon(), 0.25 * step.length);
+  for (const ContactRegion& reg : from.regions) {
+    if (keep.contains(reg.pc)) continue;
+    Twist t;
+    t.translation = d * reg.normal;
+    tries.push_back(t);
+  }
+  for (const ContactRegion& k : from.regions) {
+    if (!keep.contains(k.pc)) continue;
+    const Vec3 n = k.normal, u = n.unitOrthogonal(), v = n.cross(u);
+    for (const Vec3& axis : {u, v, n, Vec3(-u), Vec3(-v), Vec3(-n)}) {
+      Twist t;
+      t.rotation = 0.5 * step.angular * axis;
+      t.pivot = k.points.front();
+      tries.push_back(t);
+    }
+  }
+  for (int k = 0; k < 6; ++k) {
+    Twist t;
+    t.translation = Vec3::Zero();
+    t.translation[k % 3] = (k < 3 ? 1 : -1) * d;
+    tries.push_back(t);
+  }
+  const Analysis startAn = [&] {
+    Analysis a;
+    a.cf = from.cf;
+    a.regions = from.regions;
+    return a;
+  }();
+  for (const Twist& t : tries) {
+    const StepResult s = compliantStep(m, keep, applyTwist(from.pose, t), &startAn);
+    if (!s.ok) continue;
+    r.feasible = true;
+    r.reached = s.pose;
+    r.analysis = s.analysis;
+    r.motion = {from.pose, s.pose};
+    r.kind = "remove";
+    return r;
+  }
+  r.whyNot = "no small motion keeping the kept PCs breaks the others without a new contact";
+  return r;
+}
+
+bool cfConnected(const ContactModel& m, const ContactFormation& cf, const Pose& a, const Analysis& anA, const Pose& b,
+                 const TransitionSettings& settings, std::vector<Pose>* path) {
+  TraceProblem pb;
+  pb.model = &m;
+  pb.keep = cf;
+  pb.target = cf;  // never "reached" early: the goal itself ends the path
+  pb.goal = b;
+  pb.step = settings.step;
+  pb.M = settings.M;
+  pb.N = settings.N;
+  // Follow tau to b; reaching within a step of b on cf means connected.
+  TracePoint p{a, anA};
+  std::vector<Pose> steps;
+  int budget = settings.N;
+  while (budget-- > 0) {
+    if (stepDistance(p.pose, b, pb.step) <= 1.0) {
+      if (path) *path = steps;
+      return true;
+    }
+    const Pose to = interpolate(p.pose, b, pb.step).front();
+    const std::optional<Pose> q = projectOntoCF(m, cf, to, &p.analysis);
+    if (!q) return false;
+    const Analysis an = analyse(m, *q);
+    if (an.penetration || !(an.cf == cf)) return false;
+    p = {*q, an};
+    steps.push_back(*q);
+  }
+  return false;
+}
+
+namespace {
+
+// Where the keep motion should take A for the change: the contact moved onto the new element.
+// A B-side change slides A along B's tangent plane until its contact point lies on the new element of
+// B; an A-side change turns A about the contact point until the new element of A faces B there.
+std::optional<Pose> keepMotionGoal(const ContactModel& m, const GraphState& from, const Hypothesis& h) {
+  if (h.changedFrom.empty()) return std::nullopt;
+  const PrincipalContact& f = h.changedFrom.front();
+  const PrincipalContact& t = h.changedTo.front();
+  const ContactRegion* reg = nullptr;
+  for (const ContactRegion& r : from.regions)
+    if (r.pc == f) reg = &r;
+  if (!reg) return std::nullopt;
+  const Vec3 p = reg->points.front(), n = reg->normal;
+  auto nearestOn = [&](const Object& o, const ElementRef& e, const Vec3& q) {
+    if (e.kind == ElementKind::Vertex) return Vec3(o.vertices[e.index].position);
+    const Projection pr = e.kind == ElementKind::Edge ? projectToEdge(o, e.index, q) : projectToFace(o, e.index, q);
+    return pr.foot;
+  };
+  if (!(t.b == f.b)) {
+    Vec3 d = nearestOn(m.b(), t.b, p) - p;
+    d -= d.dot(n) * n;
+    Pose g = from.pose;
+    g.translation() += d;
+    return g;
+  }
+  if (!(t.a == f.a)) {
+    const Vec3 target = from.pose * nearestOn(m.a(), t.a, from.pose.inverse() * p);
+    Vec3 d = target - p;
+    if (d.norm() < 1e-12) return std::nullopt;
+    // Turn about the contact point, the new element towards B: axis across the direction to it.
+    const Vec3 axis = d.cross(n);
+    if (axis.norm() < 1e-12) return std::nullopt;
+    const double angle = std::atan2(d.norm(), std::max(1e-12, std::abs(d.dot(n)) + 0.5 * d.norm()));
+    Twist tw;
+    tw.rotation = angle * axis.normalized();
+    tw.pivot = p;
+    return applyTwist(from.pose, tw);
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+TransitionResult findTransition(const ContactModel& m, const GraphState& from, const Hypothesis& h,
+                                const TransitionSettings& settings) {
+  TransitionResult r;
+  if (immediatelyInfeasible(h, m.a(), m.b())) {
+    r.whyNot = "Fig. 14: a kept v-v PC allows only rotation";
+    return r;
+  }
+  if (h.removal) return tryRemove(m, from, h.cf, settings.step);
+  Analysis startAn;
+  startAn.cf = from.cf;
+  startAn.regions = from.regions;
+  // The change right here (a rotation or a type change needs no keep motion first).
+  TraceProblem pb;
+  pb.model = &m;
+  pb.keep = from.cf;
+  pb.target = h.cf;
+  pb.step = settings.step;
+  pb.M = settings.M;
+  pb.N = settings.N;
+  {
+    TracePoint here{from.pose, startAn};
+    std::vector<Pose> path;
+    if (changeHere(pb, here, path)) {
+      r.feasible = true;
+      r.reached = here.pose;
+      r.analysis = here.analysis;
+      r.motion = {from.pose, here.pose};
+      r.kind = motionKind(startAn, r.analysis, from.pose, r.reached);
+      return r;
+    }
+  }
+  // A keep motion of CF_i to where the change can happen, along tau, tracing obstacles.
+  const std::optional<Pose> goal = keepMotionGoal(m, from, h);
+  if (!goal) {
+    r.whyNot = "the change cannot happen here and there is no keep motion towards it";
+    return r;
+  }
+  pb.goal = *goal;
+  const TraceResult tr = obstacleTracing(pb, {from.pose, startAn});
+  if (!tr.reached) {
+    r.whyNot = "no CF_i-compliant motion reaches the change";
+    return r;
+  }
+  r.feasible = true;
+  r.reached = tr.path.back();
+  r.analysis = analyse(m, r.reached);
+  if (r.analysis.penetration || !(r.analysis.cf == h.cf)) {
+    r.feasible = false;
+    r.whyNot = "the traced motion ends elsewhere";
+    return r;
+  }
+  r.motion.push_back(from.pose);
+  r.motion.insert(r.motion.end(), tr.path.begin(), tr.path.end());
+  r.kind = motionKind(startAn, r.analysis, from.pose, r.reached);
+  return r;
+}
+
+}  // namespace catlas

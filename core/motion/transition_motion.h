@@ -1,0 +1,49 @@
+#pragma once
+// Feasibility of a neighbouring transition motion (Sec. 4.3-4.4): from a valid state <CF_i, C_i> to a
+// hypothesised LN CF_h, construct a compliant motion and check every step with analyse().
+//  - remove (action set 2): keep the kept PCs and move, a small step, in a direction that breaks the
+//    removed ones: away along their normals, or turned about a kept contact, over discretised
+//    directions (1-DOF motions are among them; infinitesimal removals need one step);
+//  - change (action set 1): a keep motion of CF_i to where the change can happen (realise(CF_h) near
+//    C_i gives the place), then the change itself; the keep motion follows the path tau with obstacle
+//    tracing (Alg. 2-3) when it is finite and blocked;
+//  - immediate rejection (Fig. 14): a kept vertex-vertex PC allows only pure rotation, which cannot
+//    slide another PC from an edge onto one of its vertices.
+#include <string>
+#include <vector>
+
+#include "graph/contact_graph.h"
+#include "graph/ln_hypothesis.h"
+#include "motion/compliant_motion.h"
+
+namespace catlas {
+
+struct TransitionResult {
+  bool feasible = false;
+  Pose reached = Pose::Identity();  // a configuration of CF_h at the end of the motion
+  Analysis analysis;                // analyse() there
+  std::vector<Pose> motion;         // from C_i to reached
+  std::string kind;                 // motion type (App. B names), "remove", ...
+  std::string whyNot;
+};
+
+struct TransitionSettings {
+  StepSize step;
+  int M = 4, N = 400;
+  int realiseStarts = 3;
+};
+
+TransitionResult findTransition(const ContactModel& m, const GraphState& from, const Hypothesis& h,
+                                const TransitionSettings& settings);
+
+// Fig. 14: true when the hypothesis can be rejected without constructing any motion.
+bool immediatelyInfeasible(const Hypothesis& h, const Object& a, const Object& b);
+
+// Removal: one small step keeping `keep` that leaves exactly `keep` (the removed PCs broken).
+TransitionResult tryRemove(const ContactModel& m, const GraphState& from, const ContactFormation& keep, const StepSize& step);
+
+// Is there a CF-compliant motion between two configurations of the same CF (same CF-connected region)?
+bool cfConnected(const ContactModel& m, const ContactFormation& cf, const Pose& a, const Analysis& anA, const Pose& b,
+                 const TransitionSettings& settings, std::vector<Pose>* path = nullptr);
+
+}  // namespace catlas
