@@ -217,6 +217,7 @@ int generateCommand(std::vector<std::string> args) {
   const std::string out = takeOption(args, "--out"), graphml = takeOption(args, "--graphml"), dot = takeOption(args, "--dot");
   const std::vector<std::string> seedTexts = takeAll(args, "--seed");
   const std::string autoSeeds = takeOption(args, "--auto-seeds");
+  const bool verbose = hasFlag(args, "--verbose");
   if (args.empty()) return usage("generate needs SCENE");
   const std::string scenePath = args.front();
   args.erase(args.begin());
@@ -230,7 +231,12 @@ int generateCommand(std::vector<std::string> args) {
     for (const auto& cf : catlas::automaticSeeds(model, count, 1)) seeds.push_back({cf.cf, cf.pose});
   }
   if (seeds.empty()) return usage("no seeds: the scene has none and no --seed was given");
-  const catlas::ContactGraph g = catlas::generateGraph(model, seeds, params);
+  catlas::GenerationControl control;
+  if (verbose)
+    control.progress = [](const catlas::GenerationProgress& p, const catlas::ContactGraph&) {
+      std::cerr << "  " << p.states << " states, " << p.queue << " queued, " << p.hypotheses << " hypotheses, " << p.elapsed << " s\n";
+    };
+  const catlas::ContactGraph g = catlas::generateGraph(model, seeds, params, &control);
   std::cout << "states " << g.states.size() << ", arcs " << g.arcs.size() << ", hypothesized " << g.stats.hypothesized
             << ", analyse calls " << g.stats.analyseCalls << ", " << g.stats.seconds << " s\n";
   for (const auto& n : g.notes) std::cout << "note: " << n << "\n";

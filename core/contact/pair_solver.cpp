@@ -141,7 +141,7 @@ PairSolution solvePair(const Feature& a, const Feature& b, const double* xa0, co
     cost = levenbergMarquardt(P, x, 60, tolF);
     // A face's pole is no boundary of the surface, only of its rectangle: a solution pinned there may
     // lie just across it, at the other side of the angular parameter. Try from there too.
-    for (int side = 0; side < 2 && cost > 1e-7 * std::max(1.0, L); ++side) {
+    for (int side = 0; side < 2 && cost > 1e-6 * std::max(1.0, L); ++side) {
       const Feature& f = side == 0 ? a : b;
       const int off = side == 0 ? 0 : P.da;
       if (f.dim() != 2) continue;
@@ -160,7 +160,8 @@ PairSolution solvePair(const Feature& a, const Feature& b, const double* xa0, co
     }
   }
   cost = cost * cost;
-  s.converged = std::sqrt(cost) < 1e-7 * std::max(1.0, L);
+  // Near a pole the parametrisation converges slowly; 1e-6 of the size is far inside any tolerance.
+  s.converged = std::sqrt(cost) < 1e-6 * std::max(1.0, L);
   s.residual = std::sqrt(cost);
   double xa[2] = {0, 0}, xb[2] = {0, 0};
   P.split(x, xa, xb);

@@ -11,11 +11,25 @@ namespace catlas {
 StepSize stepSizeFor(const ContactModel& m, const GenerationParameters& p) {
   StepSize s;
   s.angular = p.angularStep;
-  // The paper's 1/25 unit of the parametric domain, as a length: that fraction of half the smaller
-  // object's size (per-face overrides narrow it where those faces are in contact).
-  double param = p.parametricStep;
-  for (const auto& [face, v] : p.faceParametric) param = std::min(param, v);
-  s.length = param * 0.5 * std::min(m.a().size(), m.b().size());
+  for (const auto& [face, v] : p.faceAngular) s.angular = std::min(s.angular, v);
+  // The paper's "1/25 unit in the parametric domain" as a length: that fraction of the smallest face
+  // of B (its bounding-box diagonal), B being what A slides on; per-face overrides apply to that face.
+  const Object& B = m.b();
+  double len = 1e300;
+  for (const Face& f : B.faces) {
+    Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
+    for (int pi : f.patches) {
+      const Patch& pa = B.patches[pi];
+      for (int i = 0; i <= 8; ++i)
+        for (int k = 0; k <= 8; ++k) {
+          const Vec3 q = pa.point(pa.u().lo + pa.u().length() * i / 8, pa.v().lo + pa.v().length() * k / 8);
+          lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
+        }
+    }
+    const auto it = p.faceParametric.find(f.name);
+    len = std::min(len, (it != p.faceParametric.end() ? it->second : p.parametricStep) * (hi - lo).norm());
+  }
+  s.length = len;
   return s;
 }
 

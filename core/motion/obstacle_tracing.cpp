@@ -164,7 +164,8 @@ StepOutcome followEdge(const TraceProblem& pb, TracePoint& p, std::vector<Pose>&
 TraceResult traceFrom(const TraceProblem& pb, const TracePoint& start) {
   TraceResult r;
   TracePoint p = start;
-  int budget = pb.N;
+  // Steps: N at most, and a few times the straight way's length (a trace that long has looped).
+  int budget = std::min(pb.N, 20 + 4 * int(std::ceil(stepDistance(start.pose, pb.goal, pb.step))));
   for (int round = 0; round < pb.M && budget > 0; ++round) {
     StepOutcome s = followPath(pb, p, r.path, budget);
     if (s.reached) {
@@ -206,7 +207,7 @@ std::vector<TracePoint> findNewStarts(const TraceProblem& pb, const TracePoint& 
 TraceResult obstacleTracing(const TraceProblem& pb, const TracePoint& start) {
   TraceResult r = traceFrom(pb, start);
   if (r.reached) return r;
-  for (const TracePoint& s : findNewStarts(pb, start, 3)) {
+  for (const TracePoint& s : findNewStarts(pb, start, 2)) {
     TraceResult again = traceFrom(pb, s);
     if (again.reached) {
       again.path.insert(again.path.begin(), s.pose);

@@ -122,6 +122,18 @@ std::optional<Pose> keepMotionGoal(const ContactModel& m, const GraphState& from
     const Projection pr = e.kind == ElementKind::Edge ? projectToEdge(o, e.index, q) : projectToFace(o, e.index, q);
     return pr.foot;
   };
+  if (!(t.b == f.b) && t.b.kind == ElementKind::Face && f.b.kind != ElementKind::Face) {
+    // From B's edge or vertex onto one of its faces: roll A about the contact until the contact
+    // normal is that face's normal there.
+    const Projection pr = projectToFace(m.b(), t.b.index, p);
+    const Vec3 nt = m.b().patches[pr.patch].normal(pr.uv.x(), pr.uv.y());
+    const Vec3 axis = n.cross(nt);
+    if (axis.norm() < 1e-9) return std::nullopt;
+    Twist tw;
+    tw.rotation = std::atan2(axis.norm(), n.dot(nt)) * axis.normalized();
+    tw.pivot = p;
+    return applyTwist(from.pose, tw);
+  }
   if (!(t.b == f.b)) {
     Vec3 d = nearestOn(m.b(), t.b, p) - p;
     d -= d.dot(n) * n;

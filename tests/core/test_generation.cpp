@@ -1,0 +1,49 @@
+// Generation (Alg. 1) on a hand-checkable scene: a sphere resting on the slab's top face reaches every
+// edge and vertex of that face (slide there, then the contact moves onto the bounding element), and a
+// run cancelled after the seed's expansion is a consistent partial graph that verify accepts.
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "graph/audit.h"
+#include "graph/generator.h"
+#include "test_helpers.h"
+
+namespace catlas {
+namespace {
+
+TEST(Generation, SphereOnTheSlabReachesEveryEdgeAndVertexOfTheTopFace) {
+  const Scene s = test::loadSample("sphere_on_slab");
+  const ContactModel model(s.a, s.b, s.tolerance);
+  GenerationControl control;
+  int reports = 0;
+  control.progress = [&](const GenerationProgress& p, const ContactGraph&) {
+    ++reports;
+    EXPECT_GE(p.states, 1);
+    control.cancel = true;  // stop after the seed's expansion
+  };
+  const std::vector<SeedState> seeds{{parseContactFormation(s.seeds[0].cf, s.a, s.b), poseFromVector(*s.seeds[0].pose)}};
+  const ContactGraph g = generateGraph(model, seeds, GenerationParameters{}, &control);
+  EXPECT_EQ(reports, 1);
+  EXPECT_TRUE(g.partial);
+  std::set<std::string> cfs;
+  for (const GraphState& st : g.states) cfs.insert(st.cf.text(s.a, s.b));
+  EXPECT_EQ(cfs, (std::set<std::string>{"{(fA0-P-fB0,1)}", "{(fA0-P-eB0,1)}", "{(fA0-P-eB1,1)}", "{(fA0-P-eB2,1)}",
+                                        "{(fA0-P-eB3,1)}", "{(fA0-P-vB0,1)}", "{(fA0-P-vB1,1)}", "{(fA0-P-vB2,1)}",
+                                        "{(fA0-P-vB3,1)}"}));
+  EXPECT_TRUE(g.states[0].seed);
+  EXPECT_EQ(g.stats.hypothesized, 8);
+  // Every new state hangs off the seed, by a recorded motion from its pose to theirs.
+  EXPECT_EQ(g.arcs.size(), 8u);
+  for (const GraphArc& arc : g.arcs) {
+    EXPECT_EQ(arc.from, 0);
+    ASSERT_GE(arc.poses.size(), 2u);
+    EXPECT_TRUE(arc.poses.front().isApprox(g.states[0].pose));
+    EXPECT_TRUE(arc.poses.back().isApprox(g.states[arc.to].pose));
+  }
+  const VerifyReport v = verifyGraph(model, g);
+  EXPECT_TRUE(v.failures.empty()) << v.failures.front();
+}
+
+}  // namespace
+}  // namespace catlas
