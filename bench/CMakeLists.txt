@@ -1,1 +1,3 @@
-# Google Benchmark targets arrive with the contact geometry (issue 3).
+# Google Benchmark targets (not part of ctest): bench/run.sh builds Release and runs them.
+add_executable(catlas_bench bench_contact.cpp)
+target_link_libraries(catlas_bench PRIVATE catlas_core benchmark::benchmark)
