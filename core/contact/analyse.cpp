@@ -298,7 +298,7 @@ struct Analyser {
       return (q.array() >= (lo - pad).array()).all() && (q.array() <= (hi + pad).array()).all();
     };
     // A few hundred points decide "has area" and outline it well enough.
-    const size_t strideA = std::max<size_t>(1, fromA.size() / 200), strideB = std::max<size_t>(1, fromB.size() / 200);
+    const size_t strideA = std::max<size_t>(1, fromA.size() / 200);
     for (size_t i = 0; i < fromA.size(); i += strideA)
       if (inBox(fromA[i], loB, hiB) && onElement(false, eb, fromA[i], eps)) inside.push_back(fromA[i]);
     std::vector<Vec3> nearB;
@@ -465,7 +465,7 @@ struct Analyser {
           if ((sol.pa - sol.pb).norm() > 2 * m.candidateRadius() + std::abs(sol.gap)) continue;
           const LocalCone ca = coneAt(ea.f, sol.xa.data(), m.stars(true)), cb = coneAt(eb.f, sol.xb.data(), m.stars(false));
           if (!conesCompatible(ca, cb, sol.normal, 1e-6)) continue;
-          cands.push_back({ea.f, eb.f, sol});
+          cands.push_back({ea.f, eb.f, sol, ContactType::Point, false, {}, 0, false});
         }
     }
     out.depth = crossingDepth;

@@ -27,7 +27,7 @@ struct SurfaceSample {
 struct PatchGrid {
   int first = 0;  // index of the patch's first sample
   int nu = 0, nv = 0;
-  Vec3 boxMin, boxMax;  // of the samples, in the object's frame
+  Vec3 boxMin = Vec3::Zero(), boxMax = Vec3::Zero();  // of the samples, in the object's frame
   int at(int i, int j) const { return first + j * (nu + 1) + i; }
 };
 
@@ -35,6 +35,8 @@ struct EdgePieceRef {
   int edge = -1, piece = -1;
 };
 
+// Not for concurrent use: evaluating the objects' formulas (muparser) keeps state in the objects. Each
+// thread works on its own copy of the objects and builds its own model (Object is copyable).
 class ContactModel {
  public:
   ContactModel(const Object& a, const Object& b, double relativeTolerance = kDefaultRelativeTolerance);

@@ -93,6 +93,7 @@ struct Generation {
         linked = true;
         break;
       }
+      if (cancelled()) return;  // an interrupted connection test proves nothing: add no node
       if (!linked) {
         // No node of CF_h yet, or a new CF_h-connected region (Alg. 1 lines 8-9 and 17-18).
         const int id = addState(h.cf, tr.reached, tr.analysis, false, graphIndex);
@@ -116,6 +117,7 @@ struct Generation {
     settings.step = stepSizeFor(m, params);
     settings.M = params.M;
     settings.N = params.N;
+    settings.cancel = control ? &control->cancel : nullptr;
     for (size_t k = 0; k < seeds.size() && !cancelled(); ++k) {
       addSeed(seeds[k], int(k));
       while (head < queue.size() && !cancelled()) {

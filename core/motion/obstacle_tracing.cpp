@@ -39,6 +39,7 @@ bool sameElement(const ElementRef& a, const ElementRef& b) { return a.kind == b.
 
 StepOutcome tryPossibleStepMotions(const TraceProblem& pb, const TracePoint& p, const Pose& to) {
   StepOutcome out;
+  if (pb.cancelled()) return out;
   const ContactModel& m = *pb.model;
   // Plain slidingA (a translation on a flat face), then combined with a rotation either way about the
   // axis through the contact point normal to the contact plane.
@@ -71,7 +72,7 @@ StepOutcome tryPossibleStepMotions(const TraceProblem& pb, const TracePoint& p, 
 }
 
 bool changeHere(const TraceProblem& pb, TracePoint& p, std::vector<Pose>& path) {
-  if (pb.target == pb.keep) return false;
+  if (pb.target == pb.keep || pb.cancelled()) return false;
   RealiseOptions opt;
   opt.starts = 1;
   opt.iterations = 60;

@@ -6,6 +6,7 @@
 // the path tau is the projected straight line to the goal; "left" and "right" are the two senses of
 // the manifold direction across tau. Loop bounds: M re-encounters of the first obstacle after others,
 // N collisions with the first obstacle alone. FindNewStart turns A about the contact normal.
+#include <atomic>
 #include <vector>
 
 #include "motion/compliant_motion.h"
@@ -19,6 +20,8 @@ struct TraceProblem {
   Pose goal;               // a configuration with CF_h (from realise)
   StepSize step;
   int M = 4, N = 400;
+  const std::atomic<bool>* cancel = nullptr;  // a set flag ends every loop at its next step
+  bool cancelled() const { return cancel && cancel->load(); }
 };
 
 struct TracePoint {

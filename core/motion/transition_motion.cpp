@@ -88,6 +88,7 @@ bool cfConnected(const ContactModel& m, const ContactFormation& cf, const Pose& 
   std::vector<Pose> steps;
   int budget = settings.N;
   while (budget-- > 0) {
+    if (settings.cancel && settings.cancel->load()) return false;
     if (stepDistance(p.pose, b, pb.step) <= 1.0) {
       if (path) *path = steps;
       return true;
@@ -157,7 +158,74 @@ std::optional<Pose> keepMotionGoal(const ContactModel& m, const GraphState& from
   return std::nullopt;
 }
 
+// One guided step of the keep motion for the change f -> t: the contact of f moves towards t's new
+// element. On B's side A slides (a translation along B's tangent plane, slidingA); on A's side A turns
+// about the contact point so that A's surface towards the new element comes down onto B (the contact
+// point of A moves: slidingB with rotation); from B's edge or vertex onto a face A rolls about it.
+std::optional<Twist> guidedStep(const ContactModel& m, const TracePoint& p, const PrincipalContact& f, const PrincipalContact& t,
+                                const StepSize& step) {
+  const ContactRegion* reg = nullptr;
+  for (const ContactRegion& r : p.analysis.regions)
+    if (r.pc == f) reg = &r;
+  if (!reg) return std::nullopt;
+  const Vec3 c = reg->points.front(), n = reg->normal;
+  Twist tw;
+  tw.pivot = c;
+  auto nearestB = [&](const ElementRef& e) {
+    if (e.kind == ElementKind::Vertex) return Vec3(m.b().vertices[e.index].position);
+    return (e.kind == ElementKind::Edge ? projectToEdge(m.b(), e.index, c) : projectToFace(m.b(), e.index, c)).foot;
+  };
+  if (!(t.b == f.b)) {
+    if (t.b.kind == ElementKind::Face && f.b.kind != ElementKind::Face) {
+      const Projection pr = projectToFace(m.b(), t.b.index, c);
+      const Vec3 nt = m.b().patches[pr.patch].normal(pr.uv.x(), pr.uv.y());
+      const Vec3 axis = n.cross(nt);
+      if (axis.norm() < 1e-9) return std::nullopt;
+      tw.rotation = std::min(step.angular, std::atan2(axis.norm(), n.dot(nt))) * axis.normalized();
+      return tw;
+    }
+    Vec3 d = nearestB(t.b) - c;
+    d -= d.dot(n) * n;
+    if (d.norm() < 1e-12) return std::nullopt;
+    tw.translation = std::min(step.length, d.norm()) * d.normalized();
+    return tw;
+  }
+  if (!(t.a == f.a)) {
+    const Pose inv = p.pose.inverse();
+    const Vec3 local = inv * c;
+    Vec3 target;
+    if (t.a.kind == ElementKind::Vertex) target = m.a().vertices[t.a.index].position;
+    else if (t.a.kind == ElementKind::Edge) target = projectToEdge(m.a(), t.a.index, local).foot;
+    else target = projectToFace(m.a(), t.a.index, local).foot;
+    Vec3 d = p.pose * target - c;
+    d -= d.dot(n) * n;
+    if (d.norm() < 1e-12) return std::nullopt;
+    tw.rotation = step.angular * n.cross(d.normalized());
+    return tw;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
+
+bool guidedKeepMotion(const ContactModel& m, const TraceProblem& pb, const Hypothesis& h, TracePoint& p, std::vector<Pose>& path) {
+  if (h.changedFrom.empty()) return false;
+  const PrincipalContact& f = h.changedFrom.front();
+  const PrincipalContact& t = h.changedTo.front();
+  const int maxSteps = std::min(pb.N, 200);
+  for (int k = 0; k < maxSteps; ++k) {
+    const std::optional<Twist> tw = guidedStep(m, p, f, t, pb.step);
+    if (!tw) return changeHere(pb, p, path);
+    const StepOutcome o = tryPossibleStepMotions(pb, p, applyTwist(p.pose, *tw));
+    if (o.reached) {
+      p = o.next, path.push_back(p.pose);
+      return true;
+    }
+    if (!o.ok) return changeHere(pb, p, path);
+    p = o.next, path.push_back(p.pose);
+  }
+  return false;
+}
 
 TransitionResult findTransition(const ContactModel& m, const GraphState& from, const Hypothesis& h,
                                 const TransitionSettings& settings) {
@@ -178,6 +246,7 @@ TransitionResult findTransition(const ContactModel& m, const GraphState& from, c
   pb.step = settings.step;
   pb.M = settings.M;
   pb.N = settings.N;
+  pb.cancel = settings.cancel;
   {
     TracePoint here{from.pose, startAn};
     std::vector<Pose> path;
@@ -190,7 +259,21 @@ TransitionResult findTransition(const ContactModel& m, const GraphState& from, c
       return r;
     }
   }
-  // A keep motion of CF_i to where the change can happen, along tau, tracing obstacles.
+  // A keep motion of CF_i aimed afresh at every step at where the change can happen.
+  {
+    std::vector<Pose> path;
+    TracePoint p{from.pose, startAn};
+    if (guidedKeepMotion(m, pb, h, p, path)) {
+      r.feasible = true;
+      r.reached = p.pose;
+      r.analysis = p.analysis;
+      r.motion.push_back(from.pose);
+      r.motion.insert(r.motion.end(), path.begin(), path.end());
+      r.kind = motionKind(startAn, r.analysis, from.pose, r.reached);
+      return r;
+    }
+  }
+  // The same keep motion towards a fixed goal, along tau, tracing obstacles (Alg. 2-3).
   const std::optional<Pose> goal = keepMotionGoal(m, from, h);
   if (!goal) {
     r.whyNot = "the change cannot happen here and there is no keep motion towards it";

@@ -9,6 +9,7 @@
 //    tracing (Alg. 2-3) when it is finite and blocked;
 //  - immediate rejection (Fig. 14): a kept vertex-vertex PC allows only pure rotation, which cannot
 //    slide another PC from an edge onto one of its vertices.
+#include <atomic>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,7 @@ struct TransitionSettings {
   StepSize step;
   int M = 4, N = 400;
   int realiseStarts = 3;
+  const std::atomic<bool>* cancel = nullptr;  // generation's cancel flag, checked at every step
 };
 
 TransitionResult findTransition(const ContactModel& m, const GraphState& from, const Hypothesis& h,
@@ -41,6 +43,12 @@ bool immediatelyInfeasible(const Hypothesis& h, const Object& a, const Object& b
 
 // Removal: one small step keeping `keep` that leaves exactly `keep` (the removed PCs broken).
 TransitionResult tryRemove(const ContactModel& m, const GraphState& from, const ContactFormation& keep, const StepSize& step);
+
+struct TraceProblem;
+struct TracePoint;
+// The keep motion for a change, re-aimed at every step at the changed PC's new element (slide on B,
+// turn on A, roll over B's edge); ends with the change itself where CF_i gives way. p and path advance.
+bool guidedKeepMotion(const ContactModel& m, const TraceProblem& pb, const Hypothesis& h, TracePoint& p, std::vector<Pose>& path);
 
 // Is there a CF-compliant motion between two configurations of the same CF (same CF-connected region)?
 bool cfConnected(const ContactModel& m, const ContactFormation& cf, const Pose& a, const Analysis& anA, const Pose& b,

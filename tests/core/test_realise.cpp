@@ -100,7 +100,9 @@ TEST(Realise, RealiseOfAnalyseGivesTheSameCF) {
       const auto v = poseToVector(pose);
       EXPECT_TRUE(r.ok) << sample << " " << an.cf.text(s.a, s.b) << ": " << r.message << " from pose " << v[0] << " "
                         << v[1] << " " << v[2] << " " << v[3] << " " << v[4] << " " << v[5];
-      if (r.ok) EXPECT_EQ(r.analysis.cf, an.cf);
+      if (r.ok) {
+        EXPECT_EQ(r.analysis.cf, an.cf);
+      }
       ++checked;
     }
   }
