@@ -9,3 +9,8 @@ target_compile_definitions(catlas_core_tests PRIVATE
   CATLAS_CLI="$<TARGET_FILE:catlas>")
 add_dependencies(catlas_core_tests catlas)
 gtest_discover_tests(catlas_core_tests DISCOVERY_TIMEOUT 60)
+
+# Qt Test GUI tests (the desktop tool), run under xvfb-run when it is installed.
+if(CATLAS_BUILD_GUI)
+  add_subdirectory(ui)
+endif()

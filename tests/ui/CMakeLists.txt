@@ -1,0 +1,20 @@
+# catlas_ui_tests: Qt Test GUI tests of the desktop tool. ctest runs them under `xvfb-run -a` (a real
+# X server with Mesa's llvmpipe OpenGL); without xvfb-run, on Qt's offscreen platform.
+set(CMAKE_AUTOMOC ON)
+find_package(Qt6 REQUIRED COMPONENTS Test)
+add_executable(catlas_ui_tests test_main_window.cpp)
+target_link_libraries(catlas_ui_tests PRIVATE catlas_ui Qt6::Test)
+target_compile_definitions(catlas_ui_tests PRIVATE
+  CATLAS_FIXTURES_DIR="${CMAKE_SOURCE_DIR}/tests/fixtures")
+
+find_program(XVFB_RUN xvfb-run)
+if(XVFB_RUN)
+  add_test(NAME catlas_ui_tests
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:catlas_ui_tests>)
+else()
+  add_test(NAME catlas_ui_tests COMMAND catlas_ui_tests)
+  # Qt 6.4's offscreen platform has no OpenGL, so the suite skips itself there (reported as skipped).
+  set_tests_properties(catlas_ui_tests PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
+                       SKIP_REGULAR_EXPRESSION "SKIP   : MainWindowTests::initTestCase")
+endif()
+set_tests_properties(catlas_ui_tests PROPERTIES TIMEOUT 120)

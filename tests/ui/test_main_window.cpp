@@ -1,0 +1,357 @@
+// GUI tests of contact-atlas (Qt Test, run under xvfb-run): opening every sample, bad input shown in a
+// dialog with the window left open, picking, the graph view (Graphviz layout, search, clicks linked to
+// the 3D view), background generation with cancel, and the --screenshot path.
+#include <QApplication>
+#include <QDir>
+#include <QFileInfo>
+#include <QMessageBox>
+#include <QTemporaryDir>
+#include <QMouseEvent>
+#include <QOpenGLContext>
+#include <QTest>
+#include <QWheelEvent>
+#include <QThread>
+#include <QTimer>
+#include <QtTest/QSignalSpy>
+
+#include "cf_labels.h"
+#include "contact/realise.h"
+#include "graph_layout.h"
+#include "graph_view.h"
+#include "generation_runner.h"
+#include "gui_session.h"
+#include "io/scene_file.h"
+#include "main_window.h"
+#include "scene_dock.h"
+#include "seeds_dock.h"
+#include "state_view_3d.h"
+#include "ui_resources.h"
+
+using namespace catlas;
+using namespace catlas::ui;
+
+namespace {
+
+QString samplePath(const QString& name) {
+  return QStringLiteral(CATLAS_SAMPLES_DIR "/%1/scene.yaml").arg(name);
+}
+
+QString fixturePath(const QString& name) { return QStringLiteral(CATLAS_FIXTURES_DIR "/%1").arg(name); }
+
+QStringList faceNames(const Object& o) {
+  QStringList names;
+  for (const Face& f : o.faces) names << QString::fromStdString(f.name);
+  names.sort();
+  return names;
+}
+
+QStringList sorted(QStringList names) {
+  names.sort();
+  return names;
+}
+
+// Closes the next message box that appears and records its text.
+struct MessageBoxCatcher {
+  QString text;
+  bool seen = false;
+  void arm() {
+    QTimer::singleShot(50, [this] { poll(); });
+  }
+  void poll() {
+    if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget())) {
+      text = box->text();
+      seen = true;
+      box->done(QMessageBox::Ok);
+      return;
+    }
+    QTimer::singleShot(50, [this] { poll(); });
+  }
+};
+
+struct StateSpec {
+  QString cf;
+  std::array<double, 6> start;
+};
+
+// A graph of real states of a scene: each CF realised by core from a start pose (no generator
+// involved), arcs in a chain.
+std::shared_ptr<ContactGraph> realisedGraph(const SceneDocument& doc, const std::vector<StateSpec>& specs) {
+  auto g = std::make_shared<ContactGraph>();
+  for (const StateSpec& spec : specs) {
+    const ContactFormation cf = parseContactFormation(spec.cf.toStdString(), doc.a(), doc.b());
+    const RealiseResult r = realise(doc.model(), cf, poseFromVector(spec.start));
+    if (!r.ok) continue;
+    GraphState s;
+    s.id = int(g->states.size());
+    s.cf = cf;
+    s.pose = r.pose;
+    s.regions = r.analysis.regions;
+    s.dof = contactDof(cf, doc.a(), doc.b());
+    s.seed = s.id == 0;
+    g->states.push_back(s);
+    if (s.id > 0) g->arcs.push_back({s.id - 1, s.id, "test", {}});
+  }
+  return g;
+}
+
+bool uniformColour(const QImage& image, const QRect& region) {
+  const QRgb first = image.pixel(region.topLeft());
+  for (int y = region.top(); y <= region.bottom(); y += 3)
+    for (int x = region.left(); x <= region.right(); x += 3)
+      if (image.pixel(x, y) != first) return false;
+  return true;
+}
+
+}  // namespace
+
+class MainWindowTests : public QObject {
+  Q_OBJECT
+
+ private Q_SLOTS:
+  void initTestCase();
+  void opensEverySample_data();
+  void opensEverySample();
+  void badObjectFileShowsDialogAndWindowStays_data();
+  void badObjectFileShowsDialogAndWindowStays();
+  void seedSelectionUpdates3DView();
+  void pickingNamesAnElement();
+  void orbitZoomAndFitChangeThe3DView();
+  void commandLineIsParsed();
+  void graphvizLaysOutWithEveryEngine();
+  void graphSearchHighlightsMatchingStates();
+  void clickingGraphNodeShowsStateIn3DView();
+  void generationRunsOnWorkerAndCancels();
+  void screenshotWritesNonUniformPng();
+
+ private:
+  std::unique_ptr<MainWindow> window_;
+};
+
+void MainWindowTests::initTestCase() {
+  // Qt's offscreen platform (used when xvfb-run is missing) has no OpenGL: QOpenGLWidget cannot run.
+  QOpenGLContext probe;
+  if (!probe.create()) QSKIP("no OpenGL on this platform: the GUI tests need an X server (install xvfb)");
+  window_ = std::make_unique<MainWindow>();
+  window_->resize(1400, 860);
+  window_->show();
+  QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+}
+
+void MainWindowTests::opensEverySample_data() {
+  QTest::addColumn<QString>("sample");
+  for (const char* s : {"example1", "example2", "example3", "sphere_on_slab", "cube_on_slab", "cylinder_on_slab",
+                        "sphere_in_corner"})
+    QTest::newRow(s) << QString::fromLatin1(s);
+}
+
+void MainWindowTests::opensEverySample() {
+  QFETCH(QString, sample);
+  QVERIFY2(window_->openScene(samplePath(sample)), qPrintable(window_->lastError()));
+  const Scene reference = loadSceneFile(samplePath(sample).toStdString());
+  QCOMPARE(sorted(window_->sceneDock()->listedElements(true, ElementKind::Face)), faceNames(reference.a));
+  QCOMPARE(sorted(window_->sceneDock()->listedElements(false, ElementKind::Face)), faceNames(reference.b));
+  QCOMPARE(window_->sceneDock()->listedElements(false, ElementKind::Edge).size(), int(reference.b.edges.size()));
+  QCOMPARE(window_->seedsDock()->seedCount(), int(reference.seeds.size()));
+  QVERIFY(window_->windowTitle().contains(QString::fromStdString(reference.name)));
+  QVERIFY(window_->stateView()->graphicsError().isEmpty());
+  if (sample == QLatin1String("example1")) {
+    QCOMPARE(window_->sceneDock()->listedElements(true, ElementKind::Face), (QStringList{"fA0", "fA1"}));
+    QCOMPARE(window_->sceneDock()->listedElements(false, ElementKind::Face), (QStringList{"fB0", "fB1", "fB2"}));
+  }
+}
+
+void MainWindowTests::badObjectFileShowsDialogAndWindowStays_data() {
+  QTest::addColumn<QString>("objectFile");
+  QTest::addColumn<QString>("expected");
+  QTest::newRow("syntax") << QStringLiteral("bad_syntax.yaml") << QStringLiteral("bad_syntax.yaml:");
+  QTest::newRow("unknown variable") << QStringLiteral("bad_unknown_variable.yaml") << QStringLiteral("bad_unknown_variable.yaml:");
+  QTest::newRow("division by zero") << QStringLiteral("bad_division_by_zero.yaml") << QStringLiteral("bad_division_by_zero.yaml");
+  QTest::newRow("missing object") << QString() << QStringLiteral("no_such_object.yaml");
+}
+
+void MainWindowTests::badObjectFileShowsDialogAndWindowStays() {
+  QFETCH(QString, objectFile);
+  QFETCH(QString, expected);
+  QVERIFY(window_->openScene(samplePath(QStringLiteral("sphere_on_slab"))));
+  QTemporaryDir dir;
+  QString scene = fixturePath(QStringLiteral("bad_scene_missing_object.yaml"));
+  if (!objectFile.isEmpty()) {
+    scene = dir.filePath(QStringLiteral("scene.yaml"));
+    QFile f(scene);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write(QStringLiteral("name: bad\nA: %1\nB: %2\n").arg(fixturePath(objectFile), fixturePath(QStringLiteral("sphere.yaml"))).toUtf8());
+  }
+  MessageBoxCatcher catcher;
+  catcher.arm();
+  QVERIFY(!window_->openScene(scene));
+  QVERIFY(catcher.seen);
+  QVERIFY2(catcher.text.contains(expected), qPrintable(catcher.text));
+  QVERIFY(window_->isVisible());
+  QVERIFY(window_->document());  // the previous scene stays open
+  QCOMPARE(QString::fromStdString(window_->document()->scene().name), QStringLiteral("sphere on a slab"));
+}
+
+void MainWindowTests::seedSelectionUpdates3DView() {
+  QVERIFY(window_->openScene(samplePath(QStringLiteral("sphere_in_corner"))));
+  QVERIFY(window_->showSeed(0));
+  QCOMPARE(window_->stateView()->currentCfText(), QStringLiteral("{(fA0-P-fB0,1),(fA0-P-fB1,1),(fA0-P-fB2,1)}"));
+  QVERIFY(window_->liveCfText().contains(window_->stateView()->currentCfText()));
+  QCOMPARE(window_->stateView()->currentAnalysis().regions.size(), size_t(3));
+}
+
+void MainWindowTests::pickingNamesAnElement() {
+  QVERIFY(window_->openScene(samplePath(QStringLiteral("sphere_on_slab"))));
+  StateView3D* view = window_->stateView();
+  QSignalSpy picked(view, &StateView3D::elementPicked);
+  QTest::mouseClick(view, Qt::LeftButton, {}, view->rect().center());
+  QCOMPARE(picked.count(), 1);
+  const QString description = view->lastPickDescription();
+  QVERIFY2(description.startsWith(QStringLiteral("face f")) || description.startsWith(QStringLiteral("edge e")),
+           qPrintable(description));
+  QVERIFY(description.contains(QStringLiteral(": ")));  // name, then the App. A class
+}
+
+void MainWindowTests::orbitZoomAndFitChangeThe3DView() {
+  QVERIFY(window_->openScene(samplePath(QStringLiteral("cube_on_slab"))));
+  StateView3D* view = window_->stateView();
+  const QImage fitted = view->grabFramebuffer();
+  QVERIFY(!uniformColour(fitted, fitted.rect().adjusted(20, 20, -20, -20)));
+  const QPoint c = view->rect().center();
+  QTest::mousePress(view, Qt::LeftButton, {}, c);
+  QMouseEvent move(QEvent::MouseMove, QPointF(c + QPoint(80, 30)), view->mapToGlobal(QPointF(c + QPoint(80, 30))),
+                   Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(view, &move);
+  QTest::mouseRelease(view, Qt::LeftButton, {}, c + QPoint(80, 30));
+  const QImage orbited = view->grabFramebuffer();
+  QVERIFY(orbited != fitted);
+  QWheelEvent wheel(QPointF(c), view->mapToGlobal(QPointF(c)), {}, QPoint(0, 240), Qt::NoButton, Qt::NoModifier,
+                    Qt::NoScrollPhase, false);
+  QApplication::sendEvent(view, &wheel);
+  QVERIFY(view->grabFramebuffer() != orbited);
+  QTest::keyClick(view, Qt::Key_F);  // fit: the framing is back, the orbit stays
+  QVERIFY(view->grabFramebuffer() != orbited);
+}
+
+void MainWindowTests::commandLineIsParsed() {
+  QString error;
+  const auto o = parseGuiOptions({QStringLiteral("contact-atlas"), QStringLiteral("scene.yaml"), QStringLiteral("--generate"),
+                                  QStringLiteral("--select"), QStringLiteral("3"), QStringLiteral("--screenshot"),
+                                  QStringLiteral("out.png")},
+                                 &error);
+  QVERIFY2(o, qPrintable(error));
+  QCOMPARE(o->scene, QStringLiteral("scene.yaml"));
+  QVERIFY(o->generate);
+  QCOMPARE(o->select.value_or(-1), 3);
+  QCOMPARE(o->screenshot, QStringLiteral("out.png"));
+  QVERIFY(!parseGuiOptions({QStringLiteral("contact-atlas"), QStringLiteral("--select"), QStringLiteral("x")}, &error));
+  QVERIFY(error.contains(QStringLiteral("--select")));
+}
+
+void MainWindowTests::graphvizLaysOutWithEveryEngine() {
+  const std::vector<QSizeF> sizes(4, QSizeF(60, 30));
+  const std::vector<std::pair<int, int>> arcs{{0, 1}, {1, 2}, {2, 3}, {3, 0}};
+  for (const QString& engine : layoutEngines()) {
+    const GraphLayout layout = layoutGraph(sizes, arcs, engine);
+    QVERIFY2(layout.ok, qPrintable(engine + QStringLiteral(": ") + layout.message));
+    QCOMPARE(layout.centres.size(), size_t(4));
+    QVERIFY(layout.centres[0] != layout.centres[1]);
+  }
+}
+
+void MainWindowTests::graphSearchHighlightsMatchingStates() {
+  QVERIFY(window_->openScene(samplePath(QStringLiteral("sphere_in_corner"))));
+  const auto graph = realisedGraph(*window_->document(),
+                                   {{QStringLiteral("{(fA0-P-fB0,1)}"), {1, 1.5, 1.5, 0, 0, 0}},
+                                    {QStringLiteral("{(fA0-P-fB0,1),(fA0-P-fB1,1)}"), {1, 1, 1.5, 0, 0, 0}},
+                                    {QStringLiteral("{(fA0-P-fB0,1),(fA0-P-fB1,1),(fA0-P-fB2,1)}"), {1, 1, 1, 0, 0, 0}}});
+  QCOMPARE(graph->states.size(), size_t(3));
+  window_->showGraph(graph);
+  GraphView* view = window_->graphView();
+  QCOMPARE(view->nodeCount(), 3);
+  QVERIFY(view->layoutMessage().isEmpty());
+  view->setSearchText(QStringLiteral("fB1"));
+  QCOMPARE(view->matchingStates(), (std::vector<int>{1, 2}));
+  view->setSearchText(QStringLiteral("fB2"));
+  QCOMPARE(view->matchingStates(), (std::vector<int>{2}));
+  view->setSearchText(QString());
+  QVERIFY(view->matchingStates().empty());
+}
+
+void MainWindowTests::clickingGraphNodeShowsStateIn3DView() {
+  QVERIFY(window_->openScene(samplePath(QStringLiteral("sphere_in_corner"))));
+  const auto graph = realisedGraph(*window_->document(),
+                                   {{QStringLiteral("{(fA0-P-fB0,1)}"), {1, 1.5, 1.5, 0, 0, 0}},
+                                    {QStringLiteral("{(fA0-P-fB0,1),(fA0-P-fB2,1)}"), {1, 1.5, 1, 0, 0, 0}}});
+  QCOMPARE(graph->states.size(), size_t(2));
+  window_->showGraph(graph);
+  GraphView* view = window_->graphView();
+  QSignalSpy selected(view, &GraphView::stateSelected);
+  const QPoint at = view->nodeViewportPosition(1);
+  QVERIFY(at.x() >= 0);
+  QTest::mouseClick(view->canvas()->viewport(), Qt::LeftButton, {}, at);
+  QCOMPARE(selected.count(), 1);
+  QCOMPARE(selected.front().front().toInt(), 1);
+  QCOMPARE(window_->stateView()->currentCfText(), QStringLiteral("{(fA0-P-fB0,1),(fA0-P-fB2,1)}"));
+  QCOMPARE(window_->stateDock()->shownTitle(), QStringLiteral("state 1"));
+}
+
+void MainWindowTests::generationRunsOnWorkerAndCancels() {
+  QVERIFY(window_->openScene(samplePath(QStringLiteral("sphere_on_slab"))));
+  QSignalSpy finished(window_.get(), &MainWindow::generationFinished);
+  int snapshotsOnGuiThread = 0, snapshotsElsewhere = 0;
+  const auto counter = connect(window_->generationRunner(), &GenerationRunner::progressed, this, [&](const GraphSnapshot& s) {
+    (QThread::currentThread() == qApp->thread() ? snapshotsOnGuiThread : snapshotsElsewhere) += 1;
+    QVERIFY(s.graph);
+  });
+  QVERIFY(window_->startGeneration());
+  QVERIFY(window_->isGenerating());
+  QVERIFY(!window_->startGeneration());  // one run at a time
+  // Cancel midway (a fast generator may already be done: then the graph is complete).
+  if (!finished.wait(1500)) window_->cancelGeneration();
+  QVERIFY(finished.count() == 1 || finished.wait(30000));
+  disconnect(counter);
+  QCOMPARE(snapshotsElsewhere, 0);
+  const auto graph = window_->graph();
+  QVERIFY(graph);
+  QVERIFY(!graph->states.empty());
+  for (const GraphArc& a : graph->arcs) {
+    QVERIFY(a.from >= 0 && a.from < int(graph->states.size()));
+    QVERIFY(a.to >= 0 && a.to < int(graph->states.size()));
+  }
+  QCOMPARE(window_->windowTitle().contains(QStringLiteral("partial")), graph->partial);
+  QCOMPARE(window_->graphView()->nodeCount(), int(graph->states.size()));
+  const GraphState& last = graph->states.back();
+  QVERIFY(window_->selectState(last.id));
+  QCOMPARE(window_->stateView()->currentCfText(),
+           canonicalCfText(last.cf, window_->document()->a(), window_->document()->b()));
+}
+
+void MainWindowTests::screenshotWritesNonUniformPng() {
+  QTemporaryDir dir;
+  GuiOptions options;
+  options.scene = samplePath(QStringLiteral("example3"));
+  options.screenshot = dir.filePath(QStringLiteral("shot.png"));
+  QCOMPARE(applyGuiOptions(*window_, options), 0);
+  window_->setErrorReporting(MainWindow::ErrorReporting::Dialog);
+  QVERIFY(QFileInfo(options.screenshot).size() > 0);
+  const QImage image(options.screenshot);
+  QVERIFY(!image.isNull());
+  QCOMPARE(image.size(), window_->size() * window_->devicePixelRatio());
+  const StateView3D* view = window_->stateView();
+  const QRect viewRect(view->mapTo(window_.get(), QPoint(0, 0)), view->size());
+  const QRect centreLeft(viewRect.center() - QPoint(viewRect.width() / 4, viewRect.height() / 4),
+                         QSize(viewRect.width() / 2, viewRect.height() / 2));
+  QVERIFY(!uniformColour(image, centreLeft));
+}
+
+int main(int argc, char** argv) {
+  QTemporaryDir settingsDir;
+  qputenv("XDG_CONFIG_HOME", settingsDir.path().toUtf8());
+  setDefaultSurfaceFormat();
+  QApplication app(argc, argv);
+  initApplication();
+  MainWindowTests tests;
+  return QTest::qExec(&tests, argc, argv);
+}
+
+#include "test_main_window.moc"

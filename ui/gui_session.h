@@ -1,0 +1,40 @@
+#pragma once
+// The command line of contact-atlas: [SCENE] [--generate] [--select STATE_ID] [--screenshot OUT.png]
+// [--time-limit SECONDS].
+// With --screenshot the window opens the scene, optionally generates (waiting for the worker),
+// selects the state, writes the whole window to OUT.png and the process exits.
+#include <QString>
+#include <QStringList>
+#include <optional>
+
+namespace catlas::ui {
+
+class MainWindow;
+
+struct GuiOptions {
+  QString scene;
+  bool generate = false;
+  std::optional<int> select;
+  QString screenshot;
+  double timeLimitSeconds = 0;  // > 0: cancel a generation running longer (its graph is then partial)
+};
+
+// nullopt and *error for a bad value; --help / --version (and unknown options) print and exit, as
+// QCommandLineParser::process does.
+std::optional<GuiOptions> parseGuiOptions(const QStringList& arguments, QString* error);
+
+// Applies the options to a shown window; returns the process exit code for batch (--screenshot) use:
+// 0 done, 1 the screenshot could not be written, 2 the scene could not be opened.
+int applyGuiOptions(MainWindow& window, const GuiOptions& options);
+
+// Waits (running the event loop) until a running generation finishes; with a time limit > 0 it
+// cancels the run when the limit passes and waits for the partial graph.
+void waitForGeneration(MainWindow& window, double timeLimitSeconds = 0);
+
+// Lets the window lay out and paint before it is captured.
+void settleWindow(int milliseconds = 250);
+
+// Writes the window, 3D view included, to a PNG; false when it cannot be written.
+bool saveWindowScreenshot(MainWindow& window, const QString& path);
+
+}  // namespace catlas::ui

@@ -1,0 +1,448 @@
+#include "main_window.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDir>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QIcon>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSettings>
+#include <QSplitter>
+#include <QStatusBar>
+#include <QToolBar>
+#include <iostream>
+
+#include "cf_labels.h"
+#include "contact/realise.h"
+#include "graph_view.h"
+#include "io/input_error.h"
+#include "scene_dock.h"
+#include "seeds_dock.h"
+#include "state_view_3d.h"
+#include "window_capture.h"
+
+namespace catlas::ui {
+namespace {
+
+constexpr int kMaxRecentFiles = 8;
+constexpr int kLiveGraphIntervalMs = 400;
+const QString kRecentKey = QStringLiteral("recentFiles");
+
+// A above B (boxes apart), for a scene whose seeds could not be realised: a view placement only.
+Pose abovePose(const SceneDocument& doc) {
+  const Vec3 centreA = (doc.a().boxMin + doc.a().boxMax) / 2, centreB = (doc.b().boxMin + doc.b().boxMax) / 2;
+  Pose p = Pose::Identity();
+  p.translation() = Vec3(centreB.x() - centreA.x(), centreB.y() - centreA.y(),
+                         doc.b().boxMax.z() - doc.a().boxMin.z() + 0.1 * doc.a().size());
+  return p;
+}
+
+const GraphState* findStateById(const ContactGraph& g, int id) {
+  for (const GraphState& s : g.states)
+    if (s.id == id) return &s;
+  return nullptr;
+}
+
+}  // namespace
+
+MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), runner_(new GenerationRunner(this)) {
+  setWindowIcon(QIcon(QStringLiteral(":/icons/contact-atlas.svg")));
+  stateView_ = new StateView3D;
+  graphView_ = new GraphView;
+  splitter_ = new QSplitter(Qt::Horizontal);
+  splitter_->addWidget(stateView_);
+  splitter_->addWidget(graphView_);
+  splitter_->setStretchFactor(0, 1);
+  splitter_->setStretchFactor(1, 1);
+  setCentralWidget(splitter_);
+  createActions();
+  createMenus();
+  createToolBar();
+  createDocks();
+  createStatusBar();
+  connectViews();
+  restoreSettings();
+  updateTitle();
+}
+
+MainWindow::~MainWindow() {
+  runner_->cancel();
+  runner_->waitForFinished();
+}
+
+void MainWindow::createActions() {
+  openAction_ = new QAction(QIcon::fromTheme(QStringLiteral("document-open")), tr("&Open scene\u2026"), this);
+  openAction_->setShortcut(QKeySequence::Open);
+  connect(openAction_, &QAction::triggered, this, &MainWindow::openSceneDialog);
+  generateAction_ = new QAction(QIcon::fromTheme(QStringLiteral("system-run")), tr("&Generate graph"), this);
+  generateAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_G));
+  connect(generateAction_, &QAction::triggered, this, &MainWindow::startGeneration);
+  cancelAction_ = new QAction(QIcon::fromTheme(QStringLiteral("process-stop")), tr("&Cancel generation"), this);
+  cancelAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Period));
+  cancelAction_->setEnabled(false);
+  connect(cancelAction_, &QAction::triggered, this, &MainWindow::cancelGeneration);
+  fitAction_ = new QAction(QIcon::fromTheme(QStringLiteral("zoom-fit-best")), tr("&Fit 3D view"), this);
+  fitAction_->setShortcut(QKeySequence(Qt::Key_F));
+  connect(fitAction_, &QAction::triggered, stateView_, &StateView3D::fitView);
+  fitGraphAction_ = new QAction(tr("Fit &graph"), this);
+  fitGraphAction_->setShortcut(QKeySequence(Qt::SHIFT | Qt::Key_F));
+  connect(fitGraphAction_, &QAction::triggered, graphView_, &GraphView::fitGraph);
+  screenshotAction_ = new QAction(tr("Save &screenshot\u2026"), this);
+  screenshotAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
+  connect(screenshotAction_, &QAction::triggered, this, &MainWindow::saveScreenshotDialog);
+  quitAction_ = new QAction(tr("&Quit"), this);
+  quitAction_->setShortcut(QKeySequence::Quit);
+  connect(quitAction_, &QAction::triggered, this, &QWidget::close);
+}
+
+void MainWindow::createMenus() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  file->addAction(openAction_);
+  recentMenu_ = file->addMenu(tr("Open &recent"));
+  file->addSeparator();
+  file->addAction(screenshotAction_);
+  file->addSeparator();
+  file->addAction(quitAction_);
+  QMenu* graph = menuBar()->addMenu(tr("&Graph"));
+  graph->addAction(generateAction_);
+  graph->addAction(cancelAction_);
+  viewMenu_ = menuBar()->addMenu(tr("&View"));
+  viewMenu_->addAction(fitAction_);
+  viewMenu_->addAction(fitGraphAction_);
+  viewMenu_->addSeparator();
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(tr("&About Contact Atlas"), this, &MainWindow::showAbout);
+  help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
+  rebuildRecentMenu();
+}
+
+void MainWindow::createToolBar() {
+  QToolBar* bar = addToolBar(tr("Main"));
+  bar->setObjectName(QStringLiteral("MainToolBar"));
+  bar->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+  bar->addAction(openAction_);
+  bar->addAction(generateAction_);
+  bar->addAction(cancelAction_);
+  bar->addAction(fitAction_);
+  viewMenu_->addAction(bar->toggleViewAction());
+}
+
+void MainWindow::createDocks() {
+  sceneDock_ = new SceneDock(this);
+  seedsDock_ = new SeedsDock(this);
+  stateDock_ = new StateDock(this);
+  addDockWidget(Qt::LeftDockWidgetArea, sceneDock_);
+  addDockWidget(Qt::LeftDockWidgetArea, seedsDock_);
+  addDockWidget(Qt::RightDockWidgetArea, stateDock_);
+  for (QDockWidget* d : {static_cast<QDockWidget*>(sceneDock_), static_cast<QDockWidget*>(seedsDock_),
+                         static_cast<QDockWidget*>(stateDock_)})
+    viewMenu_->addAction(d->toggleViewAction());
+  resizeDocks({sceneDock_, stateDock_}, {300, 320}, Qt::Horizontal);
+}
+
+void MainWindow::createStatusBar() {
+  cfLabel_ = new QLabel(tr("no scene"));
+  cfLabel_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  progressLabel_ = new QLabel;
+  progressBar_ = new QProgressBar;
+  progressBar_->setRange(0, 0);
+  progressBar_->setMaximumWidth(140);
+  cancelButton_ = new QPushButton(tr("Cancel"));
+  connect(cancelButton_, &QPushButton::clicked, this, &MainWindow::cancelGeneration);
+  statusBar()->addPermanentWidget(progressLabel_);
+  statusBar()->addPermanentWidget(progressBar_);
+  statusBar()->addPermanentWidget(cancelButton_);
+  statusBar()->addPermanentWidget(cfLabel_);
+  setGenerating(false);
+}
+
+void MainWindow::connectViews() {
+  connect(graphView_, &GraphView::stateSelected, this, &MainWindow::selectState);
+  connect(stateView_, &StateView3D::elementPicked, this, [this](const QString& d) {
+    statusBar()->showMessage(d.isEmpty() ? tr("nothing picked") : d);
+  });
+  connect(sceneDock_, &SceneDock::elementActivated, this, [this](const QString& d) { statusBar()->showMessage(d); });
+  connect(seedsDock_, &SeedsDock::seedActivated, this, &MainWindow::showSeed);
+  connect(seedsDock_, &SeedsDock::addShownStateRequested, this, &MainWindow::addShownStateAsSeed);
+  connect(seedsDock_, &SeedsDock::addTypedCfRequested, this, &MainWindow::addTypedSeed);
+  connect(seedsDock_, &SeedsDock::removeRequested, this, &MainWindow::removeSeed);
+  connect(runner_, &GenerationRunner::progressed, this, &MainWindow::onGenerationProgress);
+  connect(runner_, &GenerationRunner::finished, this, &MainWindow::onGenerationFinished);
+  connect(runner_, &GenerationRunner::failed, this, &MainWindow::onGenerationFailed);
+  liveGraphTimer_.setSingleShot(true);
+  liveGraphTimer_.setInterval(kLiveGraphIntervalMs);
+  connect(&liveGraphTimer_, &QTimer::timeout, this, &MainWindow::refreshLiveGraph);
+}
+
+void MainWindow::restoreSettings() {
+  QSettings settings;
+  if (!restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray())) resize(1440, 880);
+  restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+  const QByteArray split = settings.value(QStringLiteral("window/splitter")).toByteArray();
+  if (split.isEmpty() || !splitter_->restoreState(split)) splitter_->setSizes({600, 500});
+}
+
+void MainWindow::closeEvent(QCloseEvent* e) {
+  runner_->cancel();
+  QSettings settings;
+  settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
+  settings.setValue(QStringLiteral("window/state"), saveState());
+  settings.setValue(QStringLiteral("window/splitter"), splitter_->saveState());
+  QMainWindow::closeEvent(e);
+}
+
+void MainWindow::reportError(const QString& title, const QString& message) {
+  lastError_ = message;
+  statusBar()->showMessage(title + QStringLiteral(": ") + message);
+  if (errorReporting_ == ErrorReporting::StandardError) std::cerr << "contact-atlas: " << message.toStdString() << "\n";
+  else QMessageBox::critical(this, title, message);
+}
+
+// ---- scenes -------------------------------------------------------------------------------------
+
+void MainWindow::openSceneDialog() {
+  const QString dir = QFileInfo(QSettings().value(kRecentKey).toStringList().value(0)).absolutePath();
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open scene"), dir, tr("Scene files (*.yaml *.yml)"));
+  if (!path.isEmpty()) openScene(path);
+}
+
+bool MainWindow::openScene(const QString& path) {
+  try {
+    auto doc = SceneDocument::open(path.toStdString());
+    std::vector<SeedEntry> seeds;
+    for (const SeedState& s : doc->sceneSeeds()) seeds.push_back(realiseSeed(*doc, s));
+    setDocument(std::move(doc), std::move(seeds));
+  } catch (const InputError& e) {
+    reportError(tr("Cannot open scene"), QString::fromStdString(e.what()));
+    return false;
+  } catch (const std::exception& e) {
+    reportError(tr("Cannot open scene"), QStringLiteral("%1: %2").arg(path, QString::fromStdString(e.what())));
+    return false;
+  }
+  addRecentFile(QFileInfo(path).absoluteFilePath());
+  statusBar()->showMessage(tr("Opened %1").arg(path), 5000);
+  return true;
+}
+
+void MainWindow::setDocument(std::shared_ptr<SceneDocument> doc, std::vector<SeedEntry> seeds) {
+  runner_->cancel();
+  runner_->waitForFinished();
+  doc_ = std::move(doc);
+  seeds_ = std::move(seeds);
+  graph_.reset();
+  pendingSnapshot_ = {};
+  stateView_->setDocument(doc_);
+  graphView_->setDocument(doc_);
+  sceneDock_->setDocument(doc_.get());
+  refreshSeeds();
+  showInitialState();
+  stateView_->fitView();
+  updateTitle();
+}
+
+void MainWindow::showInitialState() {
+  for (size_t i = 0; i < seeds_.size(); ++i)
+    if (seeds_[i].realised.ok) {
+      showSeed(int(i));
+      return;
+    }
+  if (!seeds_.empty() && seeds_.front().seed.pose) {
+    showSeed(0);
+    return;
+  }
+  const Pose pose = abovePose(*doc_);
+  showShownState({tr("A above B (no realised seed)"), std::nullopt, -1, pose, doc_->analyseAt(pose)});
+}
+
+void MainWindow::addRecentFile(const QString& path) {
+  QSettings settings;
+  QStringList files = settings.value(kRecentKey).toStringList();
+  files.removeAll(path);
+  files.prepend(path);
+  while (files.size() > kMaxRecentFiles) files.removeLast();
+  settings.setValue(kRecentKey, files);
+  rebuildRecentMenu();
+}
+
+void MainWindow::rebuildRecentMenu() {
+  recentMenu_->clear();
+  const QStringList files = QSettings().value(kRecentKey).toStringList();
+  for (const QString& f : files)
+    recentMenu_->addAction(QFileInfo(f).dir().dirName() + QLatin1Char('/') + QFileInfo(f).fileName(), this,
+                           [this, f] { openScene(f); });
+  recentMenu_->setEnabled(!files.isEmpty());
+}
+
+void MainWindow::saveScreenshotDialog() {
+  const QString path = QFileDialog::getSaveFileName(this, tr("Save screenshot"), QString(), tr("PNG images (*.png)"));
+  if (path.isEmpty()) return;
+  if (!captureWindow(this).save(path)) reportError(tr("Cannot save screenshot"), tr("could not write %1").arg(path));
+}
+
+void MainWindow::showAbout() {
+  QMessageBox::about(this, tr("About Contact Atlas"),
+                     tr("<b>Contact Atlas</b> %1<br>Contact state graphs between 3D curved objects, after Tang &amp; "
+                        "Xiao, \u201cAutomatic Generation of High-level Contact State Space between 3D Curved "
+                        "Objects\u201d (IJRR 2008).")
+                         .arg(QCoreApplication::applicationVersion()));
+}
+
+void MainWindow::updateTitle() {
+  QString title = tr("Contact Atlas");
+  if (doc_) title += QStringLiteral(" \u2014 ") + QString::fromStdString(doc_->scene().name);
+  if (graph_) title += graph_->partial ? tr(" \u2014 partial graph") : tr(" \u2014 %1 states").arg(graph_->states.size());
+  setWindowTitle(title);
+}
+
+QString MainWindow::liveCfText() const { return cfLabel_->text(); }
+
+// ---- shown state ---------------------------------------------------------------------------------
+
+void MainWindow::showShownState(const ShownState& state) {
+  stateView_->showState(state.pose, state.analysis, state.title);
+  stateDock_->showState(state, *doc_);
+  const QString live = canonicalCfText(state.analysis.cf, doc_->a(), doc_->b());
+  cfLabel_->setText(state.analysis.penetration ? tr("penetration (depth %1)").arg(state.analysis.depth)
+                                               : tr("CF %1").arg(live));
+}
+
+bool MainWindow::selectState(int stateId) {
+  const GraphState* s = graph_ ? findStateById(*graph_, stateId) : nullptr;
+  if (!s) return false;
+  const QString title = tr("state %1%2").arg(stateId).arg(s->seed ? tr(" (seed)") : QString());
+  showShownState({title, s->cf, s->dof, s->pose, doc_->analyseAt(s->pose)});
+  graphView_->highlightState(stateId);
+  return true;
+}
+
+bool MainWindow::showSeed(int index) {
+  if (!doc_ || index < 0 || index >= int(seeds_.size())) return false;
+  const SeedEntry& e = seeds_[size_t(index)];
+  const Pose pose = e.realised.ok ? e.realised.pose : e.seed.pose.value_or(abovePose(*doc_));
+  const QString title = e.realised.ok ? tr("seed %1").arg(index + 1) : tr("seed %1 (not realised)").arg(index + 1);
+  showShownState({title, e.seed.cf, contactDof(e.seed.cf, doc_->a(), doc_->b()), pose, doc_->analyseAt(pose)});
+  seedsDock_->setCurrentSeed(index);
+  return true;
+}
+
+// ---- seeds ---------------------------------------------------------------------------------------
+
+void MainWindow::refreshSeeds() { seedsDock_->setSeeds(seeds_, doc_.get()); }
+
+void MainWindow::addShownStateAsSeed() {
+  if (!doc_) return;
+  const Analysis& a = stateView_->currentAnalysis();
+  if (a.penetration || a.cf.empty()) {
+    reportError(tr("Cannot add seed"), tr("the shown pose is not a contact state (no contact, or penetration)"));
+    return;
+  }
+  seeds_.push_back(realiseSeed(*doc_, SeedState{a.cf, stateView_->currentPose()}));
+  refreshSeeds();
+}
+
+void MainWindow::addTypedSeed(const QString& cfText) {
+  if (!doc_) return;
+  try {
+    const ContactFormation cf = parseContactFormation(cfText.toStdString(), doc_->a(), doc_->b());
+    seeds_.push_back(realiseSeed(*doc_, SeedState{cf, stateView_->currentPose()}));
+  } catch (const std::exception& e) {
+    reportError(tr("Cannot add seed"), QString::fromStdString(e.what()));
+    return;
+  }
+  refreshSeeds();
+  if (!seeds_.back().realised.ok)
+    statusBar()->showMessage(tr("seed not realised: %1").arg(QString::fromStdString(seeds_.back().realised.message)));
+  showSeed(int(seeds_.size()) - 1);
+}
+
+void MainWindow::removeSeed(int index) {
+  if (index < 0 || index >= int(seeds_.size())) return;
+  seeds_.erase(seeds_.begin() + index);
+  refreshSeeds();
+}
+
+// ---- generation ----------------------------------------------------------------------------------
+
+bool MainWindow::startGeneration() {
+  if (!doc_) {
+    reportError(tr("Cannot generate"), tr("open a scene first"));
+    return false;
+  }
+  if (seeds_.empty()) {
+    reportError(tr("Cannot generate"), tr("the scene has no seed states: add one in the Seeds dock"));
+    return false;
+  }
+  if (!runner_->start(doc_, generatorSeeds(seeds_), doc_->generationParameters())) return false;
+  graph_.reset();
+  setGenerating(true);
+  updateProgressLabel({});
+  updateTitle();
+  return true;
+}
+
+void MainWindow::cancelGeneration() {
+  runner_->cancel();
+  cancelButton_->setEnabled(false);
+  progressLabel_->setText(progressLabel_->text() + tr(" \u2014 cancelling\u2026"));
+}
+
+void MainWindow::setGenerating(bool running) {
+  generateAction_->setEnabled(!running);
+  cancelAction_->setEnabled(running);
+  progressBar_->setVisible(running);
+  cancelButton_->setVisible(running);
+  cancelButton_->setEnabled(running);
+  if (!running) liveGraphTimer_.stop();
+}
+
+void MainWindow::updateProgressLabel(const GenerationProgress& p) {
+  progressLabel_->setText(tr("%1 states, %2 hypotheses, queue %3, %4 s")
+                              .arg(p.states)
+                              .arg(p.hypotheses)
+                              .arg(p.queue)
+                              .arg(p.elapsed, 0, 'f', 1));
+}
+
+void MainWindow::onGenerationProgress(const GraphSnapshot& snapshot) {
+  if (!runner_->isRunning()) return;  // a late snapshot of a finished run
+  pendingSnapshot_ = snapshot;
+  updateProgressLabel(snapshot.progress);
+  if (!liveGraphTimer_.isActive()) liveGraphTimer_.start();
+}
+
+void MainWindow::refreshLiveGraph() {
+  if (!pendingSnapshot_.graph || !runner_->isRunning()) return;
+  graphView_->setGraph(pendingSnapshot_.graph);
+}
+
+void MainWindow::showGraph(std::shared_ptr<const ContactGraph> graph) {
+  graph_ = std::move(graph);
+  graphView_->setGraph(graph_);
+  updateTitle();
+  if (graph_ && !graph_->states.empty()) selectState(graph_->states.front().id);
+}
+
+void MainWindow::onGenerationFinished(const GraphSnapshot& snapshot) {
+  setGenerating(false);
+  pendingSnapshot_ = {};
+  showGraph(snapshot.graph);
+  updateProgressLabel(snapshot.progress);
+  const QString how = graph_->partial ? tr("cancelled: partial graph") : tr("done");
+  progressLabel_->setText(progressLabel_->text() + QStringLiteral(" \u2014 ") + how);
+  statusBar()->showMessage(tr("Generation %1").arg(how));
+  Q_EMIT generationFinished();
+}
+
+void MainWindow::onGenerationFailed(const QString& message) {
+  setGenerating(false);
+  reportError(tr("Generation failed"), message);
+  Q_EMIT generationFinished();
+}
+
+}  // namespace catlas::ui

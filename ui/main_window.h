@@ -1,0 +1,128 @@
+#pragma once
+// The main window of contact-atlas: the 3D state view and the graph view side by side (a splitter),
+// docks for the scene's elements, the seeds and the shown state, menus, a toolbar, recent files
+// (QSettings), and a status bar with the live CF and the generation progress. Bad input never closes
+// it: every error goes to a dialog (or to stderr in batch mode).
+#include <QMainWindow>
+#include <QTimer>
+#include <memory>
+#include <vector>
+
+#include "generation_runner.h"
+#include "scene_document.h"
+#include "seed_list.h"
+#include "state_dock.h"
+
+class QAction;
+class QLabel;
+class QMenu;
+class QProgressBar;
+class QPushButton;
+class QSplitter;
+
+namespace catlas::ui {
+
+class GraphView;
+class SceneDock;
+class SeedsDock;
+class StateView3D;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+ public:
+  enum class ErrorReporting { Dialog, StandardError };
+
+  explicit MainWindow(QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  bool openScene(const QString& path);
+  bool startGeneration();
+  void cancelGeneration();
+  bool isGenerating() const { return runner_->isRunning(); }
+  bool selectState(int stateId);
+  // Shows a graph of this scene (a finished generation's, or one read from a file).
+  void showGraph(std::shared_ptr<const ContactGraph> graph);
+  bool showSeed(int index);
+  void setErrorReporting(ErrorReporting mode) { errorReporting_ = mode; }
+  QString lastError() const { return lastError_; }
+
+  const SceneDocument* document() const { return doc_.get(); }
+  std::shared_ptr<const ContactGraph> graph() const { return graph_; }
+  bool graphIsPartial() const { return graph_ && graph_->partial; }
+  QString liveCfText() const;
+  StateView3D* stateView() const { return stateView_; }
+  GraphView* graphView() const { return graphView_; }
+  SceneDock* sceneDock() const { return sceneDock_; }
+  SeedsDock* seedsDock() const { return seedsDock_; }
+  StateDock* stateDock() const { return stateDock_; }
+  GenerationRunner* generationRunner() const { return runner_; }
+
+ Q_SIGNALS:
+  void generationFinished();
+
+ protected:
+  void closeEvent(QCloseEvent* e) override;
+
+ private:
+  void createActions();
+  void createMenus();
+  void createToolBar();
+  void createDocks();
+  void createStatusBar();
+  void connectViews();
+  void restoreSettings();
+
+  void openSceneDialog();
+  void addRecentFile(const QString& path);
+  void rebuildRecentMenu();
+  void saveScreenshotDialog();
+  void showAbout();
+  void reportError(const QString& title, const QString& message);
+
+  void setDocument(std::shared_ptr<SceneDocument> doc, std::vector<SeedEntry> seeds);
+  void showShownState(const ShownState& state);
+  void showInitialState();
+  void refreshSeeds();
+  void addShownStateAsSeed();
+  void addTypedSeed(const QString& cfText);
+  void removeSeed(int index);
+
+  void onGenerationProgress(const GraphSnapshot& snapshot);
+  void onGenerationFinished(const GraphSnapshot& snapshot);
+  void onGenerationFailed(const QString& message);
+  void refreshLiveGraph();
+  void setGenerating(bool running);
+  void updateProgressLabel(const GenerationProgress& p);
+  void updateTitle();
+
+  std::shared_ptr<SceneDocument> doc_;
+  std::vector<SeedEntry> seeds_;
+  std::shared_ptr<const ContactGraph> graph_;
+  GraphSnapshot pendingSnapshot_;
+  QTimer liveGraphTimer_;
+  GenerationRunner* runner_;
+  ErrorReporting errorReporting_ = ErrorReporting::Dialog;
+  QString lastError_;
+
+  QSplitter* splitter_ = nullptr;
+  StateView3D* stateView_ = nullptr;
+  GraphView* graphView_ = nullptr;
+  SceneDock* sceneDock_ = nullptr;
+  SeedsDock* seedsDock_ = nullptr;
+  StateDock* stateDock_ = nullptr;
+  QLabel* cfLabel_ = nullptr;
+  QLabel* progressLabel_ = nullptr;
+  QProgressBar* progressBar_ = nullptr;
+  QPushButton* cancelButton_ = nullptr;
+  QMenu* recentMenu_ = nullptr;
+  QMenu* viewMenu_ = nullptr;
+  QAction* openAction_ = nullptr;
+  QAction* generateAction_ = nullptr;
+  QAction* cancelAction_ = nullptr;
+  QAction* fitAction_ = nullptr;
+  QAction* fitGraphAction_ = nullptr;
+  QAction* screenshotAction_ = nullptr;
+  QAction* quitAction_ = nullptr;
+};
+
+}  // namespace catlas::ui

@@ -1,0 +1,21 @@
+#include "seed_list.h"
+
+namespace catlas::ui {
+
+SeedEntry realiseSeed(const SceneDocument& doc, const SeedState& seed) {
+  SeedEntry entry{seed, {}};
+  entry.realised = seed.pose ? realise(doc.model(), seed.cf, *seed.pose) : realiseAnywhere(doc.model(), seed.cf);
+  return entry;
+}
+
+std::vector<SeedState> generatorSeeds(const std::vector<SeedEntry>& entries) {
+  std::vector<SeedState> seeds;
+  for (const SeedEntry& e : entries) {
+    SeedState s = e.seed;
+    if (e.realised.ok) s.pose = e.realised.pose;
+    seeds.push_back(std::move(s));
+  }
+  return seeds;
+}
+
+}  // namespace catlas::ui
