@@ -26,6 +26,7 @@ struct Solve {
   const ContactModel& m;
   std::vector<PCCondition> conds;
   Pose base;
+  bool translationOnly = false;  // keep A's orientation (restore contacts by moving A only)
 
   Eigen::VectorXd residual(const Eigen::VectorXd& z) {
     std::vector<double> params(z.data() + 6, z.data() + z.size());
@@ -61,6 +62,7 @@ struct Solve {
         zp[k] += h, zm[k] -= h;
         J.col(k) = (residual(zp) - residual(zm)) / (2 * h);
       }
+      if (translationOnly) J.middleCols<3>(3).setZero();
       residual(z);  // restore the parameters of z
       const Eigen::MatrixXd JtJ = J.transpose() * J;
       const Eigen::VectorXd g = J.transpose() * F;
@@ -108,8 +110,9 @@ Pose perturbed(const Pose& p, std::mt19937& rng, double transScale) {
 
 }  // namespace
 
-double solveConditions(const ContactModel& m, std::vector<PCCondition>& conds, Pose& pose, int iterations) {
-  Solve solve{m, std::move(conds), pose};
+double solveConditions(const ContactModel& m, std::vector<PCCondition>& conds, Pose& pose, int iterations,
+                       bool translationOnly) {
+  Solve solve{m, std::move(conds), pose, translationOnly};
   const double res = solve.run(pose, iterations);
   conds = std::move(solve.conds);
   return res;

@@ -34,7 +34,8 @@ struct PCCondition;
 // Solves the conditions from pose by Levenberg-Marquardt with minimum-norm steps (the pose moves as
 // little as the conditions need); pose and the conditions' parameters are updated. Returns the final
 // residual (length scale units).
-double solveConditions(const ContactModel& model, std::vector<PCCondition>& conds, Pose& pose, int iterations);
+double solveConditions(const ContactModel& model, std::vector<PCCondition>& conds, Pose& pose, int iterations,
+                       bool translationOnly = false);
 
 // The generic number of degrees of freedom of the CF's contact manifold: 6 minus the codimensions of
 // its PCs (v-f 1, v-e 2, v-v 3, e-e cross 1, e-e touch 3, f-f / e-f point 1, line 2, plane 3).

@@ -35,11 +35,12 @@ StepSize stepSizeFor(const ContactModel& m, const GenerationParameters& p) {
 
 Pose applyTwist(const Pose& p, const Twist& t) { return catlas::applyTwist(p, t.translation, t.rotation, t.pivot); }
 
-std::optional<Pose> projectOntoCF(const ContactModel& m, const ContactFormation& cf, const Pose& pose, const Analysis* hint) {
+std::optional<Pose> projectOntoCF(const ContactModel& m, const ContactFormation& cf, const Pose& pose, const Analysis* hint,
+                                  bool translationOnly) {
   if (cf.empty()) return pose;
   std::vector<PCCondition> conds = buildConditions(m, cf, pose, hint);
   Pose out = pose;
-  const double res = solveConditions(m, conds, out, 80);
+  const double res = solveConditions(m, conds, out, 80, translationOnly);
   // Good to a small fraction of the contact tolerance (analyse() checks the result anyway).
   if (res * m.lengthScale() > 0.2 * m.epsilon()) return std::nullopt;
   return out;
@@ -79,14 +80,19 @@ std::string motionKind(const Analysis& start, const Analysis& end, const Pose& a
   // Contact points of the PCs both ends share: did A's (in A's frame) and B's move?
   bool movedA = false, movedB = false;
   const double tol = 1e-6;
+  auto compare = [&](const ContactRegion& r0, const ContactRegion& r1) {
+    if (r0.points.empty() || r1.points.empty()) return;
+    const Vec3 pb0 = r0.points[0], pb1 = r1.points[0];
+    const Vec3 pa0 = a.inverse() * pb0, pa1 = b.inverse() * pb1;
+    movedB |= (pb1 - pb0).norm() > tol;
+    movedA |= (pa1 - pa0).norm() > tol;
+  };
+  bool shared = false;
   for (const ContactRegion& r0 : start.regions)
-    for (const ContactRegion& r1 : end.regions) {
-      if (!(r0.pc == r1.pc) || r0.points.empty() || r1.points.empty()) continue;
-      const Vec3 pb0 = r0.points[0], pb1 = r1.points[0];
-      const Vec3 pa0 = a.inverse() * pb0, pa1 = b.inverse() * pb1;
-      movedB |= (pb1 - pb0).norm() > tol;
-      movedA |= (pa1 - pa0).norm() > tol;
-    }
+    for (const ContactRegion& r1 : end.regions)
+      if (r0.pc == r1.pc) compare(r0, r1), shared = true;
+  // A change keeps no PC: follow the contact that changed (the first of each end).
+  if (!shared && !start.regions.empty() && !end.regions.empty()) compare(start.regions.front(), end.regions.front());
   const double angle = Eigen::AngleAxisd(b.linear() * a.linear().transpose()).angle();
   const bool rotated = angle > 1e-6;
   std::string kind;

@@ -28,7 +28,9 @@ Pose applyTwist(const Pose& p, const Twist& t);
 
 // The nearest pose to `pose` where cf's conditions hold (hint: analyse() near there, for the contact
 // parameters); nullopt when the conditions cannot be met from here.
-std::optional<Pose> projectOntoCF(const ContactModel& m, const ContactFormation& cf, const Pose& pose, const Analysis* hint);
+// translationOnly: keep A's orientation, restore the contacts by moving A only (after a commanded turn).
+std::optional<Pose> projectOntoCF(const ContactModel& m, const ContactFormation& cf, const Pose& pose, const Analysis* hint,
+                                  bool translationOnly = false);
 
 // Poses from a to b, b included, at most one step apart (screw-free: rotation and translation together).
 std::vector<Pose> interpolate(const Pose& a, const Pose& b, const StepSize& step);

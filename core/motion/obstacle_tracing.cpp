@@ -52,7 +52,9 @@ StepOutcome tryPossibleStepMotions(const TraceProblem& pb, const TracePoint& p, 
       t.pivot = pivot;
       target = applyTwist(to, t);
     }
-    const std::optional<Pose> q = projectOntoCF(m, pb.keep, target, &p.analysis);
+    // Restore the contacts by moving A only (the turn stays as commanded), else by the nearest pose.
+    std::optional<Pose> q = projectOntoCF(m, pb.keep, target, &p.analysis, true);
+    if (!q) q = projectOntoCF(m, pb.keep, target, &p.analysis, false);
     if (!q) continue;
     const Analysis an = analyse(m, *q);
     if (an.penetration) continue;

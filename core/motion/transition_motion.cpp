@@ -1,6 +1,8 @@
 #include "motion/transition_motion.h"
 
 #include <cmath>
+#include <cstdlib>
+#include <iostream>
 
 #include "contact/projection.h"
 #include "contact/realise.h"
@@ -163,7 +165,7 @@ std::optional<Pose> keepMotionGoal(const ContactModel& m, const GraphState& from
 // about the contact point so that A's surface towards the new element comes down onto B (the contact
 // point of A moves: slidingB with rotation); from B's edge or vertex onto a face A rolls about it.
 std::optional<Twist> guidedStep(const ContactModel& m, const TracePoint& p, const PrincipalContact& f, const PrincipalContact& t,
-                                const StepSize& step) {
+                                const StepSize& step, double turn) {
   const ContactRegion* reg = nullptr;
   for (const ContactRegion& r : p.analysis.regions)
     if (r.pc == f) reg = &r;
@@ -200,6 +202,9 @@ std::optional<Twist> guidedStep(const ContactModel& m, const TracePoint& p, cons
     Vec3 d = p.pose * target - c;
     d -= d.dot(n) * n;
     if (d.norm() < 1e-12) return std::nullopt;
+    // turn != 0: head for another part of the new element (round the contact normal), when the
+    // nearest part is out of reach.
+    d = Eigen::AngleAxisd(turn, n) * d;
     tw.rotation = step.angular * n.cross(d.normalized());
     return tw;
   }
@@ -208,21 +213,78 @@ std::optional<Twist> guidedStep(const ContactModel& m, const TracePoint& p, cons
 
 }  // namespace
 
-bool guidedKeepMotion(const ContactModel& m, const TraceProblem& pb, const Hypothesis& h, TracePoint& p, std::vector<Pose>& path) {
-  if (h.changedFrom.empty()) return false;
+namespace {
+
+bool guidedKeepMotionTurned(const ContactModel& m, const TraceProblem& pb, const Hypothesis& h, TracePoint& p,
+                            std::vector<Pose>& path, double turn) {
   const PrincipalContact& f = h.changedFrom.front();
   const PrincipalContact& t = h.changedTo.front();
   const int maxSteps = std::min(pb.N, 200);
+  int escapes = 0;
   for (int k = 0; k < maxSteps; ++k) {
-    const std::optional<Twist> tw = guidedStep(m, p, f, t, pb.step);
+    const std::optional<Twist> tw = guidedStep(m, p, f, t, pb.step, turn);
     if (!tw) return changeHere(pb, p, path);
     const StepOutcome o = tryPossibleStepMotions(pb, p, applyTwist(p.pose, *tw));
+    if (std::getenv("CATLAS_DEBUG_MOTION"))
+      std::cerr << "guided step " << k << " ok " << o.ok << " reached " << o.reached << " obstacle "
+                << (o.obstacle.index >= 0 ? m.b().elementName(o.obstacle) : "-") << " cf "
+                << (o.ok ? o.next.analysis.cf.text(m.a(), m.b()) : "") << " xa "
+                << (o.ok && !o.next.analysis.regions.empty() ? o.next.analysis.regions[0].xa[1] : -1.0) << " rot "
+                << tw->rotation.norm() << "\n";
     if (o.reached) {
       p = o.next, path.push_back(p.pose);
       return true;
     }
-    if (!o.ok) return changeHere(pb, p, path);
+    if (!o.ok) {
+      if (changeHere(pb, p, path)) return true;
+      // Blocked by another contact: as FindNewStart does, slide one step back or sideways (slidingA
+      // along the contact plane) and aim again from there.
+      if (o.obstacle.index < 0 || escapes >= 24) return false;
+      bool moved = false;
+      const Vec3 n = p.analysis.regions.empty() ? Vec3::UnitZ() : p.analysis.regions.front().normal;
+      const Vec3 c = p.analysis.regions.empty() ? p.pose.translation() : p.analysis.regions.front().points.front();
+      // Away from the obstacle first (from its nearest point to ours, along the contact plane).
+      const ElementRef ob = o.obstacle;
+      Vec3 q = c;
+      if (ob.kind == ElementKind::Vertex) q = m.b().vertices[ob.index].position;
+      else if (ob.kind == ElementKind::Edge) q = projectToEdge(m.b(), ob.index, c).foot;
+      else q = projectToFace(m.b(), ob.index, c).foot;
+      Vec3 away = c - q;
+      away -= away.dot(n) * n;
+      const Vec3 u = away.norm() > 1e-9 ? Vec3(away.normalized()) : n.unitOrthogonal(), v = n.cross(u);
+      for (const Vec3& dir : {u, v, Vec3(-v), Vec3(-u)}) {
+        Twist back;
+        back.translation = pb.step.length * dir;
+        const StepOutcome e = tryPossibleStepMotions(pb, p, applyTwist(p.pose, back));
+        if (!e.ok) continue;
+        p = e.next, path.push_back(p.pose);
+        moved = true;
+        ++escapes;
+        break;
+      }
+      if (!moved) return false;
+      continue;
+    }
     p = o.next, path.push_back(p.pose);
+  }
+  return false;
+}
+
+}  // namespace
+
+bool guidedKeepMotion(const ContactModel& m, const TraceProblem& pb, const Hypothesis& h, TracePoint& p, std::vector<Pose>& path) {
+  if (h.changedFrom.empty()) return false;
+  // An A-side change may head for any part of A's new element: the nearest first, then others.
+  const bool aSide = !(h.changedTo.front().a == h.changedFrom.front().a) && h.changedTo.front().b == h.changedFrom.front().b;
+  for (double turn : {0.0, M_PI / 2, -M_PI / 2, M_PI}) {
+    TracePoint q = p;
+    std::vector<Pose> steps;
+    if (guidedKeepMotionTurned(m, pb, h, q, steps, turn)) {
+      p = q;
+      path.insert(path.end(), steps.begin(), steps.end());
+      return true;
+    }
+    if (!aSide || pb.cancelled()) break;
   }
   return false;
 }
