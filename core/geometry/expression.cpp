@@ -29,6 +29,7 @@ Expression::Expression(const std::string& text, const Constants& constants)
 }
 
 Expression::Expression(const Expression& other) : text_(other.text_), constants_(other.constants_) { compile(); }
+// (compile() re-runs muparser so the copy owns its own bound variables; the program is rebuilt with it.)
 
 Expression& Expression::operator=(const Expression& other) {
   if (this != &other) {
@@ -56,9 +57,36 @@ void Expression::compile() {
   } catch (const mu::Parser::exception_type& e) {
     throw std::invalid_argument(describe(e));
   }
+  compileProgram();
+}
+
+// The program must agree with muparser (precedence, function names) wherever muparser gives a value;
+// any disagreement keeps muparser alone.
+void Expression::compileProgram() {
+  program_ = JetProgram::compile(text_, constants_);
+  if (!program_) return;
+  static const double kProbes[][2] = {{0.0, 0.0},  {0.37, 0.61}, {1.3, -0.7}, {-2.1, 2.9},
+                                      {2.6, 0.2},  {-0.45, -1.9}, {5.5, 3.3}, {0.9, 1.0}};
+  for (const auto& uv : kProbes) {
+    uv_[0] = uv[0];
+    uv_[1] = uv[1];
+    double reference;
+    try {
+      reference = parser_->Eval();
+    } catch (const mu::Parser::exception_type&) {
+      continue;
+    }
+    const double mine = program_->value(uv[0], uv[1]);
+    if (std::isnan(reference) && std::isnan(mine)) continue;
+    if (!(std::abs(reference - mine) <= 1e-12 * std::max(1.0, std::abs(reference)))) {
+      program_.reset();
+      return;
+    }
+  }
 }
 
 double Expression::operator()(double u, double v) const {
+  if (program_) return program_->value(u, v);
   uv_[0] = u;
   uv_[1] = v;
   return parser_->Eval();

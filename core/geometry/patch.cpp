@@ -70,11 +70,35 @@ std::string describeSide(Side s, const Interval& u, const Interval& v) {
 }
 
 Patch::Patch(Expression x, Expression y, Expression z, Interval u, Interval v)
-    : x_(std::move(x)), y_(std::move(y)), z_(std::move(z)), u_(u), v_(v) {}
+    : x_(std::move(x)), y_(std::move(y)), z_(std::move(z)), u_(u), v_(v),
+      exact_(x_.hasJet() && y_.hasJet() && z_.hasJet()) {}
 
 Vec3 Patch::point(double u, double v) const { return {x_(u, v), y_(u, v), z_(u, v)}; }
 
+// Exact jet from the three formulas' programs; false when a formula has none or the jet is not finite
+// there (sqrt at 0, a pole of the parametrisation's formulas): then the stencils below are used.
+bool Patch::exactJet(double u, double v, SurfaceJet& j) const {
+  if (!exact_) return false;
+  const Jet2 x = x_.jet(u, v), y = y_.jet(u, v), z = z_.jet(u, v);
+  j.p = {x.f, y.f, z.f};
+  j.su = {x.fu, y.fu, z.fu};
+  j.sv = {x.fv, y.fv, z.fv};
+  j.suu = {x.fuu, y.fuu, z.fuu};
+  j.suv = {x.fuv, y.fuv, z.fuv};
+  j.svv = {x.fvv, y.fvv, z.fvv};
+  return j.p.allFinite() && j.su.allFinite() && j.sv.allFinite() && j.suu.allFinite() && j.suv.allFinite() &&
+         j.svv.allFinite();
+}
+
 void Patch::firstDerivatives(double u, double v, Vec3& su, Vec3& sv) const {
+  if (SurfaceJet j; exactJet(u, v, j)) {
+    su = j.su, sv = j.sv;
+    return;
+  }
+  finiteDifferenceFirst(u, v, su, sv);
+}
+
+void Patch::finiteDifferenceFirst(double u, double v, Vec3& su, Vec3& sv) const {
   const double hu = stepFor(u_, kFirstStep), hv = stepFor(v_, kFirstStep);
   const Stencil a = firstStencil(u, u_, hu), b = firstStencil(v, v_, hv);
   su.setZero();
@@ -86,9 +110,14 @@ void Patch::firstDerivatives(double u, double v, Vec3& su, Vec3& sv) const {
 }
 
 SurfaceJet Patch::jet(double u, double v) const {
+  if (SurfaceJet j; exactJet(u, v, j)) return j;
+  return finiteDifferenceJet(u, v);
+}
+
+SurfaceJet Patch::finiteDifferenceJet(double u, double v) const {
   SurfaceJet j;
   j.p = point(u, v);
-  firstDerivatives(u, v, j.su, j.sv);
+  finiteDifferenceFirst(u, v, j.su, j.sv);
   const double hu = stepFor(u_, kSecondStep), hv = stepFor(v_, kSecondStep);
   const Stencil a = secondStencil(u, u_, hu), b = secondStencil(v, v_, hv);
   j.suu.setZero();

@@ -1,8 +1,10 @@
 #pragma once
 // A parametric surface patch s(u,v) = (x(u,v), y(u,v), z(u,v)) over a rectangle [u0,u1] x [v0,v1].
-// Derivatives come from 4th-order finite-difference stencils on the compiled formulas (muparser has no
-// symbolic derivatives); stencils turn one-sided near the rectangle's sides so formulas are never
-// evaluated outside their domain. Tested against analytic derivatives of the App. C surfaces.
+// Derivatives are exact (forward-mode differentiation of the formulas, see JetProgram) when the three
+// formulas are in its subset; otherwise, and wherever the exact jet is not finite, 4th-order
+// finite-difference stencils on the compiled formulas, turned one-sided near the rectangle's sides so
+// formulas are never evaluated outside their domain. Both tested against analytic derivatives of the
+// App. C surfaces.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -66,13 +68,21 @@ class Patch {
   Interval sideRange(Side s) const;
   std::string sideText(Side s) const { return describeSide(s, u_, v_); }
 
+  // True when derivatives come from the formulas' programs (exact) rather than finite differences.
+  bool exactDerivatives() const { return exact_; }
+  // The finite-difference path alone (tests compare it with the exact one).
+  SurfaceJet finiteDifferenceJet(double u, double v) const;
+
   const Expression& x() const { return x_; }
   const Expression& y() const { return y_; }
   const Expression& z() const { return z_; }
 
  private:
   Expression x_, y_, z_;
+  bool exactJet(double u, double v, SurfaceJet& j) const;
+  void finiteDifferenceFirst(double u, double v, Vec3& su, Vec3& sv) const;
   Interval u_, v_;
+  bool exact_ = false;
   bool flipped_ = false;
 };
 

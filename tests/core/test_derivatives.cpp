@@ -170,14 +170,17 @@ std::string at(const std::string& what, double u, double v) {
   return os.str();
 }
 
-// Checks point, derivatives and outward normal on every probe point of the patch; returns the count.
+// Checks point, derivatives and outward normal on every probe point of the patch, on both paths (the
+// exact jets of the formulas' programs and the finite-difference stencils); returns the count.
 int expectMatches(const Patch& patch, const Analytic& exact, const std::string& name) {
+  EXPECT_TRUE(patch.exactDerivatives()) << name << ": the App. C formulas are in the JetProgram subset";
   int n = 0;
   for (double u : probeParameters(patch.u()))
-    for (double v : probeParameters(patch.v())) {
-      const SCOPED_TRACE(at(name, u, v));
+    for (double v : probeParameters(patch.v()))
+      for (bool finiteDifferences : {false, true}) {
+      const SCOPED_TRACE(at(name + (finiteDifferences ? " (finite differences)" : " (exact)"), u, v));
       const SurfaceJet e = exact.jet(u, v);
-      const SurfaceJet j = patch.jet(u, v);
+      const SurfaceJet j = finiteDifferences ? patch.finiteDifferenceJet(u, v) : patch.jet(u, v);
       const double s1 = std::max(e.su.norm(), e.sv.norm());
       const double s2 = std::max({e.suu.norm(), e.suv.norm(), e.svv.norm()});
       EXPECT_GT(s1, 0.0);
@@ -208,7 +211,7 @@ int expectMatches(const Patch& patch, const Analytic& exact, const std::string& 
 TEST(Derivatives, Example1ObjectA) {
   const Scene s = test::loadSample("example1");
   // fA0: (1.5 v cos u, 1.5 v sin u, 2 - 2 v^2), the upper cap (outward up); fA1: z = 2 v^2 - 2 (down).
-  EXPECT_EQ(expectMatches(patchOf(s.a, "fA0"), paraboloid(1.5, 2, -2, +1), "fA0"), 169);
+  EXPECT_EQ(expectMatches(patchOf(s.a, "fA0"), paraboloid(1.5, 2, -2, +1), "fA0"), 2 * 169);
   expectMatches(patchOf(s.a, "fA1"), paraboloid(1.5, -2, 2, -1), "fA1");
 }
 

@@ -1,0 +1,292 @@
+#include "geometry/jet_program.h"
+
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <numbers>
+
+namespace catlas {
+namespace {
+
+using Op = JetProgram::Op;
+using Instr = JetProgram::Instr;
+using Code = std::vector<Instr>;
+
+// Deeper programs than this fall back to muparser (the evaluation stacks live on the C++ stack).
+constexpr int kMaxDepth = 48;
+
+// Recursive descent over muparser's precedence for the subset: + - lowest, then * / and the unary
+// signs, then ^ (right-associative). Any token outside the subset sets failed.
+class Parser {
+ public:
+  Parser(const std::string& text, const std::map<std::string, double>& constants) : s_(text), constants_(constants) {}
+
+  bool parse(Code& out) {
+    out = expr();
+    skipSpace();
+    return !failed_ && pos_ == s_.size();
+  }
+
+ private:
+  void skipSpace() {
+    while (pos_ < s_.size() && std::isspace(static_cast<unsigned char>(s_[pos_]))) ++pos_;
+  }
+  bool accept(char c) {
+    skipSpace();
+    if (pos_ < s_.size() && s_[pos_] == c) return ++pos_, true;
+    return false;
+  }
+  static void append(Code& a, const Code& b) { a.insert(a.end(), b.begin(), b.end()); }
+
+  Code expr() {
+    Code c = term();
+    while (!failed_) {
+      if (accept('+')) append(c, term()), c.push_back({Op::Add});
+      else if (accept('-')) append(c, term()), c.push_back({Op::Sub});
+      else break;
+    }
+    return c;
+  }
+  Code term() {
+    Code c = unary();
+    while (!failed_) {
+      if (accept('*')) append(c, unary()), c.push_back({Op::Mul});
+      else if (accept('/')) append(c, unary()), c.push_back({Op::Div});
+      else break;
+    }
+    return c;
+  }
+  Code unary() {
+    if (accept('-')) {
+      Code c = unary();
+      c.push_back({Op::Neg});
+      return c;
+    }
+    if (accept('+')) return unary();
+    return power();
+  }
+  Code power() {
+    Code base = primary();
+    if (failed_ || !accept('^')) return base;
+    Code exponent = unary();  // right-associative, and 2^-1 is allowed as in muparser
+    bool constant = true;
+    for (const Instr& i : exponent) constant &= (i.op != Op::U && i.op != Op::V);
+    if (constant) {
+      JetProgram::Instr p{Op::PowConst, evaluateConstant(exponent)};
+      base.push_back(p);
+    } else {
+      append(base, exponent);
+      base.push_back({Op::Pow});
+    }
+    return base;
+  }
+  Code primary() {
+    skipSpace();
+    if (pos_ >= s_.size()) return fail();
+    const char c = s_[pos_];
+    if (c == '(') {
+      ++pos_;
+      Code inner = expr();
+      if (!accept(')')) return fail();
+      return inner;
+    }
+    if (std::isdigit(static_cast<unsigned char>(c)) || c == '.') return number();
+    if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') return name();
+    return fail();
+  }
+  Code number() {
+    const char* begin = s_.c_str() + pos_;
+    char* end = nullptr;
+    const double x = std::strtod(begin, &end);
+    if (end == begin) return fail();
+    pos_ += size_t(end - begin);
+    return {{Op::Const, x}};
+  }
+  Code name() {
+    const size_t start = pos_;
+    while (pos_ < s_.size() && (std::isalnum(static_cast<unsigned char>(s_[pos_])) || s_[pos_] == '_')) ++pos_;
+    const std::string id = s_.substr(start, pos_ - start);
+    skipSpace();
+    if (pos_ < s_.size() && s_[pos_] == '(') return call(id);
+    if (id == "u") return {{Op::U}};
+    if (id == "v") return {{Op::V}};
+    if (auto it = constants_.find(id); it != constants_.end()) return {{Op::Const, it->second}};
+    if (id == "pi" || id == "_pi") return {{Op::Const, std::numbers::pi}};
+    if (id == "_e") return {{Op::Const, std::numbers::e}};
+    return fail();
+  }
+  Code call(const std::string& id) {
+    static const std::map<std::string, Op> kFunctions = {
+        {"sin", Op::Sin},   {"cos", Op::Cos},   {"tan", Op::Tan},     {"asin", Op::Asin}, {"acos", Op::Acos},
+        {"atan", Op::Atan}, {"sinh", Op::Sinh}, {"cosh", Op::Cosh},   {"tanh", Op::Tanh}, {"exp", Op::Exp},
+        {"log", Op::Log},   {"ln", Op::Log},    {"log2", Op::Log2},   {"log10", Op::Log10}, {"sqrt", Op::Sqrt},
+        {"abs", Op::Abs}};
+    const auto it = kFunctions.find(id);
+    if (it == kFunctions.end() || !accept('(')) return fail();
+    Code arg = expr();
+    if (!accept(')')) return fail();
+    arg.push_back({it->second});
+    return arg;
+  }
+  Code fail() {
+    failed_ = true;
+    return {};
+  }
+  double evaluateConstant(const Code& code);
+
+  const std::string& s_;
+  const std::map<std::string, double>& constants_;
+  size_t pos_ = 0;
+  bool failed_ = false;
+};
+
+int stackDepth(const Code& code) {
+  int depth = 0, most = 0;
+  for (const Instr& i : code) {
+    switch (i.op) {
+      case Op::Const: case Op::U: case Op::V: ++depth; break;
+      case Op::Add: case Op::Sub: case Op::Mul: case Op::Div: case Op::Pow: --depth; break;
+      default: break;  // unary: depth unchanged
+    }
+    if (depth < 1) return -1;
+    most = std::max(most, depth);
+  }
+  return depth == 1 ? most : -1;
+}
+
+// g(x), g'(x), g''(x) of the unary functions.
+struct Derivs {
+  double g0, g1, g2;
+};
+
+double powTerm(double coefficient, double x, double e) { return coefficient == 0 ? 0.0 : coefficient * std::pow(x, e); }
+
+Derivs unaryDerivs(Op op, double x, double c) {
+  switch (op) {
+    case Op::Neg: return {-x, -1, 0};
+    case Op::Sin: { const double s = std::sin(x), co = std::cos(x); return {s, co, -s}; }
+    case Op::Cos: { const double s = std::sin(x), co = std::cos(x); return {co, -s, -co}; }
+    case Op::Tan: { const double t = std::tan(x), d = 1 + t * t; return {t, d, 2 * t * d}; }
+    case Op::Asin: { const double w = 1 - x * x; return {std::asin(x), 1 / std::sqrt(w), x / (w * std::sqrt(w))}; }
+    case Op::Acos: { const double w = 1 - x * x; return {std::acos(x), -1 / std::sqrt(w), -x / (w * std::sqrt(w))}; }
+    case Op::Atan: { const double w = 1 + x * x; return {std::atan(x), 1 / w, -2 * x / (w * w)}; }
+    case Op::Sinh: return {std::sinh(x), std::cosh(x), std::sinh(x)};
+    case Op::Cosh: return {std::cosh(x), std::sinh(x), std::cosh(x)};
+    case Op::Tanh: { const double t = std::tanh(x), d = 1 - t * t; return {t, d, -2 * t * d}; }
+    case Op::Exp: { const double e = std::exp(x); return {e, e, e}; }
+    case Op::Log: return {std::log(x), 1 / x, -1 / (x * x)};
+    case Op::Log2: return {std::log2(x), 1 / (x * std::numbers::ln2), -1 / (x * x * std::numbers::ln2)};
+    case Op::Log10: return {std::log10(x), 1 / (x * std::numbers::ln10), -1 / (x * x * std::numbers::ln10)};
+    case Op::Sqrt: { const double s = std::sqrt(x); return {s, 0.5 / s, -0.25 / (s * x)}; }
+    case Op::Abs: return {std::abs(x), x > 0 ? 1.0 : (x < 0 ? -1.0 : 0.0), 0};
+    case Op::PowConst: return {std::pow(x, c), powTerm(c, x, c - 1), powTerm(c * (c - 1), x, c - 2)};
+    default: return {x, 1, 0};
+  }
+}
+
+Jet2 chain(const Jet2& a, const Derivs& d) {
+  return {d.g0,
+          d.g1 * a.fu,
+          d.g1 * a.fv,
+          d.g2 * a.fu * a.fu + d.g1 * a.fuu,
+          d.g2 * a.fu * a.fv + d.g1 * a.fuv,
+          d.g2 * a.fv * a.fv + d.g1 * a.fvv};
+}
+
+Jet2 product(const Jet2& a, const Jet2& b) {
+  return {a.f * b.f,
+          a.fu * b.f + a.f * b.fu,
+          a.fv * b.f + a.f * b.fv,
+          a.fuu * b.f + 2 * a.fu * b.fu + a.f * b.fuu,
+          a.fuv * b.f + a.fu * b.fv + a.fv * b.fu + a.f * b.fuv,
+          a.fvv * b.f + 2 * a.fv * b.fv + a.f * b.fvv};
+}
+
+Jet2 sum(const Jet2& a, const Jet2& b, double sign) {
+  return {a.f + sign * b.f, a.fu + sign * b.fu, a.fv + sign * b.fv,
+          a.fuu + sign * b.fuu, a.fuv + sign * b.fuv, a.fvv + sign * b.fvv};
+}
+
+Jet2 reciprocal(const Jet2& b) {
+  const double g = 1 / b.f;
+  return chain(b, {g, -g * g, 2 * g * g * g});
+}
+
+double binaryValue(Op op, double a, double b) {
+  switch (op) {
+    case Op::Add: return a + b;
+    case Op::Sub: return a - b;
+    case Op::Mul: return a * b;
+    case Op::Div: return a / b;
+    default: return std::pow(a, b);
+  }
+}
+
+bool isBinary(Op op) { return op == Op::Add || op == Op::Sub || op == Op::Mul || op == Op::Div || op == Op::Pow; }
+
+double runValue(const Code& code, double u, double v) {
+  std::array<double, kMaxDepth + 1> st;
+  int top = -1;
+  for (const Instr& i : code) {
+    switch (i.op) {
+      case Op::Const: st[++top] = i.c; break;
+      case Op::U: st[++top] = u; break;
+      case Op::V: st[++top] = v; break;
+      default:
+        if (isBinary(i.op)) {
+          st[top - 1] = binaryValue(i.op, st[top - 1], st[top]);
+          --top;
+        } else {
+          st[top] = unaryDerivs(i.op, st[top], i.c).g0;
+        }
+    }
+  }
+  return st[0];
+}
+
+double Parser::evaluateConstant(const Code& code) {
+  if (stackDepth(code) < 0) return failed_ = true, 0.0;
+  return runValue(code, 0, 0);
+}
+
+}  // namespace
+
+std::optional<JetProgram> JetProgram::compile(const std::string& text, const std::map<std::string, double>& constants) {
+  JetProgram p;
+  Parser parser(text, constants);
+  if (!parser.parse(p.code_)) return std::nullopt;
+  p.maxDepth_ = stackDepth(p.code_);
+  if (p.maxDepth_ < 1 || p.maxDepth_ > kMaxDepth) return std::nullopt;
+  return p;
+}
+
+double JetProgram::value(double u, double v) const { return runValue(code_, u, v); }
+
+Jet2 JetProgram::jet(double u, double v) const {
+  std::array<Jet2, kMaxDepth + 1> st;
+  int top = -1;
+  for (const Instr& i : code_) {
+    switch (i.op) {
+      case Op::Const: st[++top] = {i.c}; break;
+      case Op::U: st[++top] = {u, 1, 0, 0, 0, 0}; break;
+      case Op::V: st[++top] = {v, 0, 1, 0, 0, 0}; break;
+      case Op::Add: st[top - 1] = sum(st[top - 1], st[top], 1), --top; break;
+      case Op::Sub: st[top - 1] = sum(st[top - 1], st[top], -1), --top; break;
+      case Op::Mul: st[top - 1] = product(st[top - 1], st[top]), --top; break;
+      case Op::Div: st[top - 1] = product(st[top - 1], reciprocal(st[top])), --top; break;
+      case Op::Pow: {
+        // a^b = exp(b log a), for a > 0 (as in real analysis; elsewhere the caller falls back).
+        const Jet2 logA = chain(st[top - 1], unaryDerivs(Op::Log, st[top - 1].f, 0));
+        const Jet2 e = product(st[top], logA);
+        st[top - 1] = chain(e, unaryDerivs(Op::Exp, e.f, 0));
+        --top;
+        break;
+      }
+      default: st[top] = chain(st[top], unaryDerivs(i.op, st[top].f, i.c));
+    }
+  }
+  return st[0];
+}
+
+}  // namespace catlas
