@@ -74,27 +74,36 @@ std::vector<Seed> findSeeds(const ContactModel& m, const Pose& pose, std::vector
       anyNear[pa] |= !apart;
     }
   }
-  // Nearest B sample per (A sample, B patch), within r.
+  // Nearest B sample per (A sample, B patch), within r; one pass over the neighbouring cells.
   std::map<std::pair<int, int>, std::map<std::pair<int, int>, NearPair>> groups;  // (patchA, patchB) -> grid cell -> pair
+  std::vector<NearPair> bestPerPatch(GB.size());
+  std::vector<int> touched;
+  const double r2 = r * r;
   for (int i = 0; i < int(SA.size()); ++i) {
     if (!anyNear[SA[i].patch]) continue;
     const Vec3 q = pose * SA[i].p;
-    m.forSamplesNearB(q, [&](int j) {
-      if (!near[SA[i].patch][SB[j].patch]) return;
-      const double d = (SB[j].p - q).norm();
-      if (d > r) return;
-      NearPair& np = groups[{SA[i].patch, SB[j].patch}][{SA[i].i, SA[i].j}];
-      if (d < np.dist) np = {i, j, d};
-    });
-    // The nearest B sample's tangent plane estimates the signed distance; deep ones are suspects.
+    const std::vector<char>& nearB = near[SA[i].patch];
     int nearest = -1;
     double nd = 1e300;
+    touched.clear();
     m.forSamplesNearB(q, [&](int j) {
-      if (!near[SA[i].patch][SB[j].patch]) return;
-      const double d = (SB[j].p - q).squaredNorm();
-      if (d < nd) nd = d, nearest = j;
+      const int pb = SB[j].patch;
+      if (!nearB[pb]) return;
+      const double d2 = (SB[j].p - q).squaredNorm();
+      if (d2 < nd) nd = d2, nearest = j;
+      if (d2 > r2) return;
+      NearPair& best = bestPerPatch[pb];
+      if (best.sa != i) best = {i, -1, 1e300}, touched.push_back(pb);
+      if (d2 < best.dist) best.sb = j, best.dist = d2;
     });
-    if (nearest >= 0 && std::sqrt(nd) <= r && (q - SB[nearest].p).dot(SB[nearest].n) < -m.epsilon())
+    for (int pb : touched) {
+      NearPair np = bestPerPatch[pb];
+      np.dist = std::sqrt(np.dist);
+      NearPair& slot = groups[{SA[i].patch, pb}][{SA[i].i, SA[i].j}];
+      if (np.dist < slot.dist) slot = np;
+    }
+    // The nearest B sample's tangent plane estimates the signed distance; deep ones are suspects.
+    if (nearest >= 0 && nd <= r2 && (q - SB[nearest].p).dot(SB[nearest].n) < -m.epsilon())
       suspects.push_back({i, nearest, std::sqrt(nd)});
   }
   std::vector<Seed> seeds;

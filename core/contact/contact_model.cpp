@@ -78,8 +78,26 @@ std::vector<int> rulingsOf(const Object& o) {
 
 }  // namespace
 
-std::int64_t ContactModel::key(int x, int y, int z) {
-  return (std::int64_t(x) & 0x1FFFFF) | ((std::int64_t(y) & 0x1FFFFF) << 21) | ((std::int64_t(z) & 0x1FFFFF) << 42);
+void ContactModel::buildGridB() {
+  Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
+  for (const SurfaceSample& s : samplesB_) lo = lo.cwiseMin(s.p), hi = hi.cwiseMax(s.p);
+  // Cells no smaller than the radius (so the 3x3x3 neighbourhood covers it), and at most ~2M of them.
+  const Vec3 extent = (hi - lo).cwiseMax(Vec3::Constant(radius_));
+  cellSize_ = std::max(radius_, std::cbrt(extent.prod() / 2e6));
+  gridOrigin_ = lo;
+  for (int k = 0; k < 3; ++k) gridDims_[k] = int(std::floor(extent[k] / cellSize_)) + 1;
+  auto cellOf = [&](const Vec3& p) {
+    int idx[3];
+    for (int k = 0; k < 3; ++k) idx[k] = std::clamp(int(std::floor((p[k] - lo[k]) / cellSize_)), 0, gridDims_[k] - 1);
+    return (idx[2] * gridDims_[1] + idx[1]) * gridDims_[0] + idx[0];
+  };
+  const int cells = gridDims_[0] * gridDims_[1] * gridDims_[2];
+  cellStart_.assign(cells + 1, 0);
+  for (const SurfaceSample& s : samplesB_) ++cellStart_[cellOf(s.p) + 1];
+  for (int c = 0; c < cells; ++c) cellStart_[c + 1] += cellStart_[c];
+  cellSamples_.resize(samplesB_.size());
+  std::vector<int> fill(cellStart_.begin(), cellStart_.end() - 1);
+  for (int s = 0; s < int(samplesB_.size()); ++s) cellSamples_[fill[cellOf(samplesB_[s].p)]++] = s;
 }
 
 ContactModel::ContactModel(const Object& a, const Object& b, double relTol) : a_(&a), b_(&b) {
@@ -98,10 +116,7 @@ ContactModel::ContactModel(const Object& a, const Object& b, double relTol) : a_
   }
   // Any contact point has an A sample and a B sample within one spacing each of it.
   radius_ = 1.5 * (usedA + usedB);
-  for (int s = 0; s < int(samplesB_.size()); ++s) {
-    const Vec3& p = samplesB_[s].p;
-    cellsB_[key(int(std::floor(p.x() / radius_)), int(std::floor(p.y() / radius_)), int(std::floor(p.z() / radius_)))].push_back(s);
-  }
+  buildGridB();
   starsA_ = vertexStars(a);
   starsB_ = vertexStars(b);
   patchEdgesA_ = edgesByPatch(a);

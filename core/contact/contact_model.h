@@ -3,7 +3,6 @@
 // surface samples of both objects (B's in a hash grid), vertex stars, rulings, edge pieces per patch.
 #include <atomic>
 #include <cstdint>
-#include <unordered_map>
 #include <vector>
 
 #include "contact/normal_cone.h"
@@ -68,7 +67,7 @@ class ContactModel {
   mutable std::atomic<std::uint64_t> analyseCalls{0};
 
  private:
-  static std::int64_t key(int x, int y, int z);
+  void buildGridB();
   const Object* a_;
   const Object* b_;
   double length_ = 1, epsilon_ = 1e-5, spacing_ = 0.1, radius_ = 0.2;
@@ -77,20 +76,31 @@ class ContactModel {
   std::vector<std::vector<Vec3>> starsA_, starsB_;
   std::vector<std::vector<EdgePieceRef>> patchEdgesA_, patchEdgesB_;
   std::vector<int> rulingsA_, rulingsB_;
-  std::unordered_map<std::int64_t, std::vector<int>> cellsB_;
+  // B's samples in a dense grid of cells of at least the candidate radius over B's box (compressed rows:
+  // cellStart_ indexes cellSamples_), so a lookup is three clamped loops and no hashing.
+  Vec3 gridOrigin_ = Vec3::Zero();
+  double cellSize_ = 1;
+  int gridDims_[3] = {1, 1, 1};
+  std::vector<int> cellStart_, cellSamples_;
   ObjectTessellation meshA_, meshB_;
 };
 
 template <typename F>
 void ContactModel::forSamplesNearB(const Vec3& p, F&& f) const {
-  const int cx = int(std::floor(p.x() / radius_)), cy = int(std::floor(p.y() / radius_)), cz = int(std::floor(p.z() / radius_));
-  for (int dx = -1; dx <= 1; ++dx)
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dz = -1; dz <= 1; ++dz) {
-        auto it = cellsB_.find(key(cx + dx, cy + dy, cz + dz));
-        if (it == cellsB_.end()) continue;
-        for (int s : it->second) f(s);
-      }
+  const Vec3 c = (p - gridOrigin_) / cellSize_;
+  int lo[3], hi[3];
+  for (int k = 0; k < 3; ++k) {
+    if (!(c[k] > -1.0 && c[k] < gridDims_[k] + 1.0)) return;  // also rejects NaN
+    const int ck = int(std::floor(c[k]));
+    lo[k] = std::max(ck - 1, 0);
+    hi[k] = std::min(ck + 1, gridDims_[k] - 1);
+  }
+  for (int z = lo[2]; z <= hi[2]; ++z)
+    for (int y = lo[1]; y <= hi[1]; ++y) {
+      const int row = (z * gridDims_[1] + y) * gridDims_[0];
+      const int begin = cellStart_[row + lo[0]], end = cellStart_[row + hi[0] + 1];
+      for (int s = begin; s < end; ++s) f(cellSamples_[s]);
+    }
 }
 
 }  // namespace catlas

@@ -75,13 +75,14 @@ FeatureEval Feature::eval(const double* x) const {
   Vec2 uv;
   surfaceLocation(x, patch, uv);
   const Patch& p = object_->patches[patch];
-  Vec3 su, sv;
-  p.firstDerivatives(uv.x(), uv.y(), su, sv);
-  e.p = pose_ * p.point(uv);
+  Vec3 q, su, sv;
+  p.pointAndFirstDerivatives(uv.x(), uv.y(), q, su, sv);
+  e.p = pose_ * q;
   const Eigen::Matrix3d& R = pose_.linear();
   if (dim_ == 2) {
     e.d[0] = R * su;
     e.d[1] = R * sv;
+    e.n = R * p.normal(su, sv, uv.x(), uv.y());
   } else {
     e.d[0] = R * ((side_ == Side::V0 || side_ == Side::V1) ? su : sv);
     e.d[1] = Vec3::Zero();

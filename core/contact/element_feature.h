@@ -12,6 +12,7 @@ namespace catlas {
 struct FeatureEval {
   Vec3 p;
   std::array<Vec3, 2> d;  // derivatives with respect to the (up to two) parameters
+  Vec3 n = Vec3::Zero();  // faces only: the outward unit normal there (as faceNormal gives it)
 };
 
 class Feature {

@@ -42,12 +42,12 @@ struct Problem {
     if (distanceOnly) {
       put3(r);
     } else if (db == 2) {
-      const Vec3 n = b.faceNormal(xb);
+      const Vec3& n = eb.n;
       put3(r - r.dot(n) * n);
-      if (da == 2) put3(a.faceNormal(xa) + n);
+      if (da == 2) put3(ea.n + n);
       if (da == 1) F[k++] = along(n, ea.d[0], Vec3::Zero());
     } else if (da == 2) {
-      const Vec3 n = a.faceNormal(xa);
+      const Vec3& n = ea.n;
       put3(r - r.dot(n) * n);
       if (db == 1) F[k++] = along(n, eb.d[0], Vec3::Zero());
     } else {

@@ -31,6 +31,7 @@ class Expression {
   // Exact derivatives, when the formula compiled to a JetProgram (else callers use finite differences).
   bool hasJet() const { return program_.has_value(); }
   Jet2 jet(double u, double v) const { return program_->jet(u, v); }
+  Jet1 jet1(double u, double v) const { return program_->jet1(u, v); }
   const std::string& text() const { return text_; }
 
  private:

@@ -250,6 +250,10 @@ double Parser::evaluateConstant(const Code& code) {
   return runValue(code, 0, 0);
 }
 
+Jet1 chain1(const Jet1& a, const Derivs& d) { return {d.g0, d.g1 * a.fu, d.g1 * a.fv}; }
+Jet1 product1(const Jet1& a, const Jet1& b) { return {a.f * b.f, a.fu * b.f + a.f * b.fu, a.fv * b.f + a.f * b.fv}; }
+Jet1 sum1(const Jet1& a, const Jet1& b, double sign) { return {a.f + sign * b.f, a.fu + sign * b.fu, a.fv + sign * b.fv}; }
+
 }  // namespace
 
 std::optional<JetProgram> JetProgram::compile(const std::string& text, const std::map<std::string, double>& constants) {
@@ -284,6 +288,36 @@ Jet2 JetProgram::jet(double u, double v) const {
         break;
       }
       default: st[top] = chain(st[top], unaryDerivs(i.op, st[top].f, i.c));
+    }
+  }
+  return st[0];
+}
+
+// The same program on first-order jets (g'' is computed and unused: the functions are few and cheap).
+Jet1 JetProgram::jet1(double u, double v) const {
+  std::array<Jet1, kMaxDepth + 1> st;
+  int top = -1;
+  for (const Instr& i : code_) {
+    switch (i.op) {
+      case Op::Const: st[++top] = {i.c}; break;
+      case Op::U: st[++top] = {u, 1, 0}; break;
+      case Op::V: st[++top] = {v, 0, 1}; break;
+      case Op::Add: st[top - 1] = sum1(st[top - 1], st[top], 1), --top; break;
+      case Op::Sub: st[top - 1] = sum1(st[top - 1], st[top], -1), --top; break;
+      case Op::Mul: st[top - 1] = product1(st[top - 1], st[top]), --top; break;
+      case Op::Div: {
+        const double g = 1 / st[top].f;
+        st[top - 1] = product1(st[top - 1], chain1(st[top], {g, -g * g, 0})), --top;
+        break;
+      }
+      case Op::Pow: {
+        const Jet1 logA = chain1(st[top - 1], unaryDerivs(Op::Log, st[top - 1].f, 0));
+        const Jet1 e = product1(st[top], logA);
+        st[top - 1] = chain1(e, unaryDerivs(Op::Exp, e.f, 0));
+        --top;
+        break;
+      }
+      default: st[top] = chain1(st[top], unaryDerivs(i.op, st[top].f, i.c));
     }
   }
   return st[0];

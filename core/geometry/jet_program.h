@@ -22,6 +22,11 @@ struct Jet2 {
   double f = 0, fu = 0, fv = 0, fuu = 0, fuv = 0, fvv = 0;
 };
 
+// f and its first partial derivatives (Newton steps and normals need no more).
+struct Jet1 {
+  double f = 0, fu = 0, fv = 0;
+};
+
 class JetProgram {
  public:
   // The program for text, or nullopt when text uses anything outside the supported subset.
@@ -29,6 +34,7 @@ class JetProgram {
 
   double value(double u, double v) const;
   Jet2 jet(double u, double v) const;
+  Jet1 jet1(double u, double v) const;
 
   enum class Op : unsigned char {
     Const, U, V, Add, Sub, Mul, Div, Neg, Pow, PowConst,

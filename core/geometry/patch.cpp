@@ -90,11 +90,23 @@ bool Patch::exactJet(double u, double v, SurfaceJet& j) const {
          j.svv.allFinite();
 }
 
+bool Patch::exactFirst(double u, double v, Vec3& p, Vec3& su, Vec3& sv) const {
+  if (!exact_) return false;
+  const Jet1 x = x_.jet1(u, v), y = y_.jet1(u, v), z = z_.jet1(u, v);
+  p = {x.f, y.f, z.f};
+  su = {x.fu, y.fu, z.fu};
+  sv = {x.fv, y.fv, z.fv};
+  return p.allFinite() && su.allFinite() && sv.allFinite();
+}
+
 void Patch::firstDerivatives(double u, double v, Vec3& su, Vec3& sv) const {
-  if (SurfaceJet j; exactJet(u, v, j)) {
-    su = j.su, sv = j.sv;
-    return;
-  }
+  Vec3 p;
+  if (!exactFirst(u, v, p, su, sv)) finiteDifferenceFirst(u, v, su, sv);
+}
+
+void Patch::pointAndFirstDerivatives(double u, double v, Vec3& p, Vec3& su, Vec3& sv) const {
+  if (exactFirst(u, v, p, su, sv)) return;
+  p = point(u, v);
   finiteDifferenceFirst(u, v, su, sv);
 }
 
@@ -153,6 +165,10 @@ Vec3 Patch::normal(const SurfaceJet& j, double u, double v) const {
 Vec3 Patch::normal(double u, double v) const {
   Vec3 su, sv;
   firstDerivatives(u, v, su, sv);
+  return normal(su, sv, u, v);
+}
+
+Vec3 Patch::normal(const Vec3& su, const Vec3& sv, double u, double v) const {
   const double scale = std::max({su.norm(), sv.norm(), 1e-300});
   Vec3 c = su.cross(sv);
   if (c.norm() > 1e-9 * scale * scale) return orientation() * c.normalized();

@@ -52,6 +52,10 @@ class Patch {
   Vec3 point(const Vec2& uv) const { return point(uv.x(), uv.y()); }
   // First derivatives only (Newton / Gauss-Newton steps need no more).
   void firstDerivatives(double u, double v, Vec3& su, Vec3& sv) const;
+  // Point and first derivatives together (one pass of the formulas' programs when exact).
+  void pointAndFirstDerivatives(double u, double v, Vec3& p, Vec3& su, Vec3& sv) const;
+  // The unit outward normal from first derivatives already computed at (u, v).
+  Vec3 normal(const Vec3& su, const Vec3& sv, double u, double v) const;
   SurfaceJet jet(double u, double v) const;
   // Unit outward normal. At a pole or other singular point (s_u x s_v = 0) the limit is taken from the
   // second derivatives (e.g. s_uv x s_v where s_u vanishes), which is exact for surfaces of revolution.
@@ -80,6 +84,7 @@ class Patch {
  private:
   Expression x_, y_, z_;
   bool exactJet(double u, double v, SurfaceJet& j) const;
+  bool exactFirst(double u, double v, Vec3& p, Vec3& su, Vec3& sv) const;
   void finiteDifferenceFirst(double u, double v, Vec3& su, Vec3& sv) const;
   Interval u_, v_;
   bool exact_ = false;
