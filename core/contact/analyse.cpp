@@ -20,6 +20,15 @@ struct NearPair {
   double dist = 1e300;
 };
 
+// One (A patch, B patch) pair's candidates on A's sample grid: per grid cell the nearest B sample.
+struct CellGroup {
+  int nu = 0, nv = 0;
+  std::vector<NearPair> best;               // (nu + 1) x (nv + 1), sa < 0 where no pair
+  std::vector<std::pair<int, int>> cells;   // the occupied cells
+  size_t index(int i, int j) const { return size_t(j) * (nu + 1) + i; }
+  bool occupied(int i, int j) const { return i >= 0 && j >= 0 && i <= nu && j <= nv && best[index(i, j)].sa >= 0; }
+};
+
 struct Seed {
   int sa, sb;
 };
@@ -75,7 +84,7 @@ std::vector<Seed> findSeeds(const ContactModel& m, const Pose& pose, std::vector
     }
   }
   // Nearest B sample per (A sample, B patch), within r; one pass over the neighbouring cells.
-  std::map<std::pair<int, int>, std::map<std::pair<int, int>, NearPair>> groups;  // (patchA, patchB) -> grid cell -> pair
+  std::map<std::pair<int, int>, CellGroup> groups;  // (patchA, patchB) -> A grid cells with their nearest pair
   std::vector<NearPair> bestPerPatch(GB.size());
   std::vector<int> touched;
   const double r2 = r * r;
@@ -99,7 +108,10 @@ std::vector<Seed> findSeeds(const ContactModel& m, const Pose& pose, std::vector
     for (int pb : touched) {
       NearPair np = bestPerPatch[pb];
       np.dist = std::sqrt(np.dist);
-      NearPair& slot = groups[{SA[i].patch, pb}][{SA[i].i, SA[i].j}];
+      CellGroup& g = groups[{SA[i].patch, pb}];
+      if (g.best.empty()) g.nu = GA[SA[i].patch].nu, g.nv = GA[SA[i].patch].nv, g.best.resize(size_t(g.nu + 1) * (g.nv + 1));
+      NearPair& slot = g.best[g.index(SA[i].i, SA[i].j)];
+      if (slot.sa < 0) g.cells.push_back({SA[i].i, SA[i].j});
       if (np.dist < slot.dist) slot = np;
     }
     // The nearest B sample's tangent plane estimates the signed distance; deep ones are suspects.
@@ -107,31 +119,34 @@ std::vector<Seed> findSeeds(const ContactModel& m, const Pose& pose, std::vector
       suspects.push_back({i, nearest, std::sqrt(nd)});
   }
   std::vector<Seed> seeds;
-  for (auto& [key, cells] : groups) {
-    std::set<std::pair<int, int>> seen;
-    for (auto& [cell, np] : cells) {
-      if (seen.count(cell)) continue;
+  for (auto& [key, g] : groups) {
+    std::sort(g.cells.begin(), g.cells.end());  // components in the A grid's (i, j) order
+    std::vector<char> seen(g.best.size(), 0);
+    for (const auto& cell : g.cells) {
+      if (seen[g.index(cell.first, cell.second)]) continue;
       // Flood fill one connected component of the A grid.
       std::vector<std::pair<int, int>> comp{cell}, stack{cell};
-      seen.insert(cell);
+      seen[g.index(cell.first, cell.second)] = 1;
       while (!stack.empty()) {
         const auto c = stack.back();
         stack.pop_back();
         for (int di = -1; di <= 1; ++di)
           for (int dj = -1; dj <= 1; ++dj) {
-            const std::pair<int, int> n{c.first + di, c.second + dj};
-            if (cells.count(n) && !seen.count(n)) seen.insert(n), comp.push_back(n), stack.push_back(n);
+            const int ni = c.first + di, nj = c.second + dj;
+            if (!g.occupied(ni, nj) || seen[g.index(ni, nj)]) continue;
+            seen[g.index(ni, nj)] = 1;
+            comp.push_back({ni, nj}), stack.push_back({ni, nj});
           }
       }
       // Seeds: the closest pair, and local minima of the distance over the component (a few).
       std::vector<NearPair> minima;
       for (const auto& c : comp) {
-        const NearPair& here = cells.at(c);
+        const NearPair& here = g.best[g.index(c.first, c.second)];
         bool isMin = true;
         for (int di = -1; di <= 1 && isMin; ++di)
           for (int dj = -1; dj <= 1 && isMin; ++dj) {
-            auto it = cells.find({c.first + di, c.second + dj});
-            if ((di || dj) && it != cells.end() && it->second.dist < here.dist) isMin = false;
+            const int ni = c.first + di, nj = c.second + dj;
+            if ((di || dj) && g.occupied(ni, nj) && g.best[g.index(ni, nj)].dist < here.dist) isMin = false;
           }
         if (isMin) minima.push_back(here);
       }

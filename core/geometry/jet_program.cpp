@@ -160,13 +160,30 @@ struct Derivs {
   double g0, g1, g2;
 };
 
+// sin and cos of the same argument recur across a patch's three formulas (x = r cos u sin v,
+// y = r sin u sin v, ...): a tiny per-thread cache turns five libm calls into two sincos.
+struct SinCos {
+  double s, c;
+};
+SinCos sinCos(double x) {
+  thread_local double keys[4] = {NAN, NAN, NAN, NAN};
+  thread_local SinCos values[4];
+  thread_local int next = 0;
+  for (int k = 0; k < 4; ++k)
+    if (keys[k] == x) return values[k];
+  SinCos r{std::sin(x), std::cos(x)};
+  keys[next] = x, values[next] = r;
+  next = (next + 1) & 3;
+  return r;
+}
+
 double powTerm(double coefficient, double x, double e) { return coefficient == 0 ? 0.0 : coefficient * std::pow(x, e); }
 
 Derivs unaryDerivs(Op op, double x, double c) {
   switch (op) {
     case Op::Neg: return {-x, -1, 0};
-    case Op::Sin: { const double s = std::sin(x), co = std::cos(x); return {s, co, -s}; }
-    case Op::Cos: { const double s = std::sin(x), co = std::cos(x); return {co, -s, -co}; }
+    case Op::Sin: { const SinCos t = sinCos(x); return {t.s, t.c, -t.s}; }
+    case Op::Cos: { const SinCos t = sinCos(x); return {t.c, -t.s, -t.c}; }
     case Op::Tan: { const double t = std::tan(x), d = 1 + t * t; return {t, d, 2 * t * d}; }
     case Op::Asin: { const double w = 1 - x * x; return {std::asin(x), 1 / std::sqrt(w), x / (w * std::sqrt(w))}; }
     case Op::Acos: { const double w = 1 - x * x; return {std::acos(x), -1 / std::sqrt(w), -x / (w * std::sqrt(w))}; }
@@ -272,7 +289,7 @@ Jet2 JetProgram::jet(double u, double v) const {
   int top = -1;
   for (const Instr& i : code_) {
     switch (i.op) {
-      case Op::Const: st[++top] = {i.c}; break;
+      case Op::Const: st[++top] = {i.c, 0, 0, 0, 0, 0}; break;
       case Op::U: st[++top] = {u, 1, 0, 0, 0, 0}; break;
       case Op::V: st[++top] = {v, 0, 1, 0, 0, 0}; break;
       case Op::Add: st[top - 1] = sum(st[top - 1], st[top], 1), --top; break;
@@ -299,7 +316,7 @@ Jet1 JetProgram::jet1(double u, double v) const {
   int top = -1;
   for (const Instr& i : code_) {
     switch (i.op) {
-      case Op::Const: st[++top] = {i.c}; break;
+      case Op::Const: st[++top] = {i.c, 0, 0}; break;
       case Op::U: st[++top] = {u, 1, 0}; break;
       case Op::V: st[++top] = {v, 0, 1}; break;
       case Op::Add: st[top - 1] = sum1(st[top - 1], st[top], 1), --top; break;

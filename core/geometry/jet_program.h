@@ -17,14 +17,15 @@
 
 namespace catlas {
 
-// f and its partial derivatives at one (u, v).
+// f and its partial derivatives at one (u, v). Plain aggregates without member initialisers, so the
+// evaluation stacks are not zeroed on every call (brace-initialise: Jet2{} is all zeros).
 struct Jet2 {
-  double f = 0, fu = 0, fv = 0, fuu = 0, fuv = 0, fvv = 0;
+  double f, fu, fv, fuu, fuv, fvv;
 };
 
 // f and its first partial derivatives (Newton steps and normals need no more).
 struct Jet1 {
-  double f = 0, fu = 0, fv = 0;
+  double f, fu, fv;
 };
 
 class JetProgram {
