@@ -1,6 +1,10 @@
 // catlas: the headless command line of Contact Atlas (batch use and tests).
 // Exit codes: 0 success, 1 a check failed (verify/audit), 2 bad input or usage.
+#include <chrono>
+#include <condition_variable>
 #include <iostream>
+#include <mutex>
+#include <thread>
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,6 +32,7 @@ constexpr const char* kUsage =
     "                            a pose where exactly that contact formation holds\n"
     "  generate SCENE [--seed CF]... [--out graph.json] [--graphml F] [--dot F]\n"
     "           [--angular-step X] [--parametric-step X] [--M m] [--N n] [--threads t] [--auto-seeds K]\n"
+    "           [--time-limit SECONDS]\n"
     "                            grow the contact state graph from the seeds (Alg. 1), merged\n"
     "  verify SCENE graph.json   re-analyse every state, replay every arc (exit 1 on any failure)\n"
     "  audit SCENE graph.json [--samples N] [--seed S]\n"
@@ -218,6 +223,7 @@ int generateCommand(std::vector<std::string> args) {
   const std::vector<std::string> seedTexts = takeAll(args, "--seed");
   const std::string autoSeeds = takeOption(args, "--auto-seeds");
   const bool verbose = hasFlag(args, "--verbose");
+  const double timeLimit = numberOption(args, "--time-limit", 0);
   if (args.empty()) return usage("generate needs SCENE");
   const std::string scenePath = args.front();
   args.erase(args.begin());
@@ -236,7 +242,26 @@ int generateCommand(std::vector<std::string> args) {
     control.progress = [](const catlas::GenerationProgress& p, const catlas::ContactGraph&) {
       std::cerr << "  " << p.states << " states, " << p.queue << " queued, " << p.hypotheses << " hypotheses, " << p.elapsed << " s\n";
     };
+  // --time-limit: a watchdog cancels the run, which then returns its consistent partial graph.
+  std::mutex doneMutex;
+  std::condition_variable doneSignal;
+  bool done = false;
+  std::thread watchdog;
+  if (timeLimit > 0)
+    watchdog = std::thread([&] {
+      std::unique_lock lock(doneMutex);
+      if (!doneSignal.wait_for(lock, std::chrono::duration<double>(timeLimit), [&] { return done; })) control.cancel = true;
+    });
   const catlas::ContactGraph g = catlas::generateGraph(model, seeds, params, &control);
+  if (watchdog.joinable()) {
+    {
+      std::lock_guard lock(doneMutex);
+      done = true;
+    }
+    doneSignal.notify_all();
+    watchdog.join();
+  }
+  if (g.partial) std::cerr << "catlas: time limit reached; the graph is partial\n";
   std::cout << "states " << g.states.size() << ", arcs " << g.arcs.size() << ", hypothesized " << g.stats.hypothesized
             << ", analyse calls " << g.stats.analyseCalls << ", " << g.stats.seconds << " s\n";
   for (const auto& n : g.notes) std::cout << "note: " << n << "\n";

@@ -1,6 +1,9 @@
 // Algorithm 1 (generating an LN graph), run from each seed in turn on one shared graph: a seed whose
 // CF-connected region is already a node joins it, which is the merging of LN graphs (Sec. 4).
+#include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <thread>
 
 #include "contact/realise.h"
 #include "graph/generator.h"
@@ -72,14 +75,42 @@ struct Generation {
     addState(seed.cf, r.pose, r.analysis, true, index);
   }
 
+  // The transition searches of one node's hypotheses depend only on that node, so they run on a pool
+  // of threads; their results are merged below in hypothesis order, so the graph is the same for any
+  // thread count.
+  std::vector<TransitionResult> transitions(const GraphState& from, const std::vector<Hypothesis>& hyps) const {
+    std::vector<TransitionResult> out(hyps.size());
+    std::atomic<size_t> next{0};
+    auto work = [&] {
+      for (size_t k = next++; k < hyps.size() && !cancelled(); k = next++) out[k] = findTransition(m, from, hyps[k], settings);
+    };
+    const int n = std::min<int>(workerThreads(), int(hyps.size()));
+    std::vector<std::thread> pool;
+    for (int t = 1; t < n; ++t) pool.emplace_back(work);
+    work();
+    for (std::thread& t : pool) t.join();
+    return out;
+  }
+
+  // Threads only when every formula evaluates without muparser (whose parsers keep state).
+  int workerThreads() const {
+    for (const Object* o : {&m.a(), &m.b()})
+      for (const Patch& p : o->patches)
+        if (!p.exactDerivatives()) return 1;
+    const int wanted = params.threads > 0 ? params.threads : int(std::thread::hardware_concurrency());
+    return std::max(1, wanted);
+  }
+
   // Alg. 1 lines 4-21 for one node.
   void expand(int i, int graphIndex) {
     const std::vector<Hypothesis> hyps = hypothesiseLN(g.states[i].cf, m.a(), m.b());
     g.stats.hypothesized += long(hyps.size());
-    for (const Hypothesis& h : hyps) {
+    const GraphState from = g.states[i];  // copy: g.states grows below
+    const std::vector<TransitionResult> results = transitions(from, hyps);
+    for (size_t k = 0; k < hyps.size(); ++k) {
       if (cancelled()) return;
-      const GraphState from = g.states[i];  // copy: g.states may grow
-      const TransitionResult tr = findTransition(m, from, h, settings);
+      const Hypothesis& h = hyps[k];
+      const TransitionResult& tr = results[k];
       if (!tr.feasible) continue;
       bool linked = false;
       for (const GraphState& s : std::vector<GraphState>(g.states)) {

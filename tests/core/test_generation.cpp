@@ -45,5 +45,36 @@ TEST(Generation, SphereOnTheSlabReachesEveryEdgeAndVertexOfTheTopFace) {
   EXPECT_TRUE(v.failures.empty()) << v.failures.front();
 }
 
+// The seed's hypotheses are searched on a thread pool and merged in order: one and two threads give
+// the same graph (states, ids, poses, arcs and their motions).
+TEST(Generation, OneAndTwoThreadsGiveTheSameGraph) {
+  const Scene s = test::loadSample("sphere_on_slab");
+  auto run = [&](int threads) {
+    const ContactModel model(s.a, s.b, s.tolerance);
+    GenerationControl control;
+    control.progress = [&](const GenerationProgress&, const ContactGraph&) { control.cancel = true; };
+    GenerationParameters params;
+    params.threads = threads;
+    const std::vector<SeedState> seeds{{parseContactFormation(s.seeds[0].cf, s.a, s.b), poseFromVector(*s.seeds[0].pose)}};
+    return generateGraph(model, seeds, params, &control);
+  };
+  const ContactGraph one = run(1), two = run(2);
+  ASSERT_EQ(one.states.size(), two.states.size());
+  ASSERT_GT(one.states.size(), 1u);
+  for (size_t k = 0; k < one.states.size(); ++k) {
+    EXPECT_EQ(one.states[k].id, two.states[k].id);
+    EXPECT_EQ(one.states[k].cf, two.states[k].cf);
+    EXPECT_TRUE(one.states[k].pose.isApprox(two.states[k].pose, 0.0)) << "state " << k;
+  }
+  ASSERT_EQ(one.arcs.size(), two.arcs.size());
+  for (size_t k = 0; k < one.arcs.size(); ++k) {
+    EXPECT_EQ(one.arcs[k].from, two.arcs[k].from);
+    EXPECT_EQ(one.arcs[k].to, two.arcs[k].to);
+    EXPECT_EQ(one.arcs[k].motion, two.arcs[k].motion);
+    ASSERT_EQ(one.arcs[k].poses.size(), two.arcs[k].poses.size());
+    for (size_t j = 0; j < one.arcs[k].poses.size(); ++j) EXPECT_TRUE(one.arcs[k].poses[j].isApprox(two.arcs[k].poses[j], 0.0));
+  }
+}
+
 }  // namespace
 }  // namespace catlas
