@@ -58,7 +58,7 @@ StepOutcome tryPossibleStepMotions(const TraceProblem& pb, const TracePoint& p, 
     if (!q) continue;
     const Analysis an = analyse(m, *q);
     if (an.penetration) continue;
-    if (an.cf == pb.target) {
+    if (an.cf == pb.target && !pb.connecting()) {
       out.reached = true;
       out.next = {*q, an};
       return out;
@@ -88,7 +88,13 @@ bool changeHere(const TraceProblem& pb, TracePoint& p, std::vector<Pose>& path) 
 StepOutcome followPath(const TraceProblem& pb, TracePoint& p, std::vector<Pose>& path, int& budget) {
   StepOutcome last;
   while (budget-- > 0) {
-    const bool atGoal = stepDistance(p.pose, pb.goal, pb.step) < 1e-6;
+    const double toGoal = stepDistance(p.pose, pb.goal, pb.step);
+    if (pb.connecting() && toGoal <= 1.0) {
+      // A CF-connectivity test ends within one step of the goal (the caller appends the goal).
+      last.ok = last.reached = true;
+      return last;
+    }
+    const bool atGoal = toGoal < 1e-6;
     if (atGoal) break;
     last = tryPossibleStepMotions(pb, p, stepToward(p.pose, pb.goal, pb.step));
     if (last.reached) {

@@ -22,6 +22,8 @@ struct TraceProblem {
   int M = 4, N = 400;
   const std::atomic<bool>* cancel = nullptr;  // a set flag ends every loop at its next step
   bool cancelled() const { return cancel && cancel->load(); }
+  // target == keep: a CF-connectivity test (is the goal reachable on CF_i?), reached near the goal.
+  bool connecting() const { return target == keep; }
 };
 
 struct TracePoint {

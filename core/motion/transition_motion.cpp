@@ -97,13 +97,22 @@ bool cfConnected(const ContactModel& m, const ContactFormation& cf, const Pose& 
     }
     const Pose to = interpolate(p.pose, b, pb.step).front();
     const std::optional<Pose> q = projectOntoCF(m, cf, to, &p.analysis);
-    if (!q) return false;
+    if (!q) break;
     const Analysis an = analyse(m, *q);
-    if (an.penetration || !(an.cf == cf)) return false;
+    if (an.penetration || !(an.cf == cf)) break;
     p = {*q, an};
     steps.push_back(*q);
   }
-  return false;
+  // Blocked on the straight way (another contact, the edge of a face): trace around it (Alg. 2 with
+  // the goal itself as target), from where the straight way stopped.
+  pb.cancel = settings.cancel;
+  const TraceResult r = obstacleTracing(pb, p);
+  if (!r.reached) return false;
+  if (path) {
+    steps.insert(steps.end(), r.path.begin(), r.path.end());
+    *path = steps;
+  }
+  return true;
 }
 
 namespace {
