@@ -18,6 +18,8 @@ std::optional<GuiOptions> parseGuiOptions(const QStringList& arguments, QString*
   parser.addHelpOption();
   parser.addVersionOption();
   parser.addPositionalArgument(QStringLiteral("scene"), QStringLiteral("Scene file (YAML) to open"), QStringLiteral("[SCENE]"));
+  const QCommandLineOption graph(QStringLiteral("graph"), QStringLiteral("Show this graph file (JSON) of SCENE"),
+                                 QStringLiteral("GRAPH.json"));
   const QCommandLineOption generate(QStringLiteral("generate"), QStringLiteral("Generate the graph after opening"));
   const QCommandLineOption select(QStringLiteral("select"), QStringLiteral("Show this state of the graph"), QStringLiteral("STATE_ID"));
   const QCommandLineOption screenshot(QStringLiteral("screenshot"), QStringLiteral("Write the window to OUT.png and exit"),
@@ -25,7 +27,7 @@ std::optional<GuiOptions> parseGuiOptions(const QStringList& arguments, QString*
   const QCommandLineOption timeLimit(QStringLiteral("time-limit"),
                                      QStringLiteral("Cancel a generation running longer than SECONDS (partial graph)"),
                                      QStringLiteral("SECONDS"));
-  parser.addOptions({generate, select, screenshot, timeLimit});
+  parser.addOptions({graph, generate, select, screenshot, timeLimit});
   parser.process(arguments);  // --help / --version print and exit; unknown options print and exit(1)
   GuiOptions o;
   const QStringList positional = parser.positionalArguments();
@@ -34,6 +36,11 @@ std::optional<GuiOptions> parseGuiOptions(const QStringList& arguments, QString*
     return std::nullopt;
   }
   o.scene = positional.value(0);
+  o.graph = parser.value(graph);
+  if (!o.graph.isEmpty() && o.scene.isEmpty()) {
+    *error = QStringLiteral("--graph needs the SCENE the graph belongs to");
+    return std::nullopt;
+  }
   o.generate = parser.isSet(generate);
   o.screenshot = parser.value(screenshot);
   if (parser.isSet(timeLimit)) {
@@ -87,6 +94,7 @@ int applyGuiOptions(MainWindow& window, const GuiOptions& o) {
   const bool batch = !o.screenshot.isEmpty();
   if (batch) window.setErrorReporting(MainWindow::ErrorReporting::StandardError);
   if (!o.scene.isEmpty() && !window.openScene(o.scene) && batch) return 2;
+  if (!o.graph.isEmpty() && window.document() && !window.openGraph(o.graph) && batch) return 2;
   if (o.generate && window.startGeneration()) {
     if (batch || o.select) waitForGeneration(window, o.timeLimitSeconds);
     else if (o.timeLimitSeconds > 0)

@@ -1,5 +1,5 @@
 #pragma once
-// The command line of contact-atlas: [SCENE] [--generate] [--select STATE_ID] [--screenshot OUT.png]
+// The command line of contact-atlas: [SCENE] [--graph GRAPH.json] [--generate] [--select STATE_ID] [--screenshot OUT.png]
 // [--time-limit SECONDS].
 // With --screenshot the window opens the scene, optionally generates (waiting for the worker),
 // selects the state, writes the whole window to OUT.png and the process exits.
@@ -13,6 +13,7 @@ class MainWindow;
 
 struct GuiOptions {
   QString scene;
+  QString graph;  // a graph JSON file of SCENE to show (instead of generating one)
   bool generate = false;
   std::optional<int> select;
   QString screenshot;
@@ -24,7 +25,7 @@ struct GuiOptions {
 std::optional<GuiOptions> parseGuiOptions(const QStringList& arguments, QString* error);
 
 // Applies the options to a shown window; returns the process exit code for batch (--screenshot) use:
-// 0 done, 1 the screenshot could not be written, 2 the scene could not be opened.
+// 0 done, 1 the screenshot could not be written, 2 the scene or graph could not be opened.
 int applyGuiOptions(MainWindow& window, const GuiOptions& options);
 
 // Waits (running the event loop) until a running generation finishes; with a time limit > 0 it

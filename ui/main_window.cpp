@@ -21,6 +21,7 @@
 #include "cf_labels.h"
 #include "contact/realise.h"
 #include "graph_view.h"
+#include "io/graph_json.h"
 #include "io/input_error.h"
 #include "scene_dock.h"
 #include "seeds_dock.h"
@@ -80,6 +81,9 @@ void MainWindow::createActions() {
   openAction_ = new QAction(QIcon::fromTheme(QStringLiteral("document-open")), tr("&Open scene\u2026"), this);
   openAction_->setShortcut(QKeySequence::Open);
   connect(openAction_, &QAction::triggered, this, &MainWindow::openSceneDialog);
+  openGraphAction_ = new QAction(tr("Open &graph\u2026"), this);
+  openGraphAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
+  connect(openGraphAction_, &QAction::triggered, this, &MainWindow::openGraphDialog);
   generateAction_ = new QAction(QIcon::fromTheme(QStringLiteral("system-run")), tr("&Generate graph"), this);
   generateAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_G));
   connect(generateAction_, &QAction::triggered, this, &MainWindow::startGeneration);
@@ -104,6 +108,7 @@ void MainWindow::createActions() {
 void MainWindow::createMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   file->addAction(openAction_);
+  file->addAction(openGraphAction_);
   recentMenu_ = file->addMenu(tr("Open &recent"));
   file->addSeparator();
   file->addAction(screenshotAction_);
@@ -212,6 +217,42 @@ void MainWindow::openSceneDialog() {
   if (!path.isEmpty()) openScene(path);
 }
 
+void MainWindow::openGraphDialog() {
+  if (!doc_) {
+    reportError(tr("Cannot open graph"), tr("open the graph's scene first: a graph names the scene's elements"));
+    return;
+  }
+  const QString dir = QFileInfo(QString::fromStdString(doc_->scene().file)).absolutePath();
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open graph"), dir, tr("Graph files (*.json)"));
+  if (!path.isEmpty()) openGraph(path);
+}
+
+bool MainWindow::openGraph(const QString& path) {
+  if (!doc_) {
+    reportError(tr("Cannot open graph"), tr("%1: open the graph's scene first").arg(path));
+    return false;
+  }
+  if (runner_->isRunning()) {
+    reportError(tr("Cannot open graph"), tr("a generation is running: cancel it first"));
+    return false;
+  }
+  std::shared_ptr<ContactGraph> graph;
+  try {
+    graph = std::make_shared<ContactGraph>(loadGraphFile(path.toStdString(), doc_->a(), doc_->b()));
+  } catch (const InputError& e) {
+    reportError(tr("Cannot open graph"), QString::fromStdString(e.what()));  // names file and element
+    return false;
+  } catch (const std::exception& e) {
+    // e.g. nlohmann's type errors (a string where a number belongs): they do not name the file.
+    reportError(tr("Cannot open graph"), QStringLiteral("%1: %2").arg(path, QString::fromStdString(e.what())));
+    return false;
+  }
+  showGraph(graph);
+  graphPath_ = QFileInfo(path).absoluteFilePath();
+  statusBar()->showMessage(tr("Opened graph %1 (%2 states, %3 arcs)").arg(path).arg(graph->states.size()).arg(graph->arcs.size()), 5000);
+  return true;
+}
+
 bool MainWindow::openScene(const QString& path) {
   try {
     auto doc = SceneDocument::open(path.toStdString());
@@ -236,6 +277,7 @@ void MainWindow::setDocument(std::shared_ptr<SceneDocument> doc, std::vector<See
   doc_ = std::move(doc);
   seeds_ = std::move(seeds);
   graph_.reset();
+  graphPath_.clear();
   pendingSnapshot_ = {};
   stateView_->setDocument(doc_);
   graphView_->setDocument(doc_);
@@ -380,6 +422,7 @@ bool MainWindow::startGeneration() {
   }
   if (!runner_->start(doc_, generatorSeeds(seeds_), doc_->generationParameters())) return false;
   graph_.reset();
+  graphPath_.clear();
   setGenerating(true);
   updateProgressLabel({});
   updateTitle();

@@ -36,6 +36,10 @@ class MainWindow : public QMainWindow {
   ~MainWindow() override;
 
   bool openScene(const QString& path);
+  // Reads a graph JSON file (docs/graph-format.md) of the open scene with core's reader and shows it;
+  // a bad file is reported (naming file and problem) and the shown graph stays.
+  bool openGraph(const QString& path);
+  QString graphPath() const { return graphPath_; }
   bool startGeneration();
   void cancelGeneration();
   bool isGenerating() const { return runner_->isRunning(); }
@@ -73,6 +77,7 @@ class MainWindow : public QMainWindow {
   void restoreSettings();
 
   void openSceneDialog();
+  void openGraphDialog();
   void addRecentFile(const QString& path);
   void rebuildRecentMenu();
   void saveScreenshotDialog();
@@ -98,6 +103,7 @@ class MainWindow : public QMainWindow {
   std::shared_ptr<SceneDocument> doc_;
   std::vector<SeedEntry> seeds_;
   std::shared_ptr<const ContactGraph> graph_;
+  QString graphPath_;  // the file graph_ was read from or last saved to; empty for a fresh generation
   GraphSnapshot pendingSnapshot_;
   QTimer liveGraphTimer_;
   GenerationRunner* runner_;
@@ -117,6 +123,7 @@ class MainWindow : public QMainWindow {
   QMenu* recentMenu_ = nullptr;
   QMenu* viewMenu_ = nullptr;
   QAction* openAction_ = nullptr;
+  QAction* openGraphAction_ = nullptr;
   QAction* generateAction_ = nullptr;
   QAction* cancelAction_ = nullptr;
   QAction* fitAction_ = nullptr;

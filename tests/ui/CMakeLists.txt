@@ -5,7 +5,8 @@ find_package(Qt6 REQUIRED COMPONENTS Test)
 add_executable(catlas_ui_tests test_main_window.cpp)
 target_link_libraries(catlas_ui_tests PRIVATE catlas_ui Qt6::Test)
 target_compile_definitions(catlas_ui_tests PRIVATE
-  CATLAS_FIXTURES_DIR="${CMAKE_SOURCE_DIR}/tests/fixtures")
+  CATLAS_FIXTURES_DIR="${CMAKE_SOURCE_DIR}/tests/fixtures"
+  CATLAS_UI_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
 
 find_program(XVFB_RUN xvfb-run)
 if(XVFB_RUN)

@@ -20,6 +20,7 @@
 #include "graph_view.h"
 #include "generation_runner.h"
 #include "gui_session.h"
+#include "io/graph_json.h"
 #include "io/scene_file.h"
 #include "main_window.h"
 #include "scene_dock.h"
@@ -37,6 +38,16 @@ QString samplePath(const QString& name) {
 }
 
 QString fixturePath(const QString& name) { return QStringLiteral(CATLAS_FIXTURES_DIR "/%1").arg(name); }
+
+// A graph `catlas generate samples/sphere_on_slab/scene.yaml` wrote (states with recorded arc motions).
+QString sphereGraphPath() { return QStringLiteral(CATLAS_UI_FIXTURES_DIR "/sphere_on_slab.graph.json"); }
+
+void writeFile(const QString& path, const QByteArray& text) {
+  QFile f(path);
+  QVERIFY(f.open(QIODevice::WriteOnly));
+  f.write(text);
+}
+
 
 QStringList faceNames(const Object& o) {
   QStringList names;
@@ -122,6 +133,10 @@ class MainWindowTests : public QObject {
   void clickingGraphNodeShowsStateIn3DView();
   void generationRunsOnWorkerAndCancels();
   void screenshotWritesNonUniformPng();
+  void openGraphFileShowsItsStates();
+  void badGraphFileShowsDialogAndKeepsGraph_data();
+  void badGraphFileShowsDialogAndKeepsGraph();
+  void commandLineOpensGraph();
 
  private:
   std::unique_ptr<MainWindow> window_;
@@ -342,6 +357,85 @@ void MainWindowTests::screenshotWritesNonUniformPng() {
   const QRect centreLeft(viewRect.center() - QPoint(viewRect.width() / 4, viewRect.height() / 4),
                          QSize(viewRect.width() / 2, viewRect.height() / 2));
   QVERIFY(!uniformColour(image, centreLeft));
+}
+
+void MainWindowTests::openGraphFileShowsItsStates() {
+  QVERIFY(window_->openScene(samplePath(QStringLiteral("sphere_on_slab"))));
+  const SceneDocument& doc = *window_->document();
+  const ContactGraph reference = loadGraphFile(sphereGraphPath().toStdString(), doc.a(), doc.b());
+  QVERIFY(reference.states.size() >= 2);
+  QVERIFY2(window_->openGraph(sphereGraphPath()), qPrintable(window_->lastError()));
+  QCOMPARE(window_->graph()->states.size(), reference.states.size());
+  QCOMPARE(window_->graph()->arcs.size(), reference.arcs.size());
+  QCOMPARE(window_->graphView()->nodeCount(), int(reference.states.size()));
+  QCOMPARE(window_->graphPath(), QFileInfo(sphereGraphPath()).absoluteFilePath());
+  QVERIFY(window_->windowTitle().contains(QStringLiteral("%1 states").arg(reference.states.size())));
+  // The first state is shown, and the 3D view's CF is what analyse() finds at its recorded pose.
+  QCOMPARE(window_->stateDock()->shownTitle().section(QLatin1Char(' '), 0, 1), QStringLiteral("state 0"));
+  QCOMPARE(window_->stateView()->currentCfText(), canonicalCfText(reference.states[0].cf, doc.a(), doc.b()));
+}
+
+void MainWindowTests::badGraphFileShowsDialogAndKeepsGraph_data() {
+  QTest::addColumn<QByteArray>("content");
+  QTest::addColumn<QString>("expected");
+  const QByteArray pose = "[1,0,0,0, 0,1,0,0, 0,0,1,1, 0,0,0,1]";
+  QTest::newRow("syntax") << QByteArray("{\"states\": [\n{\"id\": 0,,}]}") << QStringLiteral("bad.json:2");
+  QTest::newRow("not a graph") << QByteArray("[1, 2]") << QStringLiteral("'states' list");
+  QTest::newRow("unknown element") << QByteArray("{\"states\": [{\"id\": 0, \"cf\": \"{(fA7-P-fB0,1)}\", \"pose\": " + pose + "}]}")
+                                   << QStringLiteral("state 0");
+  QTest::newRow("short pose") << QByteArray("{\"states\": [{\"id\": 0, \"cf\": \"{(fA0-P-fB0,1)}\", \"pose\": [1, 2]}]}")
+                              << QStringLiteral("16 numbers");
+  QTest::newRow("arc to nowhere")
+      << QByteArray("{\"states\": [{\"id\": 0, \"cf\": \"{(fA0-P-fB0,1)}\", \"pose\": " + pose +
+                    "}], \"arcs\": [{\"from\": 0, \"to\": 5}]}")
+      << QStringLiteral("arc 0");
+  QTest::newRow("wrong type") << QByteArray("{\"states\": [{\"id\": \"zero\", \"cf\": \"{(fA0-P-fB0,1)}\"}]}")
+                              << QStringLiteral("bad.json");
+  QTest::newRow("missing file") << QByteArray() << QStringLiteral("no_such_graph.json");
+}
+
+void MainWindowTests::badGraphFileShowsDialogAndKeepsGraph() {
+  QFETCH(QByteArray, content);
+  QFETCH(QString, expected);
+  QVERIFY(window_->openScene(samplePath(QStringLiteral("sphere_on_slab"))));
+  QVERIFY(window_->openGraph(sphereGraphPath()));
+  const int nodes = window_->graphView()->nodeCount();
+  QTemporaryDir dir;
+  QString path = dir.filePath(QStringLiteral("no_such_graph.json"));
+  if (!content.isEmpty()) {
+    path = dir.filePath(QStringLiteral("bad.json"));
+    writeFile(path, content);
+  }
+  MessageBoxCatcher catcher;
+  catcher.arm();
+  QVERIFY(!window_->openGraph(path));
+  QVERIFY(catcher.seen);
+  QVERIFY2(catcher.text.contains(expected), qPrintable(catcher.text));
+  QVERIFY2(catcher.text.contains(QFileInfo(path).fileName()), qPrintable(catcher.text));
+  QVERIFY(window_->isVisible());
+  QCOMPARE(window_->graphView()->nodeCount(), nodes);  // the graph shown before stays
+  QCOMPARE(window_->graphPath(), QFileInfo(sphereGraphPath()).absoluteFilePath());
+}
+
+void MainWindowTests::commandLineOpensGraph() {
+  QString error;
+  auto o = parseGuiOptions({QStringLiteral("contact-atlas"), samplePath(QStringLiteral("sphere_on_slab")),
+                            QStringLiteral("--graph"), sphereGraphPath()},
+                           &error);
+  QVERIFY2(o, qPrintable(error));
+  QCOMPARE(o->graph, sphereGraphPath());
+  QVERIFY(!parseGuiOptions({QStringLiteral("contact-atlas"), QStringLiteral("--graph"), sphereGraphPath()}, &error));
+  QVERIFY(error.contains(QStringLiteral("SCENE")));
+  QTemporaryDir dir;
+  o->screenshot = dir.filePath(QStringLiteral("shot.png"));
+  o->select = 1;
+  QCOMPARE(applyGuiOptions(*window_, *o), 0);
+  QCOMPARE(window_->graphPath(), QFileInfo(sphereGraphPath()).absoluteFilePath());
+  QCOMPARE(window_->stateDock()->shownTitle().section(QLatin1Char(' '), 0, 1), QStringLiteral("state 1"));
+  QVERIFY(!QImage(o->screenshot).isNull());
+  o->graph = dir.filePath(QStringLiteral("missing.json"));
+  QCOMPARE(applyGuiOptions(*window_, *o), 2);  // batch mode: reported on stderr, exit code 2
+  window_->setErrorReporting(MainWindow::ErrorReporting::Dialog);
 }
 
 int main(int argc, char** argv) {
