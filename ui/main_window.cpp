@@ -20,9 +20,12 @@
 
 #include "cf_labels.h"
 #include "contact/realise.h"
+#include "graph_path.h"
 #include "graph_view.h"
 #include "io/graph_json.h"
 #include "io/input_error.h"
+#include "motion_dock.h"
+#include "plan_dock.h"
 #include "scene_dock.h"
 #include "seeds_dock.h"
 #include "state_view_3d.h"
@@ -142,11 +145,15 @@ void MainWindow::createDocks() {
   sceneDock_ = new SceneDock(this);
   seedsDock_ = new SeedsDock(this);
   stateDock_ = new StateDock(this);
+  motionDock_ = new MotionDock(this);
+  planDock_ = new PlanDock(this);
   addDockWidget(Qt::LeftDockWidgetArea, sceneDock_);
   addDockWidget(Qt::LeftDockWidgetArea, seedsDock_);
   addDockWidget(Qt::RightDockWidgetArea, stateDock_);
+  addDockWidget(Qt::RightDockWidgetArea, motionDock_);
+  addDockWidget(Qt::LeftDockWidgetArea, planDock_);
   for (QDockWidget* d : {static_cast<QDockWidget*>(sceneDock_), static_cast<QDockWidget*>(seedsDock_),
-                         static_cast<QDockWidget*>(stateDock_)})
+                         static_cast<QDockWidget*>(stateDock_), static_cast<QDockWidget*>(motionDock_), static_cast<QDockWidget*>(planDock_)})
     viewMenu_->addAction(d->toggleViewAction());
   resizeDocks({sceneDock_, stateDock_}, {300, 320}, Qt::Horizontal);
 }
@@ -169,6 +176,12 @@ void MainWindow::createStatusBar() {
 
 void MainWindow::connectViews() {
   connect(graphView_, &GraphView::stateSelected, this, &MainWindow::selectState);
+  connect(graphView_, &GraphView::arcSelected, this, &MainWindow::playArc);
+  connect(graphView_, &GraphView::planStartRequested, planDock_, &PlanDock::setStart);
+  connect(graphView_, &GraphView::planGoalRequested, planDock_, &PlanDock::setGoal);
+  connect(planDock_, &PlanDock::planRequested, this, &MainWindow::planPath);
+  connect(motionDock_, &MotionDock::frameShown, this,
+          [this](int, const Pose& pose, const QString& caption) { showMotionFrame(pose, caption); });
   connect(stateView_, &StateView3D::elementPicked, this, [this](const QString& d) {
     statusBar()->showMessage(d.isEmpty() ? tr("nothing picked") : d);
   });
@@ -278,6 +291,8 @@ void MainWindow::setDocument(std::shared_ptr<SceneDocument> doc, std::vector<See
   seeds_ = std::move(seeds);
   graph_.reset();
   graphPath_.clear();
+  motionDock_->clear();
+  refreshPlanStates();
   pendingSnapshot_ = {};
   stateView_->setDocument(doc_);
   graphView_->setDocument(doc_);
@@ -299,7 +314,7 @@ void MainWindow::showInitialState() {
     return;
   }
   const Pose pose = abovePose(*doc_);
-  showShownState({tr("A above B (no realised seed)"), std::nullopt, -1, pose, doc_->analyseAt(pose)});
+  showShownState({tr("A above B (no realised seed)"), -1, std::nullopt, -1, pose, doc_->analyseAt(pose)});
 }
 
 void MainWindow::addRecentFile(const QString& path) {
@@ -357,18 +372,75 @@ void MainWindow::showShownState(const ShownState& state) {
 bool MainWindow::selectState(int stateId) {
   const GraphState* s = graph_ ? findStateById(*graph_, stateId) : nullptr;
   if (!s) return false;
+  motionDock_->pause();  // a playing motion would overwrite the state asked for
   const QString title = tr("state %1%2").arg(stateId).arg(s->seed ? tr(" (seed)") : QString());
-  showShownState({title, s->cf, s->dof, s->pose, doc_->analyseAt(s->pose)});
+  showShownState({title, stateId, s->cf, s->dof, s->pose, doc_->analyseAt(s->pose)});
   graphView_->highlightState(stateId);
   return true;
 }
 
+// A frame of a playing motion: the live CF is analyse() at the frame's pose, whatever the arc's ends say.
+void MainWindow::showMotionFrame(const Pose& pose, const QString& caption) {
+  if (!doc_) return;
+  showShownState({caption, -1, std::nullopt, -1, pose, doc_->analyseAt(pose)});
+}
+
+bool MainWindow::playArc(int arcIndex) {
+  if (!graph_ || arcIndex < 0 || arcIndex >= int(graph_->arcs.size())) return false;
+  const GraphArc& arc = graph_->arcs[size_t(arcIndex)];
+  const QString name = tr("arc %1: state %2 \u2192 state %3").arg(arcIndex).arg(arc.from).arg(arc.to);
+  const QString how = arc.poses.empty() ? tr("no recorded motion: its end states only")
+                                        : tr("%1, %2 poses").arg(QString::fromStdString(arc.motion)).arg(arc.poses.size());
+  graphView_->highlightArc(arcIndex);
+  motionDock_->setMotion(name + QStringLiteral(" (") + how + QLatin1Char(')'), arcMotion(*graph_, arcIndex, false), {0},
+                         {name});
+  motionDock_->show();
+  motionDock_->raise();
+  motionDock_->play();
+  return true;
+}
+
+bool MainWindow::planPath(int start, int goal) {
+  if (!graph_) return false;
+  planDock_->setStart(start);
+  planDock_->setGoal(goal);
+  const auto path = shortestPath(*graph_, start, goal);
+  if (!path) {
+    graphView_->setPath({}, {});
+    planDock_->setResult(tr("No path from state %1 to state %2: they are in different components of the graph.")
+                             .arg(start).arg(goal));
+    return false;
+  }
+  graphView_->setPath(path->states, path->arcs);
+  QStringList states, titles;
+  for (int id : path->states) states << QString::number(id);
+  for (size_t i = 0; i < path->arcs.size(); ++i)
+    titles << tr("arc %1: state %2 \u2192 state %3").arg(path->arcs[i]).arg(path->states[i]).arg(path->states[i + 1]);
+  planDock_->setResult(tr("%n transition(s): states %1", nullptr, int(path->arcs.size())).arg(states.join(QStringLiteral(" \u2192 "))));
+  if (path->arcs.empty()) return selectState(start);
+  PathMotion motion = pathMotion(*graph_, *path);
+  motionDock_->setMotion(tr("path %1").arg(states.join(QStringLiteral(" \u2192 "))), std::move(motion.poses),
+                         std::move(motion.arcStarts), titles);
+  motionDock_->show();
+  motionDock_->raise();
+  motionDock_->play();
+  return true;
+}
+
+void MainWindow::refreshPlanStates() {
+  std::vector<std::pair<int, QString>> states;
+  if (graph_ && doc_)
+    for (const GraphState& s : graph_->states) states.emplace_back(s.id, canonicalCfText(s.cf, doc_->a(), doc_->b()));
+  planDock_->setStates(states);
+}
+
 bool MainWindow::showSeed(int index) {
   if (!doc_ || index < 0 || index >= int(seeds_.size())) return false;
+  motionDock_->pause();
   const SeedEntry& e = seeds_[size_t(index)];
   const Pose pose = e.realised.ok ? e.realised.pose : e.seed.pose.value_or(abovePose(*doc_));
   const QString title = e.realised.ok ? tr("seed %1").arg(index + 1) : tr("seed %1 (not realised)").arg(index + 1);
-  showShownState({title, e.seed.cf, contactDof(e.seed.cf, doc_->a(), doc_->b()), pose, doc_->analyseAt(pose)});
+  showShownState({title, -1, e.seed.cf, contactDof(e.seed.cf, doc_->a(), doc_->b()), pose, doc_->analyseAt(pose)});
   seedsDock_->setCurrentSeed(index);
   return true;
 }
@@ -423,6 +495,8 @@ bool MainWindow::startGeneration() {
   if (!runner_->start(doc_, generatorSeeds(seeds_), doc_->generationParameters())) return false;
   graph_.reset();
   graphPath_.clear();
+  motionDock_->clear();
+  refreshPlanStates();
   setGenerating(true);
   updateProgressLabel({});
   updateTitle();
@@ -467,6 +541,8 @@ void MainWindow::refreshLiveGraph() {
 void MainWindow::showGraph(std::shared_ptr<const ContactGraph> graph) {
   graph_ = std::move(graph);
   graphView_->setGraph(graph_);
+  motionDock_->clear();
+  refreshPlanStates();
   updateTitle();
   if (graph_ && !graph_->states.empty()) selectState(graph_->states.front().id);
 }

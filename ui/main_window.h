@@ -23,6 +23,8 @@ class QSplitter;
 namespace catlas::ui {
 
 class GraphView;
+class MotionDock;
+class PlanDock;
 class SceneDock;
 class SeedsDock;
 class StateView3D;
@@ -47,6 +49,11 @@ class MainWindow : public QMainWindow {
   // Shows a graph of this scene (a finished generation's, or one read from a file).
   void showGraph(std::shared_ptr<const ContactGraph> graph);
   bool showSeed(int index);
+  // Plays the arc's recorded transition motion in the 3D view (the Motion dock's play / pause / scrub).
+  bool playArc(int arcIndex);
+  // Shortest path (fewest arcs, arcs usable both ways) from start to goal: highlighted in the graph
+  // view and its motions played one after another. False when there is none.
+  bool planPath(int start, int goal);
   void setErrorReporting(ErrorReporting mode) { errorReporting_ = mode; }
   QString lastError() const { return lastError_; }
 
@@ -59,6 +66,8 @@ class MainWindow : public QMainWindow {
   SceneDock* sceneDock() const { return sceneDock_; }
   SeedsDock* seedsDock() const { return seedsDock_; }
   StateDock* stateDock() const { return stateDock_; }
+  MotionDock* motionDock() const { return motionDock_; }
+  PlanDock* planDock() const { return planDock_; }
   GenerationRunner* generationRunner() const { return runner_; }
 
  Q_SIGNALS:
@@ -86,6 +95,8 @@ class MainWindow : public QMainWindow {
 
   void setDocument(std::shared_ptr<SceneDocument> doc, std::vector<SeedEntry> seeds);
   void showShownState(const ShownState& state);
+  void showMotionFrame(const Pose& pose, const QString& caption);
+  void refreshPlanStates();
   void showInitialState();
   void refreshSeeds();
   void addShownStateAsSeed();
@@ -116,6 +127,8 @@ class MainWindow : public QMainWindow {
   SceneDock* sceneDock_ = nullptr;
   SeedsDock* seedsDock_ = nullptr;
   StateDock* stateDock_ = nullptr;
+  MotionDock* motionDock_ = nullptr;
+  PlanDock* planDock_ = nullptr;
   QLabel* cfLabel_ = nullptr;
   QLabel* progressLabel_ = nullptr;
   QProgressBar* progressBar_ = nullptr;

@@ -13,6 +13,7 @@ namespace catlas::ui {
 
 struct ShownState {
   QString title;                               // "state 4", "seed 1", ...
+  int stateId = -1;                            // the graph state shown, -1 for seeds and motion frames
   std::optional<ContactFormation> recordedCf;  // the graph's or seed's CF
   int dof = -1;
   Pose pose = Pose::Identity();

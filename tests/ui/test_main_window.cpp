@@ -8,7 +8,11 @@
 #include <QTemporaryDir>
 #include <QMouseEvent>
 #include <QOpenGLContext>
+#include <QMenu>
+#include <QPushButton>
+#include <QSlider>
 #include <QTest>
+#include <QToolButton>
 #include <QWheelEvent>
 #include <QThread>
 #include <QTimer>
@@ -17,12 +21,16 @@
 #include "cf_labels.h"
 #include "contact/realise.h"
 #include "graph_layout.h"
+#include "graph_path.h"
 #include "graph_view.h"
 #include "generation_runner.h"
 #include "gui_session.h"
 #include "io/graph_json.h"
 #include "io/scene_file.h"
 #include "main_window.h"
+#include "motion_dock.h"
+#include "plan_dock.h"
+#include "review_marks.h"
 #include "scene_dock.h"
 #include "seeds_dock.h"
 #include "state_view_3d.h"
@@ -137,6 +145,12 @@ class MainWindowTests : public QObject {
   void badGraphFileShowsDialogAndKeepsGraph_data();
   void badGraphFileShowsDialogAndKeepsGraph();
   void commandLineOpensGraph();
+  void clickingArcPlaysItsMotion();
+  void motionScrubsAndPauses();
+  void shortestPathIsBreadthFirstOverUndirectedArcs();
+  void planningHighlightsPathAndPlaysIt();
+  void nodeContextMenuSetsPlanStart();
+  void reviewMarksRoundTripThroughSidecar();
 
  private:
   std::unique_ptr<MainWindow> window_;
@@ -436,6 +450,176 @@ void MainWindowTests::commandLineOpensGraph() {
   o->graph = dir.filePath(QStringLiteral("missing.json"));
   QCOMPARE(applyGuiOptions(*window_, *o), 2);  // batch mode: reported on stderr, exit code 2
   window_->setErrorReporting(MainWindow::ErrorReporting::Dialog);
+}
+
+// Opens sphere_on_slab and its graph fixture; motions then play fast.
+static void openSphereGraph(MainWindow& w) {
+  QVERIFY(w.openScene(samplePath(QStringLiteral("sphere_on_slab"))));
+  QVERIFY2(w.openGraph(sphereGraphPath()), qPrintable(w.lastError()));
+  w.motionDock()->setFrameInterval(2);
+}
+
+static QString cfAt(const MainWindow& w, const Pose& pose) {
+  return canonicalCfText(w.document()->analyseAt(pose).cf, w.document()->a(), w.document()->b());
+}
+
+void MainWindowTests::clickingArcPlaysItsMotion() {
+  openSphereGraph(*window_);
+  const ContactGraph& g = *window_->graph();
+  const int arcIndex = 4;  // state 0 (on the face) -> state 5 (on a vertex): 19 recorded poses
+  const GraphArc& arc = g.arcs[size_t(arcIndex)];
+  QVERIFY(arc.poses.size() > 5);
+  GraphView* view = window_->graphView();
+  const QColor before = view->arcColour(arcIndex);
+  const QPoint at = view->arcViewportPosition(arcIndex);
+  QVERIFY(at.x() >= 0);
+  MotionDock* motion = window_->motionDock();
+  QSignalSpy finished(motion, &MotionDock::finished);
+  QSignalSpy arcs(view, &GraphView::arcSelected);
+  QTest::mouseClick(view->canvas()->viewport(), Qt::LeftButton, {}, at);
+  QCOMPARE(arcs.count(), 1);
+  QCOMPARE(arcs.front().front().toInt(), arcIndex);
+  QVERIFY(view->arcColour(arcIndex) != before);  // the playing arc is highlighted
+  QVERIFY2(motion->title().startsWith(QStringLiteral("arc 4: state 0")), qPrintable(motion->title()));
+  QCOMPARE(motion->frameCount(), int(arc.poses.size()));
+  QVERIFY(motion->isPlaying());
+  QVERIFY(finished.wait(20000));
+  QCOMPARE(motion->frame(), int(arc.poses.size()) - 1);
+  QVERIFY(window_->stateView()->currentPose().isApprox(arc.poses.back()));
+  // The live CF is analyse() at the shown pose: at the motion's end, the arc's target state.
+  QVERIFY2(window_->liveCfText().contains(cfAt(*window_, arc.poses.back())), qPrintable(window_->liveCfText()));
+  QCOMPARE(cfAt(*window_, arc.poses.back()), canonicalCfText(g.states[size_t(arc.to)].cf, window_->document()->a(),
+                                                             window_->document()->b()));
+}
+
+void MainWindowTests::motionScrubsAndPauses() {
+  openSphereGraph(*window_);
+  QVERIFY(window_->playArc(0));
+  const GraphArc& arc = window_->graph()->arcs[0];
+  MotionDock* motion = window_->motionDock();
+  QVERIFY(motion->isPlaying());
+  QTest::mouseClick(motion->playButton(), Qt::LeftButton);
+  QVERIFY(!motion->isPlaying());
+  const int frame = motion->frame();
+  QTest::qWait(50);
+  QCOMPARE(motion->frame(), frame);  // paused means paused
+  motion->slider()->setValue(0);
+  QCOMPARE(motion->frame(), 0);
+  QVERIFY(window_->stateView()->currentPose().isApprox(arc.poses.front()));
+  QVERIFY(window_->liveCfText().contains(cfAt(*window_, arc.poses.front())));
+  motion->slider()->setValue(7);
+  QVERIFY(window_->stateView()->currentPose().isApprox(arc.poses[7]));
+  QVERIFY(window_->liveCfText().contains(cfAt(*window_, arc.poses[7])));
+  QVERIFY(window_->stateDock()->shownTitle().contains(QStringLiteral("frame 8 / %1").arg(arc.poses.size())));
+  QTest::mouseClick(motion->playButton(), Qt::LeftButton);
+  QVERIFY(motion->isPlaying());
+  QVERIFY(window_->selectState(2));  // showing a state stops the motion
+  QVERIFY(!motion->isPlaying());
+}
+
+void MainWindowTests::shortestPathIsBreadthFirstOverUndirectedArcs() {
+  QVERIFY(window_->openScene(samplePath(QStringLiteral("sphere_on_slab"))));
+  const ContactGraph g = loadGraphFile(sphereGraphPath().toStdString(), window_->document()->a(), window_->document()->b());
+  // Edge state 1 to edge state 3: no arc joins them, the face state 0 does (arcs 0: 0-1 and 2: 0-3).
+  const auto path = shortestPath(g, 1, 3);
+  QVERIFY(path);
+  QCOMPARE(path->states, (std::vector<int>{1, 0, 3}));
+  QCOMPARE(path->arcs, (std::vector<int>{0, 2}));
+  QCOMPARE(path->reversed, (std::vector<bool>{true, false}));
+  const PathMotion m = pathMotion(g, *path);
+  QCOMPARE(m.poses.size(), g.arcs[0].poses.size() + g.arcs[2].poses.size() - 1);  // state 0's pose once
+  QVERIFY(m.poses.front().isApprox(g.arcs[0].poses.back()));
+  QVERIFY(m.poses.back().isApprox(g.arcs[2].poses.back()));
+  QCOMPARE(m.arcStarts, (std::vector<int>{0, int(g.arcs[0].poses.size()) - 1}));
+  QCOMPARE(shortestPath(g, 4, 4)->arcs.size(), size_t(0));
+  QVERIFY(!shortestPath(g, 0, 99));
+  ContactGraph split = g;
+  split.arcs.clear();
+  QVERIFY(!shortestPath(split, 0, 1));
+}
+
+void MainWindowTests::planningHighlightsPathAndPlaysIt() {
+  openSphereGraph(*window_);
+  PlanDock* plan = window_->planDock();
+  plan->setStart(1);
+  plan->setGoal(3);
+  QSignalSpy finished(window_->motionDock(), &MotionDock::finished);
+  QTest::mouseClick(plan->findButton(), Qt::LeftButton);
+  QCOMPARE(window_->graphView()->pathArcs(), (std::vector<int>{0, 2}));
+  QVERIFY2(plan->result().contains(QStringLiteral("1 \u2192 0 \u2192 3")), qPrintable(plan->result()));
+  const ContactGraph& g = *window_->graph();
+  QCOMPARE(window_->motionDock()->frameCount(), int(g.arcs[0].poses.size() + g.arcs[2].poses.size() - 1));
+  QVERIFY(window_->motionDock()->isPlaying());
+  QVERIFY(finished.wait(20000));
+  QVERIFY(window_->stateView()->currentPose().isApprox(g.arcs[2].poses.back()));
+  QVERIFY(window_->motionDock()->frameText().startsWith(QStringLiteral("arc 2: state 0")));
+  // A graph without the arcs has no path: said so, nothing highlighted.
+  auto split = std::make_shared<ContactGraph>(g);
+  split->arcs.clear();
+  window_->showGraph(split);
+  QVERIFY(!window_->planPath(1, 3));
+  QVERIFY(window_->graphView()->pathArcs().empty());
+  QVERIFY(window_->planDock()->result().startsWith(QStringLiteral("No path")));
+}
+
+void MainWindowTests::nodeContextMenuSetsPlanStart() {
+  openSphereGraph(*window_);
+  GraphView* view = window_->graphView();
+  window_->planDock()->setStart(0);
+  bool triggered = false;
+  QTimer::singleShot(100, [&] {
+    auto* menu = qobject_cast<QMenu*>(QApplication::activePopupWidget());
+    if (!menu) return;
+    for (QAction* a : menu->actions())
+      if (a->text().startsWith(QStringLiteral("Plan from here"))) {
+        a->trigger();
+        triggered = true;
+      }
+    menu->close();
+  });
+  const QPoint at = view->nodeViewportPosition(6);
+  QContextMenuEvent event(QContextMenuEvent::Mouse, at, view->canvas()->viewport()->mapToGlobal(at));
+  QApplication::sendEvent(view->canvas()->viewport(), &event);
+  QVERIFY(triggered);
+  QCOMPARE(window_->planDock()->start(), 6);
+}
+
+void MainWindowTests::reviewMarksRoundTripThroughSidecar() {
+  QCOMPARE(reviewSidecarPath(QStringLiteral("/d/graph.json")), QStringLiteral("/d/graph.review.json"));
+  QCOMPARE(reviewSidecarPath(QStringLiteral("/d/graph")), QStringLiteral("/d/graph.review.json"));
+  QTemporaryDir dir;
+  const QString sidecar = reviewSidecarPath(dir.filePath(QStringLiteral("g.json")));
+  const std::map<int, QString> cfs{{0, QStringLiteral("{(fA0-P-fB0,1)}")}, {1, QStringLiteral("{(fA0-P-eB0,1)}")},
+                                   {2, QStringLiteral("{(fA0-P-eB1,1)}")}};
+  ReviewMarks marks;
+  marks.setMark(0, {ReviewStatus::Confirmed, QStringLiteral("rests on the face"), cfs.at(0)});
+  marks.setMark(1, {ReviewStatus::Rejected, QStringLiteral("ünïcode \"quoted\" note"), cfs.at(1)});
+  marks.setMark(2, {ReviewStatus::Unreviewed, QString(), cfs.at(2)});  // empty: no entry
+  QCOMPARE(marks.all().size(), size_t(2));
+  QString error;
+  QVERIFY2(saveReviewMarks(marks, sidecar, QStringLiteral("g.json"), &error), qPrintable(error));
+  QCOMPARE(QDir(dir.path()).entryList(QDir::Files), QStringList{QStringLiteral("g.review.json")});  // no temporaries
+  ReviewMarks read;
+  QStringList dropped;
+  QVERIFY2(loadReviewMarks(read, sidecar, cfs, &error, &dropped), qPrintable(error));
+  QVERIFY(dropped.isEmpty());
+  QCOMPARE(read.all(), marks.all());
+  // A regenerated graph: state 1 now has another CF and state 0 is gone; both marks are dropped, named.
+  QVERIFY(loadReviewMarks(read, sidecar, {{1, QStringLiteral("{(fA0-P-vB0,1)}")}}, &error, &dropped));
+  QVERIFY(read.empty());
+  QCOMPARE(dropped.size(), 2);
+  QVERIFY(dropped.join(QLatin1Char(' ')).contains(QStringLiteral("state 1: marked as {(fA0-P-eB0,1)}")));
+  // Malformed files give an error naming the file; a missing one is simply "nothing reviewed yet".
+  writeFile(sidecar, "{\"format\": \"contact-atlas-review\", \"marks\": [{\"state\": 0, \"status\": \"maybe\"}]}");
+  QVERIFY(!loadReviewMarks(read, sidecar, cfs, &error, &dropped));
+  QVERIFY2(error.contains(QStringLiteral("g.review.json")) && error.contains(QStringLiteral("status")), qPrintable(error));
+  writeFile(sidecar, "{oops");
+  QVERIFY(!loadReviewMarks(read, sidecar, cfs, &error, &dropped));
+  QVERIFY(error.contains(QStringLiteral("JSON syntax error")));
+  QVERIFY(loadReviewMarks(read, dir.filePath(QStringLiteral("none.review.json")), cfs, &error, &dropped));
+  QVERIFY(read.empty());
+  QVERIFY(!saveReviewMarks(marks, dir.filePath(QStringLiteral("no/such/dir/x.review.json")), QString(), &error));
+  QVERIFY(error.contains(QStringLiteral("cannot write")));
 }
 
 int main(int argc, char** argv) {
