@@ -161,12 +161,15 @@ void MainWindow::createDocks() {
 void MainWindow::createStatusBar() {
   cfLabel_ = new QLabel(tr("no scene"));
   cfLabel_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  reviewLabel_ = new QLabel;
+  reviewLabel_->setToolTip(tr("Hand-checked states of the graph (mark them in the State dock)"));
   progressLabel_ = new QLabel;
   progressBar_ = new QProgressBar;
   progressBar_->setRange(0, 0);
   progressBar_->setMaximumWidth(140);
   cancelButton_ = new QPushButton(tr("Cancel"));
   connect(cancelButton_, &QPushButton::clicked, this, &MainWindow::cancelGeneration);
+  statusBar()->addPermanentWidget(reviewLabel_);
   statusBar()->addPermanentWidget(progressLabel_);
   statusBar()->addPermanentWidget(progressBar_);
   statusBar()->addPermanentWidget(cancelButton_);
@@ -180,6 +183,7 @@ void MainWindow::connectViews() {
   connect(graphView_, &GraphView::planStartRequested, planDock_, &PlanDock::setStart);
   connect(graphView_, &GraphView::planGoalRequested, planDock_, &PlanDock::setGoal);
   connect(planDock_, &PlanDock::planRequested, this, &MainWindow::planPath);
+  connect(stateDock_, &StateDock::reviewRequested, this, &MainWindow::setReviewMark);
   connect(motionDock_, &MotionDock::frameShown, this,
           [this](int, const Pose& pose, const QString& caption) { showMotionFrame(pose, caption); });
   connect(stateView_, &StateView3D::elementPicked, this, [this](const QString& d) {
@@ -262,6 +266,7 @@ bool MainWindow::openGraph(const QString& path) {
   }
   showGraph(graph);
   graphPath_ = QFileInfo(path).absoluteFilePath();
+  loadReviewForGraph();
   statusBar()->showMessage(tr("Opened graph %1 (%2 states, %3 arcs)").arg(path).arg(graph->states.size()).arg(graph->arcs.size()), 5000);
   return true;
 }
@@ -293,6 +298,8 @@ void MainWindow::setDocument(std::shared_ptr<SceneDocument> doc, std::vector<See
   graphPath_.clear();
   motionDock_->clear();
   refreshPlanStates();
+  review_.clear();
+  refreshReviewViews();
   pendingSnapshot_ = {};
   stateView_->setDocument(doc_);
   graphView_->setDocument(doc_);
@@ -364,6 +371,7 @@ QString MainWindow::liveCfText() const { return cfLabel_->text(); }
 void MainWindow::showShownState(const ShownState& state) {
   stateView_->showState(state.pose, state.analysis, state.title);
   stateDock_->showState(state, *doc_);
+  if (state.stateId >= 0) stateDock_->setReviewMark(review_.mark(state.stateId));
   const QString live = canonicalCfText(state.analysis.cf, doc_->a(), doc_->b());
   cfLabel_->setText(state.analysis.penetration ? tr("penetration (depth %1)").arg(state.analysis.depth)
                                                : tr("CF %1").arg(live));
@@ -425,6 +433,65 @@ bool MainWindow::planPath(int start, int goal) {
   motionDock_->raise();
   motionDock_->play();
   return true;
+}
+
+// ---- hand-checking -------------------------------------------------------------------------------
+
+void MainWindow::loadReviewForGraph() {
+  std::map<int, QString> cfs;
+  for (const GraphState& s : graph_->states) cfs[s.id] = canonicalCfText(s.cf, doc_->a(), doc_->b());
+  QString error;
+  QStringList dropped;
+  const QString sidecar = reviewSidecarPath(graphPath_);
+  reviewWritable_ = loadReviewMarks(review_, sidecar, cfs, &error, &dropped);
+  if (!reviewWritable_)
+    reportError(tr("Cannot read review marks"), error + tr("\nMarks made now are not saved over it: fix or remove the file."));
+  else if (!dropped.isEmpty())
+    statusBar()->showMessage(tr("%n stale review mark(s) dropped: %1", nullptr, int(dropped.size())).arg(dropped.join(QStringLiteral("; "))));
+  refreshReviewViews();
+}
+
+bool MainWindow::setReviewMark(int stateId, ReviewStatus status, const QString& note) {
+  const GraphState* s = graph_ ? findStateById(*graph_, stateId) : nullptr;
+  if (!s) return false;
+  const ReviewMark mark{status, note.trimmed(), canonicalCfText(s->cf, doc_->a(), doc_->b())};
+  if (review_.mark(stateId) == mark || (mark.isEmpty() && review_.mark(stateId).isEmpty())) return true;
+  review_.setMark(stateId, mark);
+  reviewChanged(stateId);
+  return true;
+}
+
+void MainWindow::reviewChanged(int stateId) {
+  saveReview();
+  refreshReviewViews();
+  if (stateDock_->shownStateId() == stateId) stateDock_->setReviewMark(review_.mark(stateId));
+}
+
+void MainWindow::saveReview() {
+  if (graphPath_.isEmpty()) {
+    statusBar()->showMessage(tr("Review marks are kept in memory only: export the graph as JSON to keep them beside it"));
+    return;
+  }
+  const QString sidecar = reviewSidecarPath(graphPath_);
+  if (!reviewWritable_) {
+    statusBar()->showMessage(tr("Review marks not saved: %1 could not be read, so it is not overwritten").arg(sidecar));
+    return;
+  }
+  QString error;
+  if (!saveReviewMarks(review_, sidecar, QFileInfo(graphPath_).fileName(), &error)) reportError(tr("Cannot save review marks"), error);
+}
+
+QString MainWindow::reviewCountsText() const { return reviewLabel_->text(); }
+
+void MainWindow::refreshReviewViews() {
+  std::map<int, ReviewStatus> statuses;
+  for (const auto& [id, mark] : review_.all()) statuses[id] = mark.status;
+  graphView_->setReviewStatuses(statuses);
+  reviewLabel_->setVisible(graph_ != nullptr);
+  if (!graph_) return;
+  const ReviewCounts c = review_.counts(*graph_);
+  reviewLabel_->setText(tr("%1 confirmed, %2 rejected, %3 unreviewed").arg(c.confirmed).arg(c.rejected).arg(c.unreviewed));
+  if (stateDock_->shownStateId() >= 0) stateDock_->setReviewMark(review_.mark(stateDock_->shownStateId()));
 }
 
 void MainWindow::refreshPlanStates() {
@@ -543,6 +610,9 @@ void MainWindow::showGraph(std::shared_ptr<const ContactGraph> graph) {
   graphView_->setGraph(graph_);
   motionDock_->clear();
   refreshPlanStates();
+  review_.clear();
+  reviewWritable_ = true;
+  refreshReviewViews();
   updateTitle();
   if (graph_ && !graph_->states.empty()) selectState(graph_->states.front().id);
 }

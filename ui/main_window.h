@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "generation_runner.h"
+#include "review_marks.h"
 #include "scene_document.h"
 #include "seed_list.h"
 #include "state_dock.h"
@@ -54,6 +55,10 @@ class MainWindow : public QMainWindow {
   // Shortest path (fewest arcs, arcs usable both ways) from start to goal: highlighted in the graph
   // view and its motions played one after another. False when there is none.
   bool planPath(int start, int goal);
+  // Hand-checking: marks a graph state (saved at once to the graph's sidecar graph.review.json).
+  bool setReviewMark(int stateId, ReviewStatus status, const QString& note);
+  const ReviewMarks& reviewMarks() const { return review_; }
+  QString reviewCountsText() const;
   void setErrorReporting(ErrorReporting mode) { errorReporting_ = mode; }
   QString lastError() const { return lastError_; }
 
@@ -97,6 +102,10 @@ class MainWindow : public QMainWindow {
   void showShownState(const ShownState& state);
   void showMotionFrame(const Pose& pose, const QString& caption);
   void refreshPlanStates();
+  void loadReviewForGraph();
+  void reviewChanged(int stateId);
+  void saveReview();
+  void refreshReviewViews();
   void showInitialState();
   void refreshSeeds();
   void addShownStateAsSeed();
@@ -115,6 +124,8 @@ class MainWindow : public QMainWindow {
   std::vector<SeedEntry> seeds_;
   std::shared_ptr<const ContactGraph> graph_;
   QString graphPath_;  // the file graph_ was read from or last saved to; empty for a fresh generation
+  ReviewMarks review_;  // of graph_'s states
+  bool reviewWritable_ = true;  // false after an unreadable sidecar: never overwrite what we could not read
   GraphSnapshot pendingSnapshot_;
   QTimer liveGraphTimer_;
   GenerationRunner* runner_;
@@ -131,6 +142,7 @@ class MainWindow : public QMainWindow {
   PlanDock* planDock_ = nullptr;
   QLabel* cfLabel_ = nullptr;
   QLabel* progressLabel_ = nullptr;
+  QLabel* reviewLabel_ = nullptr;
   QProgressBar* progressBar_ = nullptr;
   QPushButton* cancelButton_ = nullptr;
   QMenu* recentMenu_ = nullptr;

@@ -1,6 +1,12 @@
 #include "state_dock.h"
 
+#include <QComboBox>
+#include <QFormLayout>
+#include <QGroupBox>
 #include <QHeaderView>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QVBoxLayout>
 #include <QStringList>
 #include <QTreeWidget>
 #include <cmath>
@@ -31,18 +37,48 @@ QString regionPoints(const ContactRegion& r) {
 
 }  // namespace
 
-StateDock::StateDock(QWidget* parent) : QDockWidget(tr("State"), parent), tree_(new QTreeWidget(this)) {
+StateDock::StateDock(QWidget* parent)
+    : QDockWidget(tr("State"), parent), tree_(new QTreeWidget), review_(new QGroupBox(tr("Hand check"))),
+      reviewStatus_(new QComboBox), reviewNote_(new QLineEdit), reviewApply_(new QPushButton(tr("Apply"))) {
   setObjectName(QStringLiteral("StateDock"));
   tree_->setHeaderLabels({tr("Property"), tr("Value")});
   tree_->header()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
   tree_->setWordWrap(true);
-  setWidget(tree_);
+  for (ReviewStatus st : {ReviewStatus::Unreviewed, ReviewStatus::Confirmed, ReviewStatus::Rejected})
+    reviewStatus_->addItem(reviewStatusName(st), int(st));
+  reviewNote_->setPlaceholderText(tr("note, e.g. why it was rejected"));
+  auto* form = new QFormLayout(review_);
+  form->addRow(tr("Status:"), reviewStatus_);
+  form->addRow(tr("Note:"), reviewNote_);
+  form->addRow(reviewApply_);
+  auto* content = new QWidget;
+  auto* layout = new QVBoxLayout(content);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(tree_, 1);
+  layout->addWidget(review_);
+  setWidget(content);
+  const auto apply = [this] {
+    if (stateId_ >= 0)
+      Q_EMIT reviewRequested(stateId_, ReviewStatus(reviewStatus_->currentData().toInt()), reviewNote_->text().trimmed());
+  };
+  connect(reviewApply_, &QPushButton::clicked, this, apply);
+  connect(reviewNote_, &QLineEdit::returnPressed, this, apply);
+  review_->setEnabled(false);
+}
+
+void StateDock::setReviewMark(const ReviewMark& mark) {
+  reviewStatus_->setCurrentIndex(reviewStatus_->findData(int(mark.status)));
+  reviewNote_->setText(mark.note);
 }
 
 void StateDock::clear() {
   tree_->clear();
   title_.clear();
   cf_.clear();
+  stateId_ = -1;
+  review_->setEnabled(false);
+  review_->setTitle(tr("Hand check (select a graph state)"));
+  setReviewMark({});
 }
 
 void StateDock::addRow(const QString& property, const QString& value) {
@@ -53,6 +89,9 @@ void StateDock::addRow(const QString& property, const QString& value) {
 void StateDock::showState(const ShownState& s, const SceneDocument& doc) {
   clear();
   title_ = s.title;
+  stateId_ = s.stateId;
+  review_->setEnabled(s.stateId >= 0);
+  if (s.stateId >= 0) review_->setTitle(tr("Hand check of state %1").arg(s.stateId));
   const QString live = canonicalCfText(s.analysis.cf, doc.a(), doc.b());
   cf_ = s.recordedCf ? canonicalCfText(*s.recordedCf, doc.a(), doc.b()) : live;
   addRow(tr("State"), s.title);

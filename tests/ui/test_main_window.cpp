@@ -8,6 +8,8 @@
 #include <QTemporaryDir>
 #include <QMouseEvent>
 #include <QOpenGLContext>
+#include <QComboBox>
+#include <QLineEdit>
 #include <QMenu>
 #include <QPushButton>
 #include <QSlider>
@@ -49,6 +51,11 @@ QString fixturePath(const QString& name) { return QStringLiteral(CATLAS_FIXTURES
 
 // A graph `catlas generate samples/sphere_on_slab/scene.yaml` wrote (states with recorded arc motions).
 QString sphereGraphPath() { return QStringLiteral(CATLAS_UI_FIXTURES_DIR "/sphere_on_slab.graph.json"); }
+
+QByteArray readFile(const QString& path) {
+  QFile f(path);
+  return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
 
 void writeFile(const QString& path, const QByteArray& text) {
   QFile f(path);
@@ -151,6 +158,8 @@ class MainWindowTests : public QObject {
   void planningHighlightsPathAndPlaysIt();
   void nodeContextMenuSetsPlanStart();
   void reviewMarksRoundTripThroughSidecar();
+  void handCheckMarksColourCountFilterAndPersist();
+  void unreadableSidecarIsReportedAndNotOverwritten();
 
  private:
   std::unique_ptr<MainWindow> window_;
@@ -620,6 +629,80 @@ void MainWindowTests::reviewMarksRoundTripThroughSidecar() {
   QVERIFY(read.empty());
   QVERIFY(!saveReviewMarks(marks, dir.filePath(QStringLiteral("no/such/dir/x.review.json")), QString(), &error));
   QVERIFY(error.contains(QStringLiteral("cannot write")));
+}
+
+// A copy of the graph fixture in dir, so its review sidecar is written there.
+static QString copiedGraph(const QTemporaryDir& dir) {
+  const QString path = dir.filePath(QStringLiteral("graph.json"));
+  QFile::copy(sphereGraphPath(), path);
+  return path;
+}
+
+void MainWindowTests::handCheckMarksColourCountFilterAndPersist() {
+  QVERIFY(window_->openScene(samplePath(QStringLiteral("sphere_on_slab"))));
+  QTemporaryDir dir;
+  const QString graph = copiedGraph(dir);
+  QVERIFY(window_->openGraph(graph));
+  QCOMPARE(window_->reviewCountsText(), QStringLiteral("0 confirmed, 0 rejected, 9 unreviewed"));
+  GraphView* view = window_->graphView();
+  const QColor unreviewed = view->nodeFill(2);
+  // Through the State dock's controls, as a user does it.
+  QVERIFY(window_->selectState(2));
+  StateDock* dock = window_->stateDock();
+  QVERIFY(dock->reviewApplyButton()->isEnabled());
+  dock->reviewStatusBox()->setCurrentText(QStringLiteral("confirmed"));
+  dock->reviewNoteEdit()->setText(QStringLiteral("rolls over edge eB1 as expected"));
+  QTest::mouseClick(dock->reviewApplyButton(), Qt::LeftButton);
+  QCOMPARE(window_->reviewMarks().status(2), ReviewStatus::Confirmed);
+  QCOMPARE(window_->reviewMarks().mark(2).note, QStringLiteral("rolls over edge eB1 as expected"));
+  QVERIFY(window_->setReviewMark(5, ReviewStatus::Rejected, QStringLiteral("vertex contact looks doubtful")));
+  QCOMPARE(window_->reviewCountsText(), QStringLiteral("1 confirmed, 1 rejected, 7 unreviewed"));
+  QVERIFY(view->nodeFill(2) != unreviewed);
+  QVERIFY(view->nodeFill(5) != unreviewed);
+  QVERIFY(view->nodeFill(5) != view->nodeFill(2));
+  QCOMPARE(view->nodeFill(0), unreviewed);
+  // Filter by status: only those states (and arcs between shown states) remain.
+  view->setStatusFilter(ReviewStatus::Confirmed);
+  QVERIFY(view->isStateShown(2));
+  QVERIFY(!view->isStateShown(0) && !view->isStateShown(5));
+  view->setStatusFilter(ReviewStatus::Unreviewed);
+  QVERIFY(view->isStateShown(0) && !view->isStateShown(2) && !view->isStateShown(5));
+  view->setStatusFilter(std::nullopt);
+  for (int id = 0; id < 9; ++id) QVERIFY(view->isStateShown(id));
+  // Saved beside the graph at once, and read back when the graph is opened again.
+  const QString sidecar = dir.filePath(QStringLiteral("graph.review.json"));
+  QVERIFY(QFileInfo::exists(sidecar));
+  QVERIFY(readFile(sidecar).contains("vertex contact looks doubtful"));
+  QVERIFY(window_->openScene(samplePath(QStringLiteral("sphere_on_slab"))));
+  QVERIFY(window_->reviewMarks().empty());
+  QVERIFY(window_->openGraph(graph));
+  QCOMPARE(window_->reviewMarks().status(2), ReviewStatus::Confirmed);
+  QCOMPARE(window_->reviewMarks().status(5), ReviewStatus::Rejected);
+  QCOMPARE(window_->reviewCountsText(), QStringLiteral("1 confirmed, 1 rejected, 7 unreviewed"));
+  QVERIFY(window_->selectState(5));
+  QCOMPARE(dock->reviewStatusBox()->currentText(), QStringLiteral("rejected"));
+  QCOMPARE(dock->reviewNoteEdit()->text(), QStringLiteral("vertex contact looks doubtful"));
+  // Back to unreviewed without a note: the mark disappears from the file.
+  QVERIFY(window_->setReviewMark(5, ReviewStatus::Unreviewed, QString()));
+  QVERIFY(!readFile(sidecar).contains("doubtful"));
+  // A seed or a motion frame is not a graph state: nothing to mark.
+  QVERIFY(window_->showSeed(0));
+  QVERIFY(!dock->reviewApplyButton()->isEnabled());
+}
+
+void MainWindowTests::unreadableSidecarIsReportedAndNotOverwritten() {
+  QVERIFY(window_->openScene(samplePath(QStringLiteral("sphere_on_slab"))));
+  QTemporaryDir dir;
+  const QString graph = copiedGraph(dir);
+  const QString sidecar = dir.filePath(QStringLiteral("graph.review.json"));
+  writeFile(sidecar, "{ not json");
+  MessageBoxCatcher catcher;
+  catcher.arm();
+  QVERIFY(window_->openGraph(graph));  // the graph opens; only its marks could not be read
+  QVERIFY(catcher.seen);
+  QVERIFY2(catcher.text.contains(QStringLiteral("graph.review.json")), qPrintable(catcher.text));
+  QVERIFY(window_->setReviewMark(1, ReviewStatus::Confirmed, QString()));
+  QCOMPARE(readFile(sidecar), QByteArray("{ not json"));
 }
 
 int main(int argc, char** argv) {
