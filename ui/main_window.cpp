@@ -16,6 +16,7 @@
 #include <QSplitter>
 #include <QStatusBar>
 #include <QToolBar>
+#include <QUndoStack>
 #include <iostream>
 
 #include "cf_labels.h"
@@ -29,6 +30,7 @@
 #include "scene_dock.h"
 #include "seeds_dock.h"
 #include "state_view_3d.h"
+#include "undo_commands.h"
 #include "window_capture.h"
 
 namespace catlas::ui {
@@ -55,7 +57,8 @@ const GraphState* findStateById(const ContactGraph& g, int id) {
 
 }  // namespace
 
-MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), runner_(new GenerationRunner(this)) {
+MainWindow::MainWindow(QWidget* parent)
+    : QMainWindow(parent), runner_(new GenerationRunner(this)), undoStack_(new QUndoStack(this)) {
   setWindowIcon(QIcon(QStringLiteral(":/icons/contact-atlas.svg")));
   stateView_ = new StateView3D;
   graphView_ = new GraphView;
@@ -117,6 +120,13 @@ void MainWindow::createMenus() {
   file->addAction(screenshotAction_);
   file->addSeparator();
   file->addAction(quitAction_);
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  QAction* undo = undoStack_->createUndoAction(this, tr("&Undo"));
+  undo->setShortcuts({QKeySequence(Qt::CTRL | Qt::Key_Z)});
+  QAction* redo = undoStack_->createRedoAction(this, tr("&Redo"));
+  redo->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)});
+  edit->addAction(undo);
+  edit->addAction(redo);
   QMenu* graph = menuBar()->addMenu(tr("&Graph"));
   graph->addAction(generateAction_);
   graph->addAction(cancelAction_);
@@ -299,6 +309,7 @@ void MainWindow::setDocument(std::shared_ptr<SceneDocument> doc, std::vector<See
   motionDock_->clear();
   refreshPlanStates();
   review_.clear();
+  undoStack_->clear();
   refreshReviewViews();
   pendingSnapshot_ = {};
   stateView_->setDocument(doc_);
@@ -456,8 +467,7 @@ bool MainWindow::setReviewMark(int stateId, ReviewStatus status, const QString& 
   if (!s) return false;
   const ReviewMark mark{status, note.trimmed(), canonicalCfText(s->cf, doc_->a(), doc_->b())};
   if (review_.mark(stateId) == mark || (mark.isEmpty() && review_.mark(stateId).isEmpty())) return true;
-  review_.setMark(stateId, mark);
-  reviewChanged(stateId);
+  undoStack_->push(new ReviewMarkCommand(review_, stateId, mark, [this](int id) { reviewChanged(id); }));
   return true;
 }
 
@@ -523,20 +533,23 @@ void MainWindow::addShownStateAsSeed() {
     reportError(tr("Cannot add seed"), tr("the shown pose is not a contact state (no contact, or penetration)"));
     return;
   }
-  seeds_.push_back(realiseSeed(*doc_, SeedState{a.cf, stateView_->currentPose()}));
-  refreshSeeds();
+  pushSeedInsert(realiseSeed(*doc_, SeedState{a.cf, stateView_->currentPose()}));
+}
+
+void MainWindow::pushSeedInsert(SeedEntry entry) {
+  const QString text = tr("Add seed %1").arg(canonicalCfText(entry.seed.cf, doc_->a(), doc_->b()));
+  undoStack_->push(new SeedEditCommand(text, seeds_, int(seeds_.size()), std::move(entry), [this] { refreshSeeds(); }));
 }
 
 void MainWindow::addTypedSeed(const QString& cfText) {
   if (!doc_) return;
   try {
     const ContactFormation cf = parseContactFormation(cfText.toStdString(), doc_->a(), doc_->b());
-    seeds_.push_back(realiseSeed(*doc_, SeedState{cf, stateView_->currentPose()}));
+    pushSeedInsert(realiseSeed(*doc_, SeedState{cf, stateView_->currentPose()}));
   } catch (const std::exception& e) {
     reportError(tr("Cannot add seed"), QString::fromStdString(e.what()));
     return;
   }
-  refreshSeeds();
   if (!seeds_.back().realised.ok)
     statusBar()->showMessage(tr("seed not realised: %1").arg(QString::fromStdString(seeds_.back().realised.message)));
   showSeed(int(seeds_.size()) - 1);
@@ -544,8 +557,8 @@ void MainWindow::addTypedSeed(const QString& cfText) {
 
 void MainWindow::removeSeed(int index) {
   if (index < 0 || index >= int(seeds_.size())) return;
-  seeds_.erase(seeds_.begin() + index);
-  refreshSeeds();
+  const QString text = tr("Remove seed %1").arg(canonicalCfText(seeds_[size_t(index)].seed.cf, doc_->a(), doc_->b()));
+  undoStack_->push(new SeedEditCommand(text, seeds_, index, std::nullopt, [this] { refreshSeeds(); }));
 }
 
 // ---- generation ----------------------------------------------------------------------------------
@@ -612,6 +625,7 @@ void MainWindow::showGraph(std::shared_ptr<const ContactGraph> graph) {
   refreshPlanStates();
   review_.clear();
   reviewWritable_ = true;
+  undoStack_->clear();
   refreshReviewViews();
   updateTitle();
   if (graph_ && !graph_->states.empty()) selectState(graph_->states.front().id);

@@ -20,6 +20,7 @@ class QMenu;
 class QProgressBar;
 class QPushButton;
 class QSplitter;
+class QUndoStack;
 
 namespace catlas::ui {
 
@@ -74,6 +75,10 @@ class MainWindow : public QMainWindow {
   MotionDock* motionDock() const { return motionDock_; }
   PlanDock* planDock() const { return planDock_; }
   GenerationRunner* generationRunner() const { return runner_; }
+  // Seed edits and review marks; cleared when another scene or graph is shown (its edits refer to
+  // the seeds and states that were shown).
+  QUndoStack* undoStack() const { return undoStack_; }
+  const std::vector<SeedEntry>& seeds() const { return seeds_; }
 
  Q_SIGNALS:
   void generationFinished();
@@ -104,6 +109,7 @@ class MainWindow : public QMainWindow {
   void refreshPlanStates();
   void loadReviewForGraph();
   void reviewChanged(int stateId);
+  void pushSeedInsert(SeedEntry entry);
   void saveReview();
   void refreshReviewViews();
   void showInitialState();
@@ -129,6 +135,7 @@ class MainWindow : public QMainWindow {
   GraphSnapshot pendingSnapshot_;
   QTimer liveGraphTimer_;
   GenerationRunner* runner_;
+  QUndoStack* undoStack_;
   ErrorReporting errorReporting_ = ErrorReporting::Dialog;
   QString lastError_;
 

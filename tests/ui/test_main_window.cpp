@@ -15,6 +15,7 @@
 #include <QSlider>
 #include <QTest>
 #include <QToolButton>
+#include <QUndoStack>
 #include <QWheelEvent>
 #include <QThread>
 #include <QTimer>
@@ -160,6 +161,8 @@ class MainWindowTests : public QObject {
   void reviewMarksRoundTripThroughSidecar();
   void handCheckMarksColourCountFilterAndPersist();
   void unreadableSidecarIsReportedAndNotOverwritten();
+  void undoRedoSeedEdits();
+  void undoRedoReviewMarks();
 
  private:
   std::unique_ptr<MainWindow> window_;
@@ -703,6 +706,77 @@ void MainWindowTests::unreadableSidecarIsReportedAndNotOverwritten() {
   QVERIFY2(catcher.text.contains(QStringLiteral("graph.review.json")), qPrintable(catcher.text));
   QVERIFY(window_->setReviewMark(1, ReviewStatus::Confirmed, QString()));
   QCOMPARE(readFile(sidecar), QByteArray("{ not json"));
+}
+
+static QPushButton* buttonNamed(QWidget* parent, const QString& text) {
+  for (QPushButton* b : parent->findChildren<QPushButton*>())
+    if (b->text() == text) return b;
+  return nullptr;
+}
+
+// Ctrl+Z / Ctrl+Shift+Z as the keyboard sends them to the active window.
+static void pressUndo(QWidget* w, bool redo = false) {
+  QTest::keyClick(w, Qt::Key_Z, redo ? Qt::ControlModifier | Qt::ShiftModifier : Qt::ControlModifier);
+}
+
+void MainWindowTests::undoRedoSeedEdits() {
+  QVERIFY(window_->openScene(samplePath(QStringLiteral("sphere_on_slab"))));
+  window_->activateWindow();
+  QVERIFY(QTest::qWaitForWindowActive(window_.get()));
+  SeedsDock* dock = window_->seedsDock();
+  QCOMPARE(window_->seeds().size(), size_t(1));
+  const QString original = window_->document()->cfText(window_->seeds()[0].seed.cf).c_str();
+  QVERIFY(window_->openGraph(sphereGraphPath()));  // show an edge state, and add it as a seed
+  QVERIFY(window_->selectState(1));
+  QTest::mouseClick(buttonNamed(dock, QStringLiteral("Add shown state")), Qt::LeftButton);
+  QCOMPARE(dock->seedCount(), 2);
+  const QString added = window_->document()->cfText(window_->seeds()[1].seed.cf).c_str();
+  QCOMPARE(added, QStringLiteral("{(fA0-P-eB0,1)}"));
+  dock->setCurrentSeed(0);
+  QTest::mouseClick(buttonNamed(dock, QStringLiteral("Remove")), Qt::LeftButton);
+  QCOMPARE(dock->seedCount(), 1);
+  QCOMPARE(QString(window_->document()->cfText(window_->seeds()[0].seed.cf).c_str()), added);
+  pressUndo(window_.get());  // the removed seed is back, in its place
+  QCOMPARE(dock->seedCount(), 2);
+  QCOMPARE(QString(window_->document()->cfText(window_->seeds()[0].seed.cf).c_str()), original);
+  QVERIFY(window_->seeds()[0].realised.ok);
+  pressUndo(window_.get());  // the added seed goes
+  QCOMPARE(dock->seedCount(), 1);
+  QCOMPARE(QString(window_->document()->cfText(window_->seeds()[0].seed.cf).c_str()), original);
+  pressUndo(window_.get(), true);
+  QCOMPARE(dock->seedCount(), 2);
+  QCOMPARE(QString(window_->document()->cfText(window_->seeds()[1].seed.cf).c_str()), added);
+  QVERIFY(window_->undoStack()->canRedo());
+  QVERIFY(window_->openScene(samplePath(QStringLiteral("sphere_on_slab"))));  // another document: no history
+  QVERIFY(!window_->undoStack()->canUndo() && !window_->undoStack()->canRedo());
+}
+
+void MainWindowTests::undoRedoReviewMarks() {
+  QVERIFY(window_->openScene(samplePath(QStringLiteral("sphere_on_slab"))));
+  QTemporaryDir dir;
+  const QString graph = copiedGraph(dir);
+  const QString sidecar = dir.filePath(QStringLiteral("graph.review.json"));
+  QVERIFY(window_->openGraph(graph));
+  window_->activateWindow();
+  QVERIFY(QTest::qWaitForWindowActive(window_.get()));
+  const QColor unreviewed = window_->graphView()->nodeFill(3);
+  QVERIFY(window_->setReviewMark(3, ReviewStatus::Confirmed, QStringLiteral("first look")));
+  QVERIFY(window_->setReviewMark(3, ReviewStatus::Rejected, QStringLiteral("second look")));
+  QCOMPARE(window_->undoStack()->undoText(), QStringLiteral("Mark state 3 rejected"));
+  pressUndo(window_.get());
+  QCOMPARE(window_->reviewMarks().status(3), ReviewStatus::Confirmed);
+  QCOMPARE(window_->reviewMarks().mark(3).note, QStringLiteral("first look"));
+  QVERIFY(readFile(sidecar).contains("first look"));  // undo is saved too
+  pressUndo(window_.get());
+  QCOMPARE(window_->reviewMarks().status(3), ReviewStatus::Unreviewed);
+  QCOMPARE(window_->graphView()->nodeFill(3), unreviewed);
+  QCOMPARE(window_->reviewCountsText(), QStringLiteral("0 confirmed, 0 rejected, 9 unreviewed"));
+  QVERIFY(!readFile(sidecar).contains("look"));
+  pressUndo(window_.get(), true);
+  pressUndo(window_.get(), true);
+  QCOMPARE(window_->reviewMarks().status(3), ReviewStatus::Rejected);
+  QVERIFY(readFile(sidecar).contains("second look"));
+  QCOMPARE(window_->reviewCountsText(), QStringLiteral("0 confirmed, 1 rejected, 8 unreviewed"));
 }
 
 int main(int argc, char** argv) {
