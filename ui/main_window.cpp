@@ -21,6 +21,7 @@
 
 #include "cf_labels.h"
 #include "contact/realise.h"
+#include "graph_export.h"
 #include "graph_path.h"
 #include "graph_view.h"
 #include "io/graph_json.h"
@@ -117,6 +118,13 @@ void MainWindow::createMenus() {
   file->addAction(openGraphAction_);
   recentMenu_ = file->addMenu(tr("Open &recent"));
   file->addSeparator();
+  QMenu* exportMenu = file->addMenu(tr("&Export"));
+  exportMenu->addAction(tr("Graph view as &SVG\u2026"), this, [this] { exportDialog(true, tr("SVG images (*.svg)")); });
+  exportMenu->addAction(tr("Graph view as &PNG\u2026"), this, [this] { exportDialog(true, tr("PNG images (*.png)")); });
+  exportMenu->addSeparator();
+  exportMenu->addAction(tr("Graph as &JSON\u2026"), this, [this] { exportDialog(false, tr("Graph JSON (*.json)")); });
+  exportMenu->addAction(tr("Graph as Graph&ML\u2026"), this, [this] { exportDialog(false, tr("GraphML (*.graphml)")); });
+  exportMenu->addAction(tr("Graph as &DOT\u2026"), this, [this] { exportDialog(false, tr("Graphviz DOT (*.dot *.gv)")); });
   file->addAction(screenshotAction_);
   file->addSeparator();
   file->addAction(quitAction_);
@@ -358,6 +366,46 @@ void MainWindow::saveScreenshotDialog() {
   const QString path = QFileDialog::getSaveFileName(this, tr("Save screenshot"), QString(), tr("PNG images (*.png)"));
   if (path.isEmpty()) return;
   if (!captureWindow(this).save(path)) reportError(tr("Cannot save screenshot"), tr("could not write %1").arg(path));
+}
+
+void MainWindow::exportDialog(bool picture, const QString& filter) {
+  if (!graph_) {
+    reportError(tr("Cannot export"), tr("there is no graph to export: open or generate one"));
+    return;
+  }
+  const QString path = QFileDialog::getSaveFileName(this, tr("Export"), QFileInfo(graphPath_).absolutePath(), filter);
+  if (path.isEmpty()) return;
+  picture ? exportGraphView(path) : exportGraph(path);
+}
+
+bool MainWindow::exportGraphView(const QString& path) {
+  QString error;
+  const QString title = doc_ ? QString::fromStdString(doc_->scene().name) : tr("contact state graph");
+  if (!graph_ || !exportGraphPicture(*graphView_->graphicsScene(), path, title, &error)) {
+    reportError(tr("Cannot export"), graph_ ? error : tr("there is no graph to export"));
+    return false;
+  }
+  statusBar()->showMessage(tr("Exported the graph view to %1").arg(path), 5000);
+  return true;
+}
+
+bool MainWindow::exportGraph(const QString& path) {
+  const auto format = graphFormatForPath(path);
+  QString error;
+  if (!graph_) error = tr("there is no graph to export");
+  else if (!format) error = tr("%1: the name must end in .json, .graphml or .dot").arg(path);
+  else exportGraphFile(*graph_, *doc_, path, *format, &error);
+  if (!error.isEmpty()) {
+    reportError(tr("Cannot export"), error);
+    return false;
+  }
+  if (*format == GraphFileFormat::Json) {  // the graph now has a file: keep its marks beside it
+    graphPath_ = QFileInfo(path).absoluteFilePath();
+    reviewWritable_ = true;
+    if (!review_.empty()) saveReview();
+  }
+  statusBar()->showMessage(tr("Exported the graph to %1").arg(path), 5000);
+  return true;
 }
 
 void MainWindow::showAbout() {

@@ -60,6 +60,10 @@ class MainWindow : public QMainWindow {
   bool setReviewMark(int stateId, ReviewStatus status, const QString& note);
   const ReviewMarks& reviewMarks() const { return review_; }
   QString reviewCountsText() const;
+  // Export: the graph view as SVG / PNG (by suffix), the graph as JSON / GraphML / DOT (by suffix).
+  // A graph saved as JSON becomes the graph's file: its review marks are then saved beside it.
+  bool exportGraphView(const QString& path);
+  bool exportGraph(const QString& path);
   void setErrorReporting(ErrorReporting mode) { errorReporting_ = mode; }
   QString lastError() const { return lastError_; }
 
@@ -100,6 +104,7 @@ class MainWindow : public QMainWindow {
   void addRecentFile(const QString& path);
   void rebuildRecentMenu();
   void saveScreenshotDialog();
+  void exportDialog(bool picture, const QString& filter);
   void showAbout();
   void reportError(const QString& title, const QString& message);
 

@@ -136,6 +136,7 @@ class MainWindowTests : public QObject {
 
  private Q_SLOTS:
   void initTestCase();
+  void cleanupTestCase();
   void opensEverySample_data();
   void opensEverySample();
   void badObjectFileShowsDialogAndWindowStays_data();
@@ -163,6 +164,8 @@ class MainWindowTests : public QObject {
   void unreadableSidecarIsReportedAndNotOverwritten();
   void undoRedoSeedEdits();
   void undoRedoReviewMarks();
+  void exportsGraphViewAsSvgAndPng();
+  void exportsGraphAsJsonGraphMLAndDot();
 
  private:
   std::unique_ptr<MainWindow> window_;
@@ -176,6 +179,12 @@ void MainWindowTests::initTestCase() {
   window_->resize(1400, 860);
   window_->show();
   QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+}
+
+void MainWindowTests::cleanupTestCase() {
+  // Tests mark copies of the fixture graph: a sidecar beside the fixture would leak into later runs.
+  QVERIFY(!QFileInfo::exists(reviewSidecarPath(sphereGraphPath())));
+  window_.reset();
 }
 
 void MainWindowTests::opensEverySample_data() {
@@ -777,6 +786,61 @@ void MainWindowTests::undoRedoReviewMarks() {
   QCOMPARE(window_->reviewMarks().status(3), ReviewStatus::Rejected);
   QVERIFY(readFile(sidecar).contains("second look"));
   QCOMPARE(window_->reviewCountsText(), QStringLiteral("0 confirmed, 1 rejected, 8 unreviewed"));
+}
+
+void MainWindowTests::exportsGraphViewAsSvgAndPng() {
+  openSphereGraph(*window_);
+  QTemporaryDir dir;
+  const QString svg = dir.filePath(QStringLiteral("graph.svg")), png = dir.filePath(QStringLiteral("graph.png"));
+  QVERIFY2(window_->exportGraphView(svg), qPrintable(window_->lastError()));
+  const QByteArray svgText = readFile(svg);
+  QVERIFY(svgText.startsWith("<?xml"));
+  QVERIFY(svgText.contains("<svg"));
+  QVERIFY(svgText.contains("fA0-P-vB3"));  // node labels are text in the SVG
+  QVERIFY(window_->exportGraphView(png));
+  const QImage image(png);
+  QVERIFY(!image.isNull());
+  const QRectF drawn = window_->graphView()->graphicsScene()->sceneRect();
+  QCOMPARE(image.size(), (drawn.size() * 2).toSize());
+  QVERIFY(!uniformColour(image, image.rect()));
+  QCOMPARE(QDir(dir.path()).entryList(QDir::Files).size(), 2);  // no temporaries left
+  MessageBoxCatcher catcher;
+  catcher.arm();
+  QVERIFY(!window_->exportGraphView(dir.filePath(QStringLiteral("graph.bmp"))));
+  QVERIFY(catcher.seen && catcher.text.contains(QStringLiteral(".svg or .png")));
+}
+
+void MainWindowTests::exportsGraphAsJsonGraphMLAndDot() {
+  QVERIFY(window_->openScene(samplePath(QStringLiteral("sphere_on_slab"))));
+  QTemporaryDir source;  // a copy: marking must not write a sidecar beside the fixture
+  QVERIFY(window_->openGraph(copiedGraph(source)));
+  const SceneDocument& doc = *window_->document();
+  QTemporaryDir dir;
+  const QString json = dir.filePath(QStringLiteral("out.json"));
+  QVERIFY(window_->setReviewMark(4, ReviewStatus::Confirmed, QStringLiteral("kept with the export")));
+  QVERIFY2(window_->exportGraph(json), qPrintable(window_->lastError()));
+  // Read back by core's reader: the same states, CFs, arcs and motions.
+  const ContactGraph back = loadGraphFile(json.toStdString(), doc.a(), doc.b());
+  const ContactGraph& shown = *window_->graph();
+  QCOMPARE(back.states.size(), shown.states.size());
+  QCOMPARE(back.arcs.size(), shown.arcs.size());
+  for (size_t i = 0; i < back.states.size(); ++i) QVERIFY(back.states[i].cf == shown.states[i].cf);
+  QCOMPARE(back.arcs[4].poses.size(), shown.arcs[4].poses.size());
+  // The exported JSON is now the graph's file, and the marks went beside it.
+  QCOMPARE(window_->graphPath(), QFileInfo(json).absoluteFilePath());
+  QVERIFY(readFile(dir.filePath(QStringLiteral("out.review.json"))).contains("kept with the export"));
+  QVERIFY(window_->exportGraph(dir.filePath(QStringLiteral("out.graphml"))));
+  const QByteArray graphml = readFile(dir.filePath(QStringLiteral("out.graphml")));
+  QVERIFY(graphml.contains("<graphml"));
+  QCOMPARE(graphml.count("<node "), int(shown.states.size()));
+  QCOMPARE(graphml.count("<edge "), int(shown.arcs.size()));
+  QVERIFY(window_->exportGraph(dir.filePath(QStringLiteral("out.dot"))));
+  const QByteArray dot = readFile(dir.filePath(QStringLiteral("out.dot")));
+  QCOMPARE(QString::fromUtf8(dot), QString::fromStdString(graphToDot(shown, doc.a(), doc.b())));
+  MessageBoxCatcher catcher;
+  catcher.arm();
+  QVERIFY(!window_->exportGraph(dir.filePath(QStringLiteral("no/such/dir/out.json"))));
+  QVERIFY(catcher.seen && catcher.text.contains(QStringLiteral("cannot write")));
 }
 
 int main(int argc, char** argv) {
