@@ -1,5 +1,5 @@
 #pragma once
-// The command line of contact-atlas: [SCENE] [--graph GRAPH.json] [--generate] [--select STATE_ID] [--screenshot OUT.png]
+// The command line of contact-atlas: [SCENE|BUNDLE.catlas] [--graph GRAPH.json] [--generate] [--select STATE_ID] [--screenshot OUT.png]
 // [--time-limit SECONDS].
 // With --screenshot the window opens the scene, optionally generates (waiting for the worker),
 // selects the state, writes the whole window to OUT.png and the process exits.

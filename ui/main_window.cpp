@@ -28,6 +28,7 @@
 #include "io/input_error.h"
 #include "motion_dock.h"
 #include "plan_dock.h"
+#include "project_bundle.h"
 #include "scene_dock.h"
 #include "seeds_dock.h"
 #include "state_view_3d.h"
@@ -116,6 +117,7 @@ void MainWindow::createMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   file->addAction(openAction_);
   file->addAction(openGraphAction_);
+  file->addAction(tr("Save &project bundle\u2026"), QKeySequence::Save, this, &MainWindow::saveBundleDialog);
   recentMenu_ = file->addMenu(tr("Open &recent"));
   file->addSeparator();
   QMenu* exportMenu = file->addMenu(tr("&Export"));
@@ -248,7 +250,8 @@ void MainWindow::reportError(const QString& title, const QString& message) {
 
 void MainWindow::openSceneDialog() {
   const QString dir = QFileInfo(QSettings().value(kRecentKey).toStringList().value(0)).absolutePath();
-  const QString path = QFileDialog::getOpenFileName(this, tr("Open scene"), dir, tr("Scene files (*.yaml *.yml)"));
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open scene or project"), dir,
+                                                    tr("Scenes and projects (*.yaml *.yml *.catlas)"));
   if (!path.isEmpty()) openScene(path);
 }
 
@@ -290,6 +293,7 @@ bool MainWindow::openGraph(const QString& path) {
 }
 
 bool MainWindow::openScene(const QString& path) {
+  if (path.endsWith(QStringLiteral(".catlas"), Qt::CaseInsensitive)) return openBundle(path);
   try {
     auto doc = SceneDocument::open(path.toStdString());
     std::vector<SeedEntry> seeds;
@@ -304,6 +308,50 @@ bool MainWindow::openScene(const QString& path) {
   }
   addRecentFile(QFileInfo(path).absoluteFilePath());
   statusBar()->showMessage(tr("Opened %1").arg(path), 5000);
+  return true;
+}
+
+bool MainWindow::openBundle(const QString& path) {
+  BundleContents contents;
+  QString error;
+  auto dir = std::make_unique<QTemporaryDir>();
+  if (!readBundle(path, contents, &error) || !dir->isValid() || !extractBundle(contents, dir->path(), &error)) {
+    reportError(tr("Cannot open project"), error.isEmpty() ? tr("%1: no temporary folder to open it in").arg(path) : error);
+    return false;
+  }
+  if (!openScene(QDir(dir->path()).filePath(contents.sceneEntry))) return false;
+  bundleDir_ = std::move(dir);  // after openScene: the scene now lives in this folder
+  if (!contents.graphEntry.isEmpty() && !openGraph(QDir(bundleDir_->path()).filePath(contents.graphEntry))) return false;
+  addRecentFile(QFileInfo(path).absoluteFilePath());
+  statusBar()->showMessage(tr("Opened project %1").arg(path), 5000);
+  return true;
+}
+
+void MainWindow::saveBundleDialog() {
+  if (!doc_) {
+    reportError(tr("Cannot save project"), tr("open a scene first"));
+    return;
+  }
+  const QString path = QFileDialog::getSaveFileName(this, tr("Save project bundle"), QString(), tr("Contact Atlas projects (*.catlas)"));
+  if (!path.isEmpty()) saveBundle(path);
+}
+
+bool MainWindow::saveBundle(const QString& path) {
+  if (!doc_) return false;
+  QByteArray graphJson, reviewJson;
+  if (graph_) {
+    graphJson = QByteArray::fromStdString(graphToJson(*graph_, doc_->scene().name, doc_->a(), doc_->b()).dump(2));
+    if (!review_.empty()) reviewJson = review_.toJson(QStringLiteral("graph.json"));
+  }
+  BundleContents contents;
+  QString error;
+  const QStringList objects{QString::fromStdString(doc_->a().sourceFile), QString::fromStdString(doc_->b().sourceFile)};
+  if (!collectBundle(QString::fromStdString(doc_->scene().file), objects, graphJson, reviewJson, contents, &error) ||
+      !writeBundle(path, contents, &error)) {
+    reportError(tr("Cannot save project"), error);
+    return false;
+  }
+  statusBar()->showMessage(tr("Saved project %1").arg(path), 5000);
   return true;
 }
 

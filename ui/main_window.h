@@ -4,6 +4,7 @@
 // (QSettings), and a status bar with the live CF and the generation progress. Bad input never closes
 // it: every error goes to a dialog (or to stderr in batch mode).
 #include <QMainWindow>
+#include <QTemporaryDir>
 #include <QTimer>
 #include <memory>
 #include <vector>
@@ -43,6 +44,10 @@ class MainWindow : public QMainWindow {
   // Reads a graph JSON file (docs/graph-format.md) of the open scene with core's reader and shows it;
   // a bad file is reported (naming file and problem) and the shown graph stays.
   bool openGraph(const QString& path);
+  // Project bundles (.catlas): scene, object files, graph and review marks in one zip. Opening
+  // extracts into a private temporary folder; saving writes the bundle atomically.
+  bool openBundle(const QString& path);
+  bool saveBundle(const QString& path);
   QString graphPath() const { return graphPath_; }
   bool startGeneration();
   void cancelGeneration();
@@ -101,6 +106,7 @@ class MainWindow : public QMainWindow {
 
   void openSceneDialog();
   void openGraphDialog();
+  void saveBundleDialog();
   void addRecentFile(const QString& path);
   void rebuildRecentMenu();
   void saveScreenshotDialog();
@@ -135,6 +141,7 @@ class MainWindow : public QMainWindow {
   std::vector<SeedEntry> seeds_;
   std::shared_ptr<const ContactGraph> graph_;
   QString graphPath_;  // the file graph_ was read from or last saved to; empty for a fresh generation
+  std::unique_ptr<QTemporaryDir> bundleDir_;  // the open bundle's extracted files
   ReviewMarks review_;  // of graph_'s states
   bool reviewWritable_ = true;  // false after an unreadable sidecar: never overwrite what we could not read
   GraphSnapshot pendingSnapshot_;

@@ -33,6 +33,7 @@
 #include "main_window.h"
 #include "motion_dock.h"
 #include "plan_dock.h"
+#include "project_bundle.h"
 #include "review_marks.h"
 #include "scene_dock.h"
 #include "seeds_dock.h"
@@ -166,6 +167,9 @@ class MainWindowTests : public QObject {
   void undoRedoReviewMarks();
   void exportsGraphViewAsSvgAndPng();
   void exportsGraphAsJsonGraphMLAndDot();
+  void bundleSavesAndReopensProject();
+  void hostileBundleIsRefused_data();
+  void hostileBundleIsRefused();
 
  private:
   std::unique_ptr<MainWindow> window_;
@@ -841,6 +845,79 @@ void MainWindowTests::exportsGraphAsJsonGraphMLAndDot() {
   catcher.arm();
   QVERIFY(!window_->exportGraph(dir.filePath(QStringLiteral("no/such/dir/out.json"))));
   QVERIFY(catcher.seen && catcher.text.contains(QStringLiteral("cannot write")));
+}
+
+void MainWindowTests::bundleSavesAndReopensProject() {
+  QVERIFY(window_->openScene(samplePath(QStringLiteral("sphere_on_slab"))));
+  QTemporaryDir source, dir;
+  QVERIFY(window_->openGraph(copiedGraph(source)));
+  QVERIFY(window_->setReviewMark(3, ReviewStatus::Confirmed, QStringLiteral("bundled")));
+  const QString bundle = dir.filePath(QStringLiteral("project.catlas"));
+  window_->setErrorReporting(MainWindow::ErrorReporting::StandardError);  // a failure must not wait on a dialog
+  const bool saved = window_->saveBundle(bundle);
+  window_->setErrorReporting(MainWindow::ErrorReporting::Dialog);
+  QVERIFY2(saved, qPrintable(window_->lastError()));
+  QCOMPARE(QDir(dir.path()).entryList(QDir::Files), QStringList{QStringLiteral("project.catlas")});
+  BundleContents contents;
+  QString error;
+  QVERIFY2(readBundle(bundle, contents, &error), qPrintable(error));
+  QCOMPARE(contents.sceneEntry, QStringLiteral("scene.yaml"));
+  for (const char* entry : {"scene.yaml", "sphere.yaml", "slab.yaml", "graph.json", "graph.review.json", "manifest.json"})
+    QVERIFY2(contents.files.count(QString::fromLatin1(entry)), entry);
+  QVERIFY(window_->openScene(samplePath(QStringLiteral("cube_on_slab"))));
+  QVERIFY2(window_->openScene(bundle), qPrintable(window_->lastError()));  // a .catlas opens as a project
+  QCOMPARE(QString::fromStdString(window_->document()->scene().name), QStringLiteral("sphere on a slab"));
+  QCOMPARE(window_->graph()->states.size(), size_t(9));
+  QCOMPARE(window_->graph()->arcs.size(), size_t(16));
+  QCOMPARE(window_->graph()->arcs[4].poses.size(), size_t(19));
+  QCOMPARE(window_->reviewMarks().status(3), ReviewStatus::Confirmed);
+  QCOMPARE(window_->reviewMarks().mark(3).note, QStringLiteral("bundled"));
+  QCOMPARE(window_->seedsDock()->seedCount(), 1);
+}
+
+void MainWindowTests::hostileBundleIsRefused_data() {
+  QTest::addColumn<QString>("entry");
+  QTest::addColumn<QString>("expected");
+  QTest::newRow("parent") << QStringLiteral("../evil.yaml") << QStringLiteral("'../' leaves the bundle");
+  QTest::newRow("nested parent") << QStringLiteral("objects/../../evil.yaml") << QStringLiteral("'../' leaves the bundle");
+  QTest::newRow("absolute") << QStringLiteral("/tmp/evil.yaml") << QStringLiteral("absolute path");
+  QTest::newRow("drive") << QStringLiteral("C:/evil.yaml") << QStringLiteral("absolute path");
+  QTest::newRow("backslash") << QStringLiteral("..\\evil.yaml") << QStringLiteral("backslash");
+  QTest::newRow("truncated") << QString() << QStringLiteral("truncated");
+  QTest::newRow("not a zip") << QStringLiteral("-") << QStringLiteral("not a zip archive");
+}
+
+void MainWindowTests::hostileBundleIsRefused() {
+  QFETCH(QString, entry);
+  QFETCH(QString, expected);
+  QVERIFY(window_->openScene(samplePath(QStringLiteral("cube_on_slab"))));
+  QTemporaryDir dir;
+  QVERIFY(QDir(dir.path()).mkdir(QStringLiteral("inner")));
+  const QString bundle = dir.filePath(QStringLiteral("inner/hostile.catlas"));
+  BundleContents contents;
+  QString error;
+  QVERIFY(collectBundle(samplePath(QStringLiteral("sphere_on_slab")), {}, {}, {}, contents, &error));
+  if (entry == QLatin1String("-")) {
+    writeFile(bundle, "just text, not a zip");
+  } else {
+    if (!entry.isEmpty()) contents.files[entry] = "name: evil\n";
+    QVERIFY2(writeBundle(bundle, contents, &error), qPrintable(error));
+    if (entry.isEmpty()) {  // cut the zip in half: its central directory is gone
+      QFile f(bundle);
+      QVERIFY(f.resize(f.size() / 2));
+    }
+  }
+  MessageBoxCatcher catcher;
+  catcher.arm();
+  QVERIFY(!window_->openBundle(bundle));
+  QVERIFY(catcher.seen);
+  QVERIFY2(catcher.text.contains(expected), qPrintable(catcher.text));
+  QVERIFY2(catcher.text.contains(QStringLiteral("hostile.catlas")), qPrintable(catcher.text));
+  if (!entry.isEmpty() && entry != QLatin1String("-")) QVERIFY(catcher.text.contains(entry));
+  QVERIFY(!QFileInfo::exists(dir.filePath(QStringLiteral("evil.yaml"))));
+  QVERIFY(!QFileInfo::exists(QStringLiteral("/tmp/evil.yaml")));
+  QVERIFY(window_->isVisible());
+  QCOMPARE(QString::fromStdString(window_->document()->scene().name), QStringLiteral("cube on a slab"));
 }
 
 int main(int argc, char** argv) {
