@@ -16,15 +16,23 @@
 #include <QSplitter>
 #include <QStatusBar>
 #include <QToolBar>
+#include <QUndoStack>
 #include <iostream>
 
 #include "cf_labels.h"
 #include "contact/realise.h"
+#include "graph_export.h"
+#include "graph_path.h"
 #include "graph_view.h"
+#include "io/graph_json.h"
 #include "io/input_error.h"
+#include "motion_dock.h"
+#include "plan_dock.h"
+#include "project_bundle.h"
 #include "scene_dock.h"
 #include "seeds_dock.h"
 #include "state_view_3d.h"
+#include "undo_commands.h"
 #include "window_capture.h"
 
 namespace catlas::ui {
@@ -51,7 +59,8 @@ const GraphState* findStateById(const ContactGraph& g, int id) {
 
 }  // namespace
 
-MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), runner_(new GenerationRunner(this)) {
+MainWindow::MainWindow(QWidget* parent)
+    : QMainWindow(parent), runner_(new GenerationRunner(this)), undoStack_(new QUndoStack(this)) {
   setWindowIcon(QIcon(QStringLiteral(":/icons/contact-atlas.svg")));
   stateView_ = new StateView3D;
   graphView_ = new GraphView;
@@ -80,6 +89,9 @@ void MainWindow::createActions() {
   openAction_ = new QAction(QIcon::fromTheme(QStringLiteral("document-open")), tr("&Open scene\u2026"), this);
   openAction_->setShortcut(QKeySequence::Open);
   connect(openAction_, &QAction::triggered, this, &MainWindow::openSceneDialog);
+  openGraphAction_ = new QAction(tr("Open &graph\u2026"), this);
+  openGraphAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
+  connect(openGraphAction_, &QAction::triggered, this, &MainWindow::openGraphDialog);
   generateAction_ = new QAction(QIcon::fromTheme(QStringLiteral("system-run")), tr("&Generate graph"), this);
   generateAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_G));
   connect(generateAction_, &QAction::triggered, this, &MainWindow::startGeneration);
@@ -104,11 +116,27 @@ void MainWindow::createActions() {
 void MainWindow::createMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   file->addAction(openAction_);
+  file->addAction(openGraphAction_);
+  file->addAction(tr("Save &project bundle\u2026"), QKeySequence::Save, this, &MainWindow::saveBundleDialog);
   recentMenu_ = file->addMenu(tr("Open &recent"));
   file->addSeparator();
+  QMenu* exportMenu = file->addMenu(tr("&Export"));
+  exportMenu->addAction(tr("Graph view as &SVG\u2026"), this, [this] { exportDialog(true, tr("SVG images (*.svg)")); });
+  exportMenu->addAction(tr("Graph view as &PNG\u2026"), this, [this] { exportDialog(true, tr("PNG images (*.png)")); });
+  exportMenu->addSeparator();
+  exportMenu->addAction(tr("Graph as &JSON\u2026"), this, [this] { exportDialog(false, tr("Graph JSON (*.json)")); });
+  exportMenu->addAction(tr("Graph as Graph&ML\u2026"), this, [this] { exportDialog(false, tr("GraphML (*.graphml)")); });
+  exportMenu->addAction(tr("Graph as &DOT\u2026"), this, [this] { exportDialog(false, tr("Graphviz DOT (*.dot *.gv)")); });
   file->addAction(screenshotAction_);
   file->addSeparator();
   file->addAction(quitAction_);
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  QAction* undo = undoStack_->createUndoAction(this, tr("&Undo"));
+  undo->setShortcuts({QKeySequence(Qt::CTRL | Qt::Key_Z)});
+  QAction* redo = undoStack_->createRedoAction(this, tr("&Redo"));
+  redo->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)});
+  edit->addAction(undo);
+  edit->addAction(redo);
   QMenu* graph = menuBar()->addMenu(tr("&Graph"));
   graph->addAction(generateAction_);
   graph->addAction(cancelAction_);
@@ -137,11 +165,15 @@ void MainWindow::createDocks() {
   sceneDock_ = new SceneDock(this);
   seedsDock_ = new SeedsDock(this);
   stateDock_ = new StateDock(this);
+  motionDock_ = new MotionDock(this);
+  planDock_ = new PlanDock(this);
   addDockWidget(Qt::LeftDockWidgetArea, sceneDock_);
   addDockWidget(Qt::LeftDockWidgetArea, seedsDock_);
   addDockWidget(Qt::RightDockWidgetArea, stateDock_);
+  addDockWidget(Qt::RightDockWidgetArea, motionDock_);
+  addDockWidget(Qt::LeftDockWidgetArea, planDock_);
   for (QDockWidget* d : {static_cast<QDockWidget*>(sceneDock_), static_cast<QDockWidget*>(seedsDock_),
-                         static_cast<QDockWidget*>(stateDock_)})
+                         static_cast<QDockWidget*>(stateDock_), static_cast<QDockWidget*>(motionDock_), static_cast<QDockWidget*>(planDock_)})
     viewMenu_->addAction(d->toggleViewAction());
   resizeDocks({sceneDock_, stateDock_}, {300, 320}, Qt::Horizontal);
 }
@@ -149,12 +181,15 @@ void MainWindow::createDocks() {
 void MainWindow::createStatusBar() {
   cfLabel_ = new QLabel(tr("no scene"));
   cfLabel_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  reviewLabel_ = new QLabel;
+  reviewLabel_->setToolTip(tr("Hand-checked states of the graph (mark them in the State dock)"));
   progressLabel_ = new QLabel;
   progressBar_ = new QProgressBar;
   progressBar_->setRange(0, 0);
   progressBar_->setMaximumWidth(140);
   cancelButton_ = new QPushButton(tr("Cancel"));
   connect(cancelButton_, &QPushButton::clicked, this, &MainWindow::cancelGeneration);
+  statusBar()->addPermanentWidget(reviewLabel_);
   statusBar()->addPermanentWidget(progressLabel_);
   statusBar()->addPermanentWidget(progressBar_);
   statusBar()->addPermanentWidget(cancelButton_);
@@ -164,6 +199,13 @@ void MainWindow::createStatusBar() {
 
 void MainWindow::connectViews() {
   connect(graphView_, &GraphView::stateSelected, this, &MainWindow::selectState);
+  connect(graphView_, &GraphView::arcSelected, this, &MainWindow::playArc);
+  connect(graphView_, &GraphView::planStartRequested, planDock_, &PlanDock::setStart);
+  connect(graphView_, &GraphView::planGoalRequested, planDock_, &PlanDock::setGoal);
+  connect(planDock_, &PlanDock::planRequested, this, &MainWindow::planPath);
+  connect(stateDock_, &StateDock::reviewRequested, this, &MainWindow::setReviewMark);
+  connect(motionDock_, &MotionDock::frameShown, this,
+          [this](int, const Pose& pose, const QString& caption) { showMotionFrame(pose, caption); });
   connect(stateView_, &StateView3D::elementPicked, this, [this](const QString& d) {
     statusBar()->showMessage(d.isEmpty() ? tr("nothing picked") : d);
   });
@@ -208,11 +250,50 @@ void MainWindow::reportError(const QString& title, const QString& message) {
 
 void MainWindow::openSceneDialog() {
   const QString dir = QFileInfo(QSettings().value(kRecentKey).toStringList().value(0)).absolutePath();
-  const QString path = QFileDialog::getOpenFileName(this, tr("Open scene"), dir, tr("Scene files (*.yaml *.yml)"));
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open scene or project"), dir,
+                                                    tr("Scenes and projects (*.yaml *.yml *.catlas)"));
   if (!path.isEmpty()) openScene(path);
 }
 
+void MainWindow::openGraphDialog() {
+  if (!doc_) {
+    reportError(tr("Cannot open graph"), tr("open the graph's scene first: a graph names the scene's elements"));
+    return;
+  }
+  const QString dir = QFileInfo(QString::fromStdString(doc_->scene().file)).absolutePath();
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open graph"), dir, tr("Graph files (*.json)"));
+  if (!path.isEmpty()) openGraph(path);
+}
+
+bool MainWindow::openGraph(const QString& path) {
+  if (!doc_) {
+    reportError(tr("Cannot open graph"), tr("%1: open the graph's scene first").arg(path));
+    return false;
+  }
+  if (runner_->isRunning()) {
+    reportError(tr("Cannot open graph"), tr("a generation is running: cancel it first"));
+    return false;
+  }
+  std::shared_ptr<ContactGraph> graph;
+  try {
+    graph = std::make_shared<ContactGraph>(loadGraphFile(path.toStdString(), doc_->a(), doc_->b()));
+  } catch (const InputError& e) {
+    reportError(tr("Cannot open graph"), QString::fromStdString(e.what()));  // names file and element
+    return false;
+  } catch (const std::exception& e) {
+    // e.g. nlohmann's type errors (a string where a number belongs): they do not name the file.
+    reportError(tr("Cannot open graph"), QStringLiteral("%1: %2").arg(path, QString::fromStdString(e.what())));
+    return false;
+  }
+  showGraph(graph);
+  graphPath_ = QFileInfo(path).absoluteFilePath();
+  loadReviewForGraph();
+  statusBar()->showMessage(tr("Opened graph %1 (%2 states, %3 arcs)").arg(path).arg(graph->states.size()).arg(graph->arcs.size()), 5000);
+  return true;
+}
+
 bool MainWindow::openScene(const QString& path) {
+  if (path.endsWith(QStringLiteral(".catlas"), Qt::CaseInsensitive)) return openBundle(path);
   try {
     auto doc = SceneDocument::open(path.toStdString());
     std::vector<SeedEntry> seeds;
@@ -230,12 +311,62 @@ bool MainWindow::openScene(const QString& path) {
   return true;
 }
 
+bool MainWindow::openBundle(const QString& path) {
+  BundleContents contents;
+  QString error;
+  auto dir = std::make_unique<QTemporaryDir>();
+  if (!readBundle(path, contents, &error) || !dir->isValid() || !extractBundle(contents, dir->path(), &error)) {
+    reportError(tr("Cannot open project"), error.isEmpty() ? tr("%1: no temporary folder to open it in").arg(path) : error);
+    return false;
+  }
+  if (!openScene(QDir(dir->path()).filePath(contents.sceneEntry))) return false;
+  bundleDir_ = std::move(dir);  // after openScene: the scene now lives in this folder
+  if (!contents.graphEntry.isEmpty() && !openGraph(QDir(bundleDir_->path()).filePath(contents.graphEntry))) return false;
+  addRecentFile(QFileInfo(path).absoluteFilePath());
+  statusBar()->showMessage(tr("Opened project %1").arg(path), 5000);
+  return true;
+}
+
+void MainWindow::saveBundleDialog() {
+  if (!doc_) {
+    reportError(tr("Cannot save project"), tr("open a scene first"));
+    return;
+  }
+  const QString path = QFileDialog::getSaveFileName(this, tr("Save project bundle"), QString(), tr("Contact Atlas projects (*.catlas)"));
+  if (!path.isEmpty()) saveBundle(path);
+}
+
+bool MainWindow::saveBundle(const QString& path) {
+  if (!doc_) return false;
+  QByteArray graphJson, reviewJson;
+  if (graph_) {
+    graphJson = QByteArray::fromStdString(graphToJson(*graph_, doc_->scene().name, doc_->a(), doc_->b()).dump(2));
+    if (!review_.empty()) reviewJson = review_.toJson(QStringLiteral("graph.json"));
+  }
+  BundleContents contents;
+  QString error;
+  const QStringList objects{QString::fromStdString(doc_->a().sourceFile), QString::fromStdString(doc_->b().sourceFile)};
+  if (!collectBundle(QString::fromStdString(doc_->scene().file), objects, graphJson, reviewJson, contents, &error) ||
+      !writeBundle(path, contents, &error)) {
+    reportError(tr("Cannot save project"), error);
+    return false;
+  }
+  statusBar()->showMessage(tr("Saved project %1").arg(path), 5000);
+  return true;
+}
+
 void MainWindow::setDocument(std::shared_ptr<SceneDocument> doc, std::vector<SeedEntry> seeds) {
   runner_->cancel();
   runner_->waitForFinished();
   doc_ = std::move(doc);
   seeds_ = std::move(seeds);
   graph_.reset();
+  graphPath_.clear();
+  motionDock_->clear();
+  refreshPlanStates();
+  review_.clear();
+  undoStack_->clear();
+  refreshReviewViews();
   pendingSnapshot_ = {};
   stateView_->setDocument(doc_);
   graphView_->setDocument(doc_);
@@ -257,7 +388,7 @@ void MainWindow::showInitialState() {
     return;
   }
   const Pose pose = abovePose(*doc_);
-  showShownState({tr("A above B (no realised seed)"), std::nullopt, -1, pose, doc_->analyseAt(pose)});
+  showShownState({tr("A above B (no realised seed)"), -1, std::nullopt, -1, pose, doc_->analyseAt(pose)});
 }
 
 void MainWindow::addRecentFile(const QString& path) {
@@ -285,6 +416,46 @@ void MainWindow::saveScreenshotDialog() {
   if (!captureWindow(this).save(path)) reportError(tr("Cannot save screenshot"), tr("could not write %1").arg(path));
 }
 
+void MainWindow::exportDialog(bool picture, const QString& filter) {
+  if (!graph_) {
+    reportError(tr("Cannot export"), tr("there is no graph to export: open or generate one"));
+    return;
+  }
+  const QString path = QFileDialog::getSaveFileName(this, tr("Export"), QFileInfo(graphPath_).absolutePath(), filter);
+  if (path.isEmpty()) return;
+  picture ? exportGraphView(path) : exportGraph(path);
+}
+
+bool MainWindow::exportGraphView(const QString& path) {
+  QString error;
+  const QString title = doc_ ? QString::fromStdString(doc_->scene().name) : tr("contact state graph");
+  if (!graph_ || !exportGraphPicture(*graphView_->graphicsScene(), path, title, &error)) {
+    reportError(tr("Cannot export"), graph_ ? error : tr("there is no graph to export"));
+    return false;
+  }
+  statusBar()->showMessage(tr("Exported the graph view to %1").arg(path), 5000);
+  return true;
+}
+
+bool MainWindow::exportGraph(const QString& path) {
+  const auto format = graphFormatForPath(path);
+  QString error;
+  if (!graph_) error = tr("there is no graph to export");
+  else if (!format) error = tr("%1: the name must end in .json, .graphml or .dot").arg(path);
+  else exportGraphFile(*graph_, *doc_, path, *format, &error);
+  if (!error.isEmpty()) {
+    reportError(tr("Cannot export"), error);
+    return false;
+  }
+  if (*format == GraphFileFormat::Json) {  // the graph now has a file: keep its marks beside it
+    graphPath_ = QFileInfo(path).absoluteFilePath();
+    reviewWritable_ = true;
+    if (!review_.empty()) saveReview();
+  }
+  statusBar()->showMessage(tr("Exported the graph to %1").arg(path), 5000);
+  return true;
+}
+
 void MainWindow::showAbout() {
   QMessageBox::about(this, tr("About Contact Atlas"),
                      tr("<b>Contact Atlas</b> %1<br>Contact state graphs between 3D curved objects, after Tang &amp; "
@@ -307,6 +478,7 @@ QString MainWindow::liveCfText() const { return cfLabel_->text(); }
 void MainWindow::showShownState(const ShownState& state) {
   stateView_->showState(state.pose, state.analysis, state.title);
   stateDock_->showState(state, *doc_);
+  if (state.stateId >= 0) stateDock_->setReviewMark(review_.mark(state.stateId));
   const QString live = canonicalCfText(state.analysis.cf, doc_->a(), doc_->b());
   cfLabel_->setText(state.analysis.penetration ? tr("penetration (depth %1)").arg(state.analysis.depth)
                                                : tr("CF %1").arg(live));
@@ -315,18 +487,133 @@ void MainWindow::showShownState(const ShownState& state) {
 bool MainWindow::selectState(int stateId) {
   const GraphState* s = graph_ ? findStateById(*graph_, stateId) : nullptr;
   if (!s) return false;
+  motionDock_->pause();  // a playing motion would overwrite the state asked for
   const QString title = tr("state %1%2").arg(stateId).arg(s->seed ? tr(" (seed)") : QString());
-  showShownState({title, s->cf, s->dof, s->pose, doc_->analyseAt(s->pose)});
+  showShownState({title, stateId, s->cf, s->dof, s->pose, doc_->analyseAt(s->pose)});
   graphView_->highlightState(stateId);
   return true;
 }
 
+// A frame of a playing motion: the live CF is analyse() at the frame's pose, whatever the arc's ends say.
+void MainWindow::showMotionFrame(const Pose& pose, const QString& caption) {
+  if (!doc_) return;
+  showShownState({caption, -1, std::nullopt, -1, pose, doc_->analyseAt(pose)});
+}
+
+bool MainWindow::playArc(int arcIndex) {
+  if (!graph_ || arcIndex < 0 || arcIndex >= int(graph_->arcs.size())) return false;
+  const GraphArc& arc = graph_->arcs[size_t(arcIndex)];
+  const QString name = tr("arc %1: state %2 \u2192 state %3").arg(arcIndex).arg(arc.from).arg(arc.to);
+  const QString how = arc.poses.empty() ? tr("no recorded motion: its end states only")
+                                        : tr("%1, %2 poses").arg(QString::fromStdString(arc.motion)).arg(arc.poses.size());
+  graphView_->highlightArc(arcIndex);
+  motionDock_->setMotion(name + QStringLiteral(" (") + how + QLatin1Char(')'), arcMotion(*graph_, arcIndex, false), {0},
+                         {name});
+  motionDock_->show();
+  motionDock_->raise();
+  motionDock_->play();
+  return true;
+}
+
+bool MainWindow::planPath(int start, int goal) {
+  if (!graph_) return false;
+  planDock_->setStart(start);
+  planDock_->setGoal(goal);
+  const auto path = shortestPath(*graph_, start, goal);
+  if (!path) {
+    graphView_->setPath({}, {});
+    planDock_->setResult(tr("No path from state %1 to state %2: they are in different components of the graph.")
+                             .arg(start).arg(goal));
+    return false;
+  }
+  graphView_->setPath(path->states, path->arcs);
+  QStringList states, titles;
+  for (int id : path->states) states << QString::number(id);
+  for (size_t i = 0; i < path->arcs.size(); ++i)
+    titles << tr("arc %1: state %2 \u2192 state %3").arg(path->arcs[i]).arg(path->states[i]).arg(path->states[i + 1]);
+  planDock_->setResult(tr("%n transition(s): states %1", nullptr, int(path->arcs.size())).arg(states.join(QStringLiteral(" \u2192 "))));
+  if (path->arcs.empty()) return selectState(start);
+  PathMotion motion = pathMotion(*graph_, *path);
+  motionDock_->setMotion(tr("path %1").arg(states.join(QStringLiteral(" \u2192 "))), std::move(motion.poses),
+                         std::move(motion.arcStarts), titles);
+  motionDock_->show();
+  motionDock_->raise();
+  motionDock_->play();
+  return true;
+}
+
+// ---- hand-checking -------------------------------------------------------------------------------
+
+void MainWindow::loadReviewForGraph() {
+  std::map<int, QString> cfs;
+  for (const GraphState& s : graph_->states) cfs[s.id] = canonicalCfText(s.cf, doc_->a(), doc_->b());
+  QString error;
+  QStringList dropped;
+  const QString sidecar = reviewSidecarPath(graphPath_);
+  reviewWritable_ = loadReviewMarks(review_, sidecar, cfs, &error, &dropped);
+  if (!reviewWritable_)
+    reportError(tr("Cannot read review marks"), error + tr("\nMarks made now are not saved over it: fix or remove the file."));
+  else if (!dropped.isEmpty())
+    statusBar()->showMessage(tr("%n stale review mark(s) dropped: %1", nullptr, int(dropped.size())).arg(dropped.join(QStringLiteral("; "))));
+  refreshReviewViews();
+}
+
+bool MainWindow::setReviewMark(int stateId, ReviewStatus status, const QString& note) {
+  const GraphState* s = graph_ ? findStateById(*graph_, stateId) : nullptr;
+  if (!s) return false;
+  const ReviewMark mark{status, note.trimmed(), canonicalCfText(s->cf, doc_->a(), doc_->b())};
+  if (review_.mark(stateId) == mark || (mark.isEmpty() && review_.mark(stateId).isEmpty())) return true;
+  undoStack_->push(new ReviewMarkCommand(review_, stateId, mark, [this](int id) { reviewChanged(id); }));
+  return true;
+}
+
+void MainWindow::reviewChanged(int stateId) {
+  saveReview();
+  refreshReviewViews();
+  if (stateDock_->shownStateId() == stateId) stateDock_->setReviewMark(review_.mark(stateId));
+}
+
+void MainWindow::saveReview() {
+  if (graphPath_.isEmpty()) {
+    statusBar()->showMessage(tr("Review marks are kept in memory only: export the graph as JSON to keep them beside it"));
+    return;
+  }
+  const QString sidecar = reviewSidecarPath(graphPath_);
+  if (!reviewWritable_) {
+    statusBar()->showMessage(tr("Review marks not saved: %1 could not be read, so it is not overwritten").arg(sidecar));
+    return;
+  }
+  QString error;
+  if (!saveReviewMarks(review_, sidecar, QFileInfo(graphPath_).fileName(), &error)) reportError(tr("Cannot save review marks"), error);
+}
+
+QString MainWindow::reviewCountsText() const { return reviewLabel_->text(); }
+
+void MainWindow::refreshReviewViews() {
+  std::map<int, ReviewStatus> statuses;
+  for (const auto& [id, mark] : review_.all()) statuses[id] = mark.status;
+  graphView_->setReviewStatuses(statuses);
+  reviewLabel_->setVisible(graph_ != nullptr);
+  if (!graph_) return;
+  const ReviewCounts c = review_.counts(*graph_);
+  reviewLabel_->setText(tr("%1 confirmed, %2 rejected, %3 unreviewed").arg(c.confirmed).arg(c.rejected).arg(c.unreviewed));
+  if (stateDock_->shownStateId() >= 0) stateDock_->setReviewMark(review_.mark(stateDock_->shownStateId()));
+}
+
+void MainWindow::refreshPlanStates() {
+  std::vector<std::pair<int, QString>> states;
+  if (graph_ && doc_)
+    for (const GraphState& s : graph_->states) states.emplace_back(s.id, canonicalCfText(s.cf, doc_->a(), doc_->b()));
+  planDock_->setStates(states);
+}
+
 bool MainWindow::showSeed(int index) {
   if (!doc_ || index < 0 || index >= int(seeds_.size())) return false;
+  motionDock_->pause();
   const SeedEntry& e = seeds_[size_t(index)];
   const Pose pose = e.realised.ok ? e.realised.pose : e.seed.pose.value_or(abovePose(*doc_));
   const QString title = e.realised.ok ? tr("seed %1").arg(index + 1) : tr("seed %1 (not realised)").arg(index + 1);
-  showShownState({title, e.seed.cf, contactDof(e.seed.cf, doc_->a(), doc_->b()), pose, doc_->analyseAt(pose)});
+  showShownState({title, -1, e.seed.cf, contactDof(e.seed.cf, doc_->a(), doc_->b()), pose, doc_->analyseAt(pose)});
   seedsDock_->setCurrentSeed(index);
   return true;
 }
@@ -342,20 +629,23 @@ void MainWindow::addShownStateAsSeed() {
     reportError(tr("Cannot add seed"), tr("the shown pose is not a contact state (no contact, or penetration)"));
     return;
   }
-  seeds_.push_back(realiseSeed(*doc_, SeedState{a.cf, stateView_->currentPose()}));
-  refreshSeeds();
+  pushSeedInsert(realiseSeed(*doc_, SeedState{a.cf, stateView_->currentPose()}));
+}
+
+void MainWindow::pushSeedInsert(SeedEntry entry) {
+  const QString text = tr("Add seed %1").arg(canonicalCfText(entry.seed.cf, doc_->a(), doc_->b()));
+  undoStack_->push(new SeedEditCommand(text, seeds_, int(seeds_.size()), std::move(entry), [this] { refreshSeeds(); }));
 }
 
 void MainWindow::addTypedSeed(const QString& cfText) {
   if (!doc_) return;
   try {
     const ContactFormation cf = parseContactFormation(cfText.toStdString(), doc_->a(), doc_->b());
-    seeds_.push_back(realiseSeed(*doc_, SeedState{cf, stateView_->currentPose()}));
+    pushSeedInsert(realiseSeed(*doc_, SeedState{cf, stateView_->currentPose()}));
   } catch (const std::exception& e) {
     reportError(tr("Cannot add seed"), QString::fromStdString(e.what()));
     return;
   }
-  refreshSeeds();
   if (!seeds_.back().realised.ok)
     statusBar()->showMessage(tr("seed not realised: %1").arg(QString::fromStdString(seeds_.back().realised.message)));
   showSeed(int(seeds_.size()) - 1);
@@ -363,8 +653,8 @@ void MainWindow::addTypedSeed(const QString& cfText) {
 
 void MainWindow::removeSeed(int index) {
   if (index < 0 || index >= int(seeds_.size())) return;
-  seeds_.erase(seeds_.begin() + index);
-  refreshSeeds();
+  const QString text = tr("Remove seed %1").arg(canonicalCfText(seeds_[size_t(index)].seed.cf, doc_->a(), doc_->b()));
+  undoStack_->push(new SeedEditCommand(text, seeds_, index, std::nullopt, [this] { refreshSeeds(); }));
 }
 
 // ---- generation ----------------------------------------------------------------------------------
@@ -380,6 +670,9 @@ bool MainWindow::startGeneration() {
   }
   if (!runner_->start(doc_, generatorSeeds(seeds_), doc_->generationParameters())) return false;
   graph_.reset();
+  graphPath_.clear();
+  motionDock_->clear();
+  refreshPlanStates();
   setGenerating(true);
   updateProgressLabel({});
   updateTitle();
@@ -424,6 +717,12 @@ void MainWindow::refreshLiveGraph() {
 void MainWindow::showGraph(std::shared_ptr<const ContactGraph> graph) {
   graph_ = std::move(graph);
   graphView_->setGraph(graph_);
+  motionDock_->clear();
+  refreshPlanStates();
+  review_.clear();
+  reviewWritable_ = true;
+  undoStack_->clear();
+  refreshReviewViews();
   updateTitle();
   if (graph_ && !graph_->states.empty()) selectState(graph_->states.front().id);
 }

@@ -4,11 +4,13 @@
 // (QSettings), and a status bar with the live CF and the generation progress. Bad input never closes
 // it: every error goes to a dialog (or to stderr in batch mode).
 #include <QMainWindow>
+#include <QTemporaryDir>
 #include <QTimer>
 #include <memory>
 #include <vector>
 
 #include "generation_runner.h"
+#include "review_marks.h"
 #include "scene_document.h"
 #include "seed_list.h"
 #include "state_dock.h"
@@ -19,10 +21,13 @@ class QMenu;
 class QProgressBar;
 class QPushButton;
 class QSplitter;
+class QUndoStack;
 
 namespace catlas::ui {
 
 class GraphView;
+class MotionDock;
+class PlanDock;
 class SceneDock;
 class SeedsDock;
 class StateView3D;
@@ -36,6 +41,14 @@ class MainWindow : public QMainWindow {
   ~MainWindow() override;
 
   bool openScene(const QString& path);
+  // Reads a graph JSON file (docs/graph-format.md) of the open scene with core's reader and shows it;
+  // a bad file is reported (naming file and problem) and the shown graph stays.
+  bool openGraph(const QString& path);
+  // Project bundles (.catlas): scene, object files, graph and review marks in one zip. Opening
+  // extracts into a private temporary folder; saving writes the bundle atomically.
+  bool openBundle(const QString& path);
+  bool saveBundle(const QString& path);
+  QString graphPath() const { return graphPath_; }
   bool startGeneration();
   void cancelGeneration();
   bool isGenerating() const { return runner_->isRunning(); }
@@ -43,6 +56,19 @@ class MainWindow : public QMainWindow {
   // Shows a graph of this scene (a finished generation's, or one read from a file).
   void showGraph(std::shared_ptr<const ContactGraph> graph);
   bool showSeed(int index);
+  // Plays the arc's recorded transition motion in the 3D view (the Motion dock's play / pause / scrub).
+  bool playArc(int arcIndex);
+  // Shortest path (fewest arcs, arcs usable both ways) from start to goal: highlighted in the graph
+  // view and its motions played one after another. False when there is none.
+  bool planPath(int start, int goal);
+  // Hand-checking: marks a graph state (saved at once to the graph's sidecar graph.review.json).
+  bool setReviewMark(int stateId, ReviewStatus status, const QString& note);
+  const ReviewMarks& reviewMarks() const { return review_; }
+  QString reviewCountsText() const;
+  // Export: the graph view as SVG / PNG (by suffix), the graph as JSON / GraphML / DOT (by suffix).
+  // A graph saved as JSON becomes the graph's file: its review marks are then saved beside it.
+  bool exportGraphView(const QString& path);
+  bool exportGraph(const QString& path);
   void setErrorReporting(ErrorReporting mode) { errorReporting_ = mode; }
   QString lastError() const { return lastError_; }
 
@@ -55,7 +81,13 @@ class MainWindow : public QMainWindow {
   SceneDock* sceneDock() const { return sceneDock_; }
   SeedsDock* seedsDock() const { return seedsDock_; }
   StateDock* stateDock() const { return stateDock_; }
+  MotionDock* motionDock() const { return motionDock_; }
+  PlanDock* planDock() const { return planDock_; }
   GenerationRunner* generationRunner() const { return runner_; }
+  // Seed edits and review marks; cleared when another scene or graph is shown (its edits refer to
+  // the seeds and states that were shown).
+  QUndoStack* undoStack() const { return undoStack_; }
+  const std::vector<SeedEntry>& seeds() const { return seeds_; }
 
  Q_SIGNALS:
   void generationFinished();
@@ -73,14 +105,24 @@ class MainWindow : public QMainWindow {
   void restoreSettings();
 
   void openSceneDialog();
+  void openGraphDialog();
+  void saveBundleDialog();
   void addRecentFile(const QString& path);
   void rebuildRecentMenu();
   void saveScreenshotDialog();
+  void exportDialog(bool picture, const QString& filter);
   void showAbout();
   void reportError(const QString& title, const QString& message);
 
   void setDocument(std::shared_ptr<SceneDocument> doc, std::vector<SeedEntry> seeds);
   void showShownState(const ShownState& state);
+  void showMotionFrame(const Pose& pose, const QString& caption);
+  void refreshPlanStates();
+  void loadReviewForGraph();
+  void reviewChanged(int stateId);
+  void pushSeedInsert(SeedEntry entry);
+  void saveReview();
+  void refreshReviewViews();
   void showInitialState();
   void refreshSeeds();
   void addShownStateAsSeed();
@@ -98,9 +140,14 @@ class MainWindow : public QMainWindow {
   std::shared_ptr<SceneDocument> doc_;
   std::vector<SeedEntry> seeds_;
   std::shared_ptr<const ContactGraph> graph_;
+  QString graphPath_;  // the file graph_ was read from or last saved to; empty for a fresh generation
+  std::unique_ptr<QTemporaryDir> bundleDir_;  // the open bundle's extracted files
+  ReviewMarks review_;  // of graph_'s states
+  bool reviewWritable_ = true;  // false after an unreadable sidecar: never overwrite what we could not read
   GraphSnapshot pendingSnapshot_;
   QTimer liveGraphTimer_;
   GenerationRunner* runner_;
+  QUndoStack* undoStack_;
   ErrorReporting errorReporting_ = ErrorReporting::Dialog;
   QString lastError_;
 
@@ -110,13 +157,17 @@ class MainWindow : public QMainWindow {
   SceneDock* sceneDock_ = nullptr;
   SeedsDock* seedsDock_ = nullptr;
   StateDock* stateDock_ = nullptr;
+  MotionDock* motionDock_ = nullptr;
+  PlanDock* planDock_ = nullptr;
   QLabel* cfLabel_ = nullptr;
   QLabel* progressLabel_ = nullptr;
+  QLabel* reviewLabel_ = nullptr;
   QProgressBar* progressBar_ = nullptr;
   QPushButton* cancelButton_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   QMenu* viewMenu_ = nullptr;
   QAction* openAction_ = nullptr;
+  QAction* openGraphAction_ = nullptr;
   QAction* generateAction_ = nullptr;
   QAction* cancelAction_ = nullptr;
   QAction* fitAction_ = nullptr;

@@ -8,7 +8,14 @@
 #include <QTemporaryDir>
 #include <QMouseEvent>
 #include <QOpenGLContext>
+#include <QComboBox>
+#include <QLineEdit>
+#include <QMenu>
+#include <QPushButton>
+#include <QSlider>
 #include <QTest>
+#include <QToolButton>
+#include <QUndoStack>
 #include <QWheelEvent>
 #include <QThread>
 #include <QTimer>
@@ -17,11 +24,17 @@
 #include "cf_labels.h"
 #include "contact/realise.h"
 #include "graph_layout.h"
+#include "graph_path.h"
 #include "graph_view.h"
 #include "generation_runner.h"
 #include "gui_session.h"
+#include "io/graph_json.h"
 #include "io/scene_file.h"
 #include "main_window.h"
+#include "motion_dock.h"
+#include "plan_dock.h"
+#include "project_bundle.h"
+#include "review_marks.h"
 #include "scene_dock.h"
 #include "seeds_dock.h"
 #include "state_view_3d.h"
@@ -37,6 +50,21 @@ QString samplePath(const QString& name) {
 }
 
 QString fixturePath(const QString& name) { return QStringLiteral(CATLAS_FIXTURES_DIR "/%1").arg(name); }
+
+// A graph `catlas generate samples/sphere_on_slab/scene.yaml` wrote (states with recorded arc motions).
+QString sphereGraphPath() { return QStringLiteral(CATLAS_UI_FIXTURES_DIR "/sphere_on_slab.graph.json"); }
+
+QByteArray readFile(const QString& path) {
+  QFile f(path);
+  return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+void writeFile(const QString& path, const QByteArray& text) {
+  QFile f(path);
+  QVERIFY(f.open(QIODevice::WriteOnly));
+  f.write(text);
+}
+
 
 QStringList faceNames(const Object& o) {
   QStringList names;
@@ -109,6 +137,7 @@ class MainWindowTests : public QObject {
 
  private Q_SLOTS:
   void initTestCase();
+  void cleanupTestCase();
   void opensEverySample_data();
   void opensEverySample();
   void badObjectFileShowsDialogAndWindowStays_data();
@@ -122,6 +151,25 @@ class MainWindowTests : public QObject {
   void clickingGraphNodeShowsStateIn3DView();
   void generationRunsOnWorkerAndCancels();
   void screenshotWritesNonUniformPng();
+  void openGraphFileShowsItsStates();
+  void badGraphFileShowsDialogAndKeepsGraph_data();
+  void badGraphFileShowsDialogAndKeepsGraph();
+  void commandLineOpensGraph();
+  void clickingArcPlaysItsMotion();
+  void motionScrubsAndPauses();
+  void shortestPathIsBreadthFirstOverUndirectedArcs();
+  void planningHighlightsPathAndPlaysIt();
+  void nodeContextMenuSetsPlanStart();
+  void reviewMarksRoundTripThroughSidecar();
+  void handCheckMarksColourCountFilterAndPersist();
+  void unreadableSidecarIsReportedAndNotOverwritten();
+  void undoRedoSeedEdits();
+  void undoRedoReviewMarks();
+  void exportsGraphViewAsSvgAndPng();
+  void exportsGraphAsJsonGraphMLAndDot();
+  void bundleSavesAndReopensProject();
+  void hostileBundleIsRefused_data();
+  void hostileBundleIsRefused();
 
  private:
   std::unique_ptr<MainWindow> window_;
@@ -135,6 +183,12 @@ void MainWindowTests::initTestCase() {
   window_->resize(1400, 860);
   window_->show();
   QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+}
+
+void MainWindowTests::cleanupTestCase() {
+  // Tests mark copies of the fixture graph: a sidecar beside the fixture would leak into later runs.
+  QVERIFY(!QFileInfo::exists(reviewSidecarPath(sphereGraphPath())));
+  window_.reset();
 }
 
 void MainWindowTests::opensEverySample_data() {
@@ -342,6 +396,528 @@ void MainWindowTests::screenshotWritesNonUniformPng() {
   const QRect centreLeft(viewRect.center() - QPoint(viewRect.width() / 4, viewRect.height() / 4),
                          QSize(viewRect.width() / 2, viewRect.height() / 2));
   QVERIFY(!uniformColour(image, centreLeft));
+}
+
+void MainWindowTests::openGraphFileShowsItsStates() {
+  QVERIFY(window_->openScene(samplePath(QStringLiteral("sphere_on_slab"))));
+  const SceneDocument& doc = *window_->document();
+  const ContactGraph reference = loadGraphFile(sphereGraphPath().toStdString(), doc.a(), doc.b());
+  QVERIFY(reference.states.size() >= 2);
+  QVERIFY2(window_->openGraph(sphereGraphPath()), qPrintable(window_->lastError()));
+  QCOMPARE(window_->graph()->states.size(), reference.states.size());
+  QCOMPARE(window_->graph()->arcs.size(), reference.arcs.size());
+  QCOMPARE(window_->graphView()->nodeCount(), int(reference.states.size()));
+  QCOMPARE(window_->graphPath(), QFileInfo(sphereGraphPath()).absoluteFilePath());
+  QVERIFY(window_->windowTitle().contains(QStringLiteral("%1 states").arg(reference.states.size())));
+  // The first state is shown, and the 3D view's CF is what analyse() finds at its recorded pose.
+  QCOMPARE(window_->stateDock()->shownTitle().section(QLatin1Char(' '), 0, 1), QStringLiteral("state 0"));
+  QCOMPARE(window_->stateView()->currentCfText(), canonicalCfText(reference.states[0].cf, doc.a(), doc.b()));
+}
+
+void MainWindowTests::badGraphFileShowsDialogAndKeepsGraph_data() {
+  QTest::addColumn<QByteArray>("content");
+  QTest::addColumn<QString>("expected");
+  const QByteArray pose = "[1,0,0,0, 0,1,0,0, 0,0,1,1, 0,0,0,1]";
+  QTest::newRow("syntax") << QByteArray("{\"states\": [\n{\"id\": 0,,}]}") << QStringLiteral("bad.json:2");
+  QTest::newRow("not a graph") << QByteArray("[1, 2]") << QStringLiteral("'states' list");
+  QTest::newRow("unknown element") << QByteArray("{\"states\": [{\"id\": 0, \"cf\": \"{(fA7-P-fB0,1)}\", \"pose\": " + pose + "}]}")
+                                   << QStringLiteral("state 0");
+  QTest::newRow("short pose") << QByteArray("{\"states\": [{\"id\": 0, \"cf\": \"{(fA0-P-fB0,1)}\", \"pose\": [1, 2]}]}")
+                              << QStringLiteral("16 numbers");
+  QTest::newRow("arc to nowhere")
+      << QByteArray("{\"states\": [{\"id\": 0, \"cf\": \"{(fA0-P-fB0,1)}\", \"pose\": " + pose +
+                    "}], \"arcs\": [{\"from\": 0, \"to\": 5}]}")
+      << QStringLiteral("arc 0");
+  QTest::newRow("wrong type") << QByteArray("{\"states\": [{\"id\": \"zero\", \"cf\": \"{(fA0-P-fB0,1)}\"}]}")
+                              << QStringLiteral("bad.json");
+  QTest::newRow("missing file") << QByteArray() << QStringLiteral("no_such_graph.json");
+}
+
+void MainWindowTests::badGraphFileShowsDialogAndKeepsGraph() {
+  QFETCH(QByteArray, content);
+  QFETCH(QString, expected);
+  QVERIFY(window_->openScene(samplePath(QStringLiteral("sphere_on_slab"))));
+  QVERIFY(window_->openGraph(sphereGraphPath()));
+  const int nodes = window_->graphView()->nodeCount();
+  QTemporaryDir dir;
+  QString path = dir.filePath(QStringLiteral("no_such_graph.json"));
+  if (!content.isEmpty()) {
+    path = dir.filePath(QStringLiteral("bad.json"));
+    writeFile(path, content);
+  }
+  MessageBoxCatcher catcher;
+  catcher.arm();
+  QVERIFY(!window_->openGraph(path));
+  QVERIFY(catcher.seen);
+  QVERIFY2(catcher.text.contains(expected), qPrintable(catcher.text));
+  QVERIFY2(catcher.text.contains(QFileInfo(path).fileName()), qPrintable(catcher.text));
+  QVERIFY(window_->isVisible());
+  QCOMPARE(window_->graphView()->nodeCount(), nodes);  // the graph shown before stays
+  QCOMPARE(window_->graphPath(), QFileInfo(sphereGraphPath()).absoluteFilePath());
+}
+
+void MainWindowTests::commandLineOpensGraph() {
+  QString error;
+  auto o = parseGuiOptions({QStringLiteral("contact-atlas"), samplePath(QStringLiteral("sphere_on_slab")),
+                            QStringLiteral("--graph"), sphereGraphPath()},
+                           &error);
+  QVERIFY2(o, qPrintable(error));
+  QCOMPARE(o->graph, sphereGraphPath());
+  QVERIFY(!parseGuiOptions({QStringLiteral("contact-atlas"), QStringLiteral("--graph"), sphereGraphPath()}, &error));
+  QVERIFY(error.contains(QStringLiteral("SCENE")));
+  QTemporaryDir dir;
+  o->screenshot = dir.filePath(QStringLiteral("shot.png"));
+  o->select = 1;
+  QCOMPARE(applyGuiOptions(*window_, *o), 0);
+  QCOMPARE(window_->graphPath(), QFileInfo(sphereGraphPath()).absoluteFilePath());
+  QCOMPARE(window_->stateDock()->shownTitle().section(QLatin1Char(' '), 0, 1), QStringLiteral("state 1"));
+  QVERIFY(!QImage(o->screenshot).isNull());
+  o->graph = dir.filePath(QStringLiteral("missing.json"));
+  QCOMPARE(applyGuiOptions(*window_, *o), 2);  // batch mode: reported on stderr, exit code 2
+  window_->setErrorReporting(MainWindow::ErrorReporting::Dialog);
+}
+
+// Opens sphere_on_slab and its graph fixture; motions then play fast.
+static void openSphereGraph(MainWindow& w) {
+  QVERIFY(w.openScene(samplePath(QStringLiteral("sphere_on_slab"))));
+  QVERIFY2(w.openGraph(sphereGraphPath()), qPrintable(w.lastError()));
+  w.motionDock()->setFrameInterval(2);
+}
+
+static QString cfAt(const MainWindow& w, const Pose& pose) {
+  return canonicalCfText(w.document()->analyseAt(pose).cf, w.document()->a(), w.document()->b());
+}
+
+void MainWindowTests::clickingArcPlaysItsMotion() {
+  openSphereGraph(*window_);
+  const ContactGraph& g = *window_->graph();
+  const int arcIndex = 4;  // state 0 (on the face) -> state 5 (on a vertex): 19 recorded poses
+  const GraphArc& arc = g.arcs[size_t(arcIndex)];
+  QVERIFY(arc.poses.size() > 5);
+  GraphView* view = window_->graphView();
+  const QColor before = view->arcColour(arcIndex);
+  const QPoint at = view->arcViewportPosition(arcIndex);
+  QVERIFY(at.x() >= 0);
+  MotionDock* motion = window_->motionDock();
+  QSignalSpy finished(motion, &MotionDock::finished);
+  QSignalSpy arcs(view, &GraphView::arcSelected);
+  QTest::mouseClick(view->canvas()->viewport(), Qt::LeftButton, {}, at);
+  QCOMPARE(arcs.count(), 1);
+  QCOMPARE(arcs.front().front().toInt(), arcIndex);
+  QVERIFY(view->arcColour(arcIndex) != before);  // the playing arc is highlighted
+  QVERIFY2(motion->title().startsWith(QStringLiteral("arc 4: state 0")), qPrintable(motion->title()));
+  QCOMPARE(motion->frameCount(), int(arc.poses.size()));
+  QVERIFY(motion->isPlaying());
+  QVERIFY(finished.wait(20000));
+  QCOMPARE(motion->frame(), int(arc.poses.size()) - 1);
+  QVERIFY(window_->stateView()->currentPose().isApprox(arc.poses.back()));
+  // The live CF is analyse() at the shown pose: at the motion's end, the arc's target state.
+  QVERIFY2(window_->liveCfText().contains(cfAt(*window_, arc.poses.back())), qPrintable(window_->liveCfText()));
+  QCOMPARE(cfAt(*window_, arc.poses.back()), canonicalCfText(g.states[size_t(arc.to)].cf, window_->document()->a(),
+                                                             window_->document()->b()));
+}
+
+void MainWindowTests::motionScrubsAndPauses() {
+  openSphereGraph(*window_);
+  QVERIFY(window_->playArc(0));
+  const GraphArc& arc = window_->graph()->arcs[0];
+  MotionDock* motion = window_->motionDock();
+  QVERIFY(motion->isPlaying());
+  QTest::mouseClick(motion->playButton(), Qt::LeftButton);
+  QVERIFY(!motion->isPlaying());
+  const int frame = motion->frame();
+  QTest::qWait(50);
+  QCOMPARE(motion->frame(), frame);  // paused means paused
+  motion->slider()->setValue(0);
+  QCOMPARE(motion->frame(), 0);
+  QVERIFY(window_->stateView()->currentPose().isApprox(arc.poses.front()));
+  QVERIFY(window_->liveCfText().contains(cfAt(*window_, arc.poses.front())));
+  motion->slider()->setValue(7);
+  QVERIFY(window_->stateView()->currentPose().isApprox(arc.poses[7]));
+  QVERIFY(window_->liveCfText().contains(cfAt(*window_, arc.poses[7])));
+  QVERIFY(window_->stateDock()->shownTitle().contains(QStringLiteral("frame 8 / %1").arg(arc.poses.size())));
+  QTest::mouseClick(motion->playButton(), Qt::LeftButton);
+  QVERIFY(motion->isPlaying());
+  QVERIFY(window_->selectState(2));  // showing a state stops the motion
+  QVERIFY(!motion->isPlaying());
+}
+
+void MainWindowTests::shortestPathIsBreadthFirstOverUndirectedArcs() {
+  QVERIFY(window_->openScene(samplePath(QStringLiteral("sphere_on_slab"))));
+  const ContactGraph g = loadGraphFile(sphereGraphPath().toStdString(), window_->document()->a(), window_->document()->b());
+  // Edge state 1 to edge state 3: no arc joins them, the face state 0 does (arcs 0: 0-1 and 2: 0-3).
+  const auto path = shortestPath(g, 1, 3);
+  QVERIFY(path);
+  QCOMPARE(path->states, (std::vector<int>{1, 0, 3}));
+  QCOMPARE(path->arcs, (std::vector<int>{0, 2}));
+  QCOMPARE(path->reversed, (std::vector<bool>{true, false}));
+  const PathMotion m = pathMotion(g, *path);
+  QCOMPARE(m.poses.size(), g.arcs[0].poses.size() + g.arcs[2].poses.size() - 1);  // state 0's pose once
+  QVERIFY(m.poses.front().isApprox(g.arcs[0].poses.back()));
+  QVERIFY(m.poses.back().isApprox(g.arcs[2].poses.back()));
+  QCOMPARE(m.arcStarts, (std::vector<int>{0, int(g.arcs[0].poses.size()) - 1}));
+  QCOMPARE(shortestPath(g, 4, 4)->arcs.size(), size_t(0));
+  QVERIFY(!shortestPath(g, 0, 99));
+  ContactGraph split = g;
+  split.arcs.clear();
+  QVERIFY(!shortestPath(split, 0, 1));
+}
+
+void MainWindowTests::planningHighlightsPathAndPlaysIt() {
+  openSphereGraph(*window_);
+  PlanDock* plan = window_->planDock();
+  plan->setStart(1);
+  plan->setGoal(3);
+  QSignalSpy finished(window_->motionDock(), &MotionDock::finished);
+  QTest::mouseClick(plan->findButton(), Qt::LeftButton);
+  QCOMPARE(window_->graphView()->pathArcs(), (std::vector<int>{0, 2}));
+  QVERIFY2(plan->result().contains(QStringLiteral("1 \u2192 0 \u2192 3")), qPrintable(plan->result()));
+  const ContactGraph& g = *window_->graph();
+  QCOMPARE(window_->motionDock()->frameCount(), int(g.arcs[0].poses.size() + g.arcs[2].poses.size() - 1));
+  QVERIFY(window_->motionDock()->isPlaying());
+  QVERIFY(finished.wait(20000));
+  QVERIFY(window_->stateView()->currentPose().isApprox(g.arcs[2].poses.back()));
+  QVERIFY(window_->motionDock()->frameText().startsWith(QStringLiteral("arc 2: state 0")));
+  // A graph without the arcs has no path: said so, nothing highlighted.
+  auto split = std::make_shared<ContactGraph>(g);
+  split->arcs.clear();
+  window_->showGraph(split);
+  QVERIFY(!window_->planPath(1, 3));
+  QVERIFY(window_->graphView()->pathArcs().empty());
+  QVERIFY(window_->planDock()->result().startsWith(QStringLiteral("No path")));
+}
+
+void MainWindowTests::nodeContextMenuSetsPlanStart() {
+  openSphereGraph(*window_);
+  GraphView* view = window_->graphView();
+  window_->planDock()->setStart(0);
+  bool triggered = false;
+  QTimer::singleShot(100, [&] {
+    auto* menu = qobject_cast<QMenu*>(QApplication::activePopupWidget());
+    if (!menu) return;
+    for (QAction* a : menu->actions())
+      if (a->text().startsWith(QStringLiteral("Plan from here"))) {
+        a->trigger();
+        triggered = true;
+      }
+    menu->close();
+  });
+  const QPoint at = view->nodeViewportPosition(6);
+  QContextMenuEvent event(QContextMenuEvent::Mouse, at, view->canvas()->viewport()->mapToGlobal(at));
+  QApplication::sendEvent(view->canvas()->viewport(), &event);
+  QVERIFY(triggered);
+  QCOMPARE(window_->planDock()->start(), 6);
+}
+
+void MainWindowTests::reviewMarksRoundTripThroughSidecar() {
+  QCOMPARE(reviewSidecarPath(QStringLiteral("/d/graph.json")), QStringLiteral("/d/graph.review.json"));
+  QCOMPARE(reviewSidecarPath(QStringLiteral("/d/graph")), QStringLiteral("/d/graph.review.json"));
+  QTemporaryDir dir;
+  const QString sidecar = reviewSidecarPath(dir.filePath(QStringLiteral("g.json")));
+  const std::map<int, QString> cfs{{0, QStringLiteral("{(fA0-P-fB0,1)}")}, {1, QStringLiteral("{(fA0-P-eB0,1)}")},
+                                   {2, QStringLiteral("{(fA0-P-eB1,1)}")}};
+  ReviewMarks marks;
+  marks.setMark(0, {ReviewStatus::Confirmed, QStringLiteral("rests on the face"), cfs.at(0)});
+  marks.setMark(1, {ReviewStatus::Rejected, QStringLiteral("ünïcode \"quoted\" note"), cfs.at(1)});
+  marks.setMark(2, {ReviewStatus::Unreviewed, QString(), cfs.at(2)});  // empty: no entry
+  QCOMPARE(marks.all().size(), size_t(2));
+  QString error;
+  QVERIFY2(saveReviewMarks(marks, sidecar, QStringLiteral("g.json"), &error), qPrintable(error));
+  QCOMPARE(QDir(dir.path()).entryList(QDir::Files), QStringList{QStringLiteral("g.review.json")});  // no temporaries
+  ReviewMarks read;
+  QStringList dropped;
+  QVERIFY2(loadReviewMarks(read, sidecar, cfs, &error, &dropped), qPrintable(error));
+  QVERIFY(dropped.isEmpty());
+  QCOMPARE(read.all(), marks.all());
+  // A regenerated graph: state 1 now has another CF and state 0 is gone; both marks are dropped, named.
+  QVERIFY(loadReviewMarks(read, sidecar, {{1, QStringLiteral("{(fA0-P-vB0,1)}")}}, &error, &dropped));
+  QVERIFY(read.empty());
+  QCOMPARE(dropped.size(), 2);
+  QVERIFY(dropped.join(QLatin1Char(' ')).contains(QStringLiteral("state 1: marked as {(fA0-P-eB0,1)}")));
+  // Malformed files give an error naming the file; a missing one is simply "nothing reviewed yet".
+  writeFile(sidecar, "{\"format\": \"contact-atlas-review\", \"marks\": [{\"state\": 0, \"status\": \"maybe\"}]}");
+  QVERIFY(!loadReviewMarks(read, sidecar, cfs, &error, &dropped));
+  QVERIFY2(error.contains(QStringLiteral("g.review.json")) && error.contains(QStringLiteral("status")), qPrintable(error));
+  writeFile(sidecar, "{oops");
+  QVERIFY(!loadReviewMarks(read, sidecar, cfs, &error, &dropped));
+  QVERIFY(error.contains(QStringLiteral("JSON syntax error")));
+  QVERIFY(loadReviewMarks(read, dir.filePath(QStringLiteral("none.review.json")), cfs, &error, &dropped));
+  QVERIFY(read.empty());
+  QVERIFY(!saveReviewMarks(marks, dir.filePath(QStringLiteral("no/such/dir/x.review.json")), QString(), &error));
+  QVERIFY(error.contains(QStringLiteral("cannot write")));
+}
+
+// A copy of the graph fixture in dir, so its review sidecar is written there.
+static QString copiedGraph(const QTemporaryDir& dir) {
+  const QString path = dir.filePath(QStringLiteral("graph.json"));
+  QFile::copy(sphereGraphPath(), path);
+  return path;
+}
+
+void MainWindowTests::handCheckMarksColourCountFilterAndPersist() {
+  QVERIFY(window_->openScene(samplePath(QStringLiteral("sphere_on_slab"))));
+  QTemporaryDir dir;
+  const QString graph = copiedGraph(dir);
+  QVERIFY(window_->openGraph(graph));
+  QCOMPARE(window_->reviewCountsText(), QStringLiteral("0 confirmed, 0 rejected, 9 unreviewed"));
+  GraphView* view = window_->graphView();
+  const QColor unreviewed = view->nodeFill(2);
+  // Through the State dock's controls, as a user does it.
+  QVERIFY(window_->selectState(2));
+  StateDock* dock = window_->stateDock();
+  QVERIFY(dock->reviewApplyButton()->isEnabled());
+  dock->reviewStatusBox()->setCurrentText(QStringLiteral("confirmed"));
+  dock->reviewNoteEdit()->setText(QStringLiteral("rolls over edge eB1 as expected"));
+  QTest::mouseClick(dock->reviewApplyButton(), Qt::LeftButton);
+  QCOMPARE(window_->reviewMarks().status(2), ReviewStatus::Confirmed);
+  QCOMPARE(window_->reviewMarks().mark(2).note, QStringLiteral("rolls over edge eB1 as expected"));
+  QVERIFY(window_->setReviewMark(5, ReviewStatus::Rejected, QStringLiteral("vertex contact looks doubtful")));
+  QCOMPARE(window_->reviewCountsText(), QStringLiteral("1 confirmed, 1 rejected, 7 unreviewed"));
+  QVERIFY(view->nodeFill(2) != unreviewed);
+  QVERIFY(view->nodeFill(5) != unreviewed);
+  QVERIFY(view->nodeFill(5) != view->nodeFill(2));
+  QCOMPARE(view->nodeFill(0), unreviewed);
+  // Filter by status: only those states (and arcs between shown states) remain.
+  view->setStatusFilter(ReviewStatus::Confirmed);
+  QVERIFY(view->isStateShown(2));
+  QVERIFY(!view->isStateShown(0) && !view->isStateShown(5));
+  view->setStatusFilter(ReviewStatus::Unreviewed);
+  QVERIFY(view->isStateShown(0) && !view->isStateShown(2) && !view->isStateShown(5));
+  view->setStatusFilter(std::nullopt);
+  for (int id = 0; id < 9; ++id) QVERIFY(view->isStateShown(id));
+  // Saved beside the graph at once, and read back when the graph is opened again.
+  const QString sidecar = dir.filePath(QStringLiteral("graph.review.json"));
+  QVERIFY(QFileInfo::exists(sidecar));
+  QVERIFY(readFile(sidecar).contains("vertex contact looks doubtful"));
+  QVERIFY(window_->openScene(samplePath(QStringLiteral("sphere_on_slab"))));
+  QVERIFY(window_->reviewMarks().empty());
+  QVERIFY(window_->openGraph(graph));
+  QCOMPARE(window_->reviewMarks().status(2), ReviewStatus::Confirmed);
+  QCOMPARE(window_->reviewMarks().status(5), ReviewStatus::Rejected);
+  QCOMPARE(window_->reviewCountsText(), QStringLiteral("1 confirmed, 1 rejected, 7 unreviewed"));
+  QVERIFY(window_->selectState(5));
+  QCOMPARE(dock->reviewStatusBox()->currentText(), QStringLiteral("rejected"));
+  QCOMPARE(dock->reviewNoteEdit()->text(), QStringLiteral("vertex contact looks doubtful"));
+  // Back to unreviewed without a note: the mark disappears from the file.
+  QVERIFY(window_->setReviewMark(5, ReviewStatus::Unreviewed, QString()));
+  QVERIFY(!readFile(sidecar).contains("doubtful"));
+  // A seed or a motion frame is not a graph state: nothing to mark.
+  QVERIFY(window_->showSeed(0));
+  QVERIFY(!dock->reviewApplyButton()->isEnabled());
+}
+
+void MainWindowTests::unreadableSidecarIsReportedAndNotOverwritten() {
+  QVERIFY(window_->openScene(samplePath(QStringLiteral("sphere_on_slab"))));
+  QTemporaryDir dir;
+  const QString graph = copiedGraph(dir);
+  const QString sidecar = dir.filePath(QStringLiteral("graph.review.json"));
+  writeFile(sidecar, "{ not json");
+  MessageBoxCatcher catcher;
+  catcher.arm();
+  QVERIFY(window_->openGraph(graph));  // the graph opens; only its marks could not be read
+  QVERIFY(catcher.seen);
+  QVERIFY2(catcher.text.contains(QStringLiteral("graph.review.json")), qPrintable(catcher.text));
+  QVERIFY(window_->setReviewMark(1, ReviewStatus::Confirmed, QString()));
+  QCOMPARE(readFile(sidecar), QByteArray("{ not json"));
+}
+
+static QPushButton* buttonNamed(QWidget* parent, const QString& text) {
+  for (QPushButton* b : parent->findChildren<QPushButton*>())
+    if (b->text() == text) return b;
+  return nullptr;
+}
+
+// Ctrl+Z / Ctrl+Shift+Z as the keyboard sends them to the active window.
+static void pressUndo(QWidget* w, bool redo = false) {
+  QTest::keyClick(w, Qt::Key_Z, redo ? Qt::ControlModifier | Qt::ShiftModifier : Qt::ControlModifier);
+}
+
+void MainWindowTests::undoRedoSeedEdits() {
+  QVERIFY(window_->openScene(samplePath(QStringLiteral("sphere_on_slab"))));
+  window_->activateWindow();
+  QVERIFY(QTest::qWaitForWindowActive(window_.get()));
+  SeedsDock* dock = window_->seedsDock();
+  QCOMPARE(window_->seeds().size(), size_t(1));
+  const QString original = window_->document()->cfText(window_->seeds()[0].seed.cf).c_str();
+  QVERIFY(window_->openGraph(sphereGraphPath()));  // show an edge state, and add it as a seed
+  QVERIFY(window_->selectState(1));
+  QTest::mouseClick(buttonNamed(dock, QStringLiteral("Add shown state")), Qt::LeftButton);
+  QCOMPARE(dock->seedCount(), 2);
+  const QString added = window_->document()->cfText(window_->seeds()[1].seed.cf).c_str();
+  QCOMPARE(added, QStringLiteral("{(fA0-P-eB0,1)}"));
+  dock->setCurrentSeed(0);
+  QTest::mouseClick(buttonNamed(dock, QStringLiteral("Remove")), Qt::LeftButton);
+  QCOMPARE(dock->seedCount(), 1);
+  QCOMPARE(QString(window_->document()->cfText(window_->seeds()[0].seed.cf).c_str()), added);
+  pressUndo(window_.get());  // the removed seed is back, in its place
+  QCOMPARE(dock->seedCount(), 2);
+  QCOMPARE(QString(window_->document()->cfText(window_->seeds()[0].seed.cf).c_str()), original);
+  QVERIFY(window_->seeds()[0].realised.ok);
+  pressUndo(window_.get());  // the added seed goes
+  QCOMPARE(dock->seedCount(), 1);
+  QCOMPARE(QString(window_->document()->cfText(window_->seeds()[0].seed.cf).c_str()), original);
+  pressUndo(window_.get(), true);
+  QCOMPARE(dock->seedCount(), 2);
+  QCOMPARE(QString(window_->document()->cfText(window_->seeds()[1].seed.cf).c_str()), added);
+  QVERIFY(window_->undoStack()->canRedo());
+  QVERIFY(window_->openScene(samplePath(QStringLiteral("sphere_on_slab"))));  // another document: no history
+  QVERIFY(!window_->undoStack()->canUndo() && !window_->undoStack()->canRedo());
+}
+
+void MainWindowTests::undoRedoReviewMarks() {
+  QVERIFY(window_->openScene(samplePath(QStringLiteral("sphere_on_slab"))));
+  QTemporaryDir dir;
+  const QString graph = copiedGraph(dir);
+  const QString sidecar = dir.filePath(QStringLiteral("graph.review.json"));
+  QVERIFY(window_->openGraph(graph));
+  window_->activateWindow();
+  QVERIFY(QTest::qWaitForWindowActive(window_.get()));
+  const QColor unreviewed = window_->graphView()->nodeFill(3);
+  QVERIFY(window_->setReviewMark(3, ReviewStatus::Confirmed, QStringLiteral("first look")));
+  QVERIFY(window_->setReviewMark(3, ReviewStatus::Rejected, QStringLiteral("second look")));
+  QCOMPARE(window_->undoStack()->undoText(), QStringLiteral("Mark state 3 rejected"));
+  pressUndo(window_.get());
+  QCOMPARE(window_->reviewMarks().status(3), ReviewStatus::Confirmed);
+  QCOMPARE(window_->reviewMarks().mark(3).note, QStringLiteral("first look"));
+  QVERIFY(readFile(sidecar).contains("first look"));  // undo is saved too
+  pressUndo(window_.get());
+  QCOMPARE(window_->reviewMarks().status(3), ReviewStatus::Unreviewed);
+  QCOMPARE(window_->graphView()->nodeFill(3), unreviewed);
+  QCOMPARE(window_->reviewCountsText(), QStringLiteral("0 confirmed, 0 rejected, 9 unreviewed"));
+  QVERIFY(!readFile(sidecar).contains("look"));
+  pressUndo(window_.get(), true);
+  pressUndo(window_.get(), true);
+  QCOMPARE(window_->reviewMarks().status(3), ReviewStatus::Rejected);
+  QVERIFY(readFile(sidecar).contains("second look"));
+  QCOMPARE(window_->reviewCountsText(), QStringLiteral("0 confirmed, 1 rejected, 8 unreviewed"));
+}
+
+void MainWindowTests::exportsGraphViewAsSvgAndPng() {
+  openSphereGraph(*window_);
+  QTemporaryDir dir;
+  const QString svg = dir.filePath(QStringLiteral("graph.svg")), png = dir.filePath(QStringLiteral("graph.png"));
+  QVERIFY2(window_->exportGraphView(svg), qPrintable(window_->lastError()));
+  const QByteArray svgText = readFile(svg);
+  QVERIFY(svgText.startsWith("<?xml"));
+  QVERIFY(svgText.contains("<svg"));
+  QVERIFY(svgText.contains("fA0-P-vB3"));  // node labels are text in the SVG
+  QVERIFY(window_->exportGraphView(png));
+  const QImage image(png);
+  QVERIFY(!image.isNull());
+  const QRectF drawn = window_->graphView()->graphicsScene()->sceneRect();
+  QCOMPARE(image.size(), (drawn.size() * 2).toSize());
+  QVERIFY(!uniformColour(image, image.rect()));
+  QCOMPARE(QDir(dir.path()).entryList(QDir::Files).size(), 2);  // no temporaries left
+  MessageBoxCatcher catcher;
+  catcher.arm();
+  QVERIFY(!window_->exportGraphView(dir.filePath(QStringLiteral("graph.bmp"))));
+  QVERIFY(catcher.seen && catcher.text.contains(QStringLiteral(".svg or .png")));
+}
+
+void MainWindowTests::exportsGraphAsJsonGraphMLAndDot() {
+  QVERIFY(window_->openScene(samplePath(QStringLiteral("sphere_on_slab"))));
+  QTemporaryDir source;  // a copy: marking must not write a sidecar beside the fixture
+  QVERIFY(window_->openGraph(copiedGraph(source)));
+  const SceneDocument& doc = *window_->document();
+  QTemporaryDir dir;
+  const QString json = dir.filePath(QStringLiteral("out.json"));
+  QVERIFY(window_->setReviewMark(4, ReviewStatus::Confirmed, QStringLiteral("kept with the export")));
+  QVERIFY2(window_->exportGraph(json), qPrintable(window_->lastError()));
+  // Read back by core's reader: the same states, CFs, arcs and motions.
+  const ContactGraph back = loadGraphFile(json.toStdString(), doc.a(), doc.b());
+  const ContactGraph& shown = *window_->graph();
+  QCOMPARE(back.states.size(), shown.states.size());
+  QCOMPARE(back.arcs.size(), shown.arcs.size());
+  for (size_t i = 0; i < back.states.size(); ++i) QVERIFY(back.states[i].cf == shown.states[i].cf);
+  QCOMPARE(back.arcs[4].poses.size(), shown.arcs[4].poses.size());
+  // The exported JSON is now the graph's file, and the marks went beside it.
+  QCOMPARE(window_->graphPath(), QFileInfo(json).absoluteFilePath());
+  QVERIFY(readFile(dir.filePath(QStringLiteral("out.review.json"))).contains("kept with the export"));
+  QVERIFY(window_->exportGraph(dir.filePath(QStringLiteral("out.graphml"))));
+  const QByteArray graphml = readFile(dir.filePath(QStringLiteral("out.graphml")));
+  QVERIFY(graphml.contains("<graphml"));
+  QCOMPARE(graphml.count("<node "), int(shown.states.size()));
+  QCOMPARE(graphml.count("<edge "), int(shown.arcs.size()));
+  QVERIFY(window_->exportGraph(dir.filePath(QStringLiteral("out.dot"))));
+  const QByteArray dot = readFile(dir.filePath(QStringLiteral("out.dot")));
+  QCOMPARE(QString::fromUtf8(dot), QString::fromStdString(graphToDot(shown, doc.a(), doc.b())));
+  MessageBoxCatcher catcher;
+  catcher.arm();
+  QVERIFY(!window_->exportGraph(dir.filePath(QStringLiteral("no/such/dir/out.json"))));
+  QVERIFY(catcher.seen && catcher.text.contains(QStringLiteral("cannot write")));
+}
+
+void MainWindowTests::bundleSavesAndReopensProject() {
+  QVERIFY(window_->openScene(samplePath(QStringLiteral("sphere_on_slab"))));
+  QTemporaryDir source, dir;
+  QVERIFY(window_->openGraph(copiedGraph(source)));
+  QVERIFY(window_->setReviewMark(3, ReviewStatus::Confirmed, QStringLiteral("bundled")));
+  const QString bundle = dir.filePath(QStringLiteral("project.catlas"));
+  window_->setErrorReporting(MainWindow::ErrorReporting::StandardError);  // a failure must not wait on a dialog
+  const bool saved = window_->saveBundle(bundle);
+  window_->setErrorReporting(MainWindow::ErrorReporting::Dialog);
+  QVERIFY2(saved, qPrintable(window_->lastError()));
+  QCOMPARE(QDir(dir.path()).entryList(QDir::Files), QStringList{QStringLiteral("project.catlas")});
+  BundleContents contents;
+  QString error;
+  QVERIFY2(readBundle(bundle, contents, &error), qPrintable(error));
+  QCOMPARE(contents.sceneEntry, QStringLiteral("scene.yaml"));
+  for (const char* entry : {"scene.yaml", "sphere.yaml", "slab.yaml", "graph.json", "graph.review.json", "manifest.json"})
+    QVERIFY2(contents.files.count(QString::fromLatin1(entry)), entry);
+  QVERIFY(window_->openScene(samplePath(QStringLiteral("cube_on_slab"))));
+  QVERIFY2(window_->openScene(bundle), qPrintable(window_->lastError()));  // a .catlas opens as a project
+  QCOMPARE(QString::fromStdString(window_->document()->scene().name), QStringLiteral("sphere on a slab"));
+  QCOMPARE(window_->graph()->states.size(), size_t(9));
+  QCOMPARE(window_->graph()->arcs.size(), size_t(16));
+  QCOMPARE(window_->graph()->arcs[4].poses.size(), size_t(19));
+  QCOMPARE(window_->reviewMarks().status(3), ReviewStatus::Confirmed);
+  QCOMPARE(window_->reviewMarks().mark(3).note, QStringLiteral("bundled"));
+  QCOMPARE(window_->seedsDock()->seedCount(), 1);
+}
+
+void MainWindowTests::hostileBundleIsRefused_data() {
+  QTest::addColumn<QString>("entry");
+  QTest::addColumn<QString>("expected");
+  QTest::newRow("parent") << QStringLiteral("../evil.yaml") << QStringLiteral("'../' leaves the bundle");
+  QTest::newRow("nested parent") << QStringLiteral("objects/../../evil.yaml") << QStringLiteral("'../' leaves the bundle");
+  QTest::newRow("absolute") << QStringLiteral("/tmp/evil.yaml") << QStringLiteral("absolute path");
+  QTest::newRow("drive") << QStringLiteral("C:/evil.yaml") << QStringLiteral("absolute path");
+  QTest::newRow("backslash") << QStringLiteral("..\\evil.yaml") << QStringLiteral("backslash");
+  QTest::newRow("truncated") << QString() << QStringLiteral("truncated");
+  QTest::newRow("not a zip") << QStringLiteral("-") << QStringLiteral("not a zip archive");
+}
+
+void MainWindowTests::hostileBundleIsRefused() {
+  QFETCH(QString, entry);
+  QFETCH(QString, expected);
+  QVERIFY(window_->openScene(samplePath(QStringLiteral("cube_on_slab"))));
+  QTemporaryDir dir;
+  QVERIFY(QDir(dir.path()).mkdir(QStringLiteral("inner")));
+  const QString bundle = dir.filePath(QStringLiteral("inner/hostile.catlas"));
+  BundleContents contents;
+  QString error;
+  QVERIFY(collectBundle(samplePath(QStringLiteral("sphere_on_slab")), {}, {}, {}, contents, &error));
+  if (entry == QLatin1String("-")) {
+    writeFile(bundle, "just text, not a zip");
+  } else {
+    if (!entry.isEmpty()) contents.files[entry] = "name: evil\n";
+    QVERIFY2(writeBundle(bundle, contents, &error), qPrintable(error));
+    if (entry.isEmpty()) {  // cut the zip in half: its central directory is gone
+      QFile f(bundle);
+      QVERIFY(f.resize(f.size() / 2));
+    }
+  }
+  MessageBoxCatcher catcher;
+  catcher.arm();
+  QVERIFY(!window_->openBundle(bundle));
+  QVERIFY(catcher.seen);
+  QVERIFY2(catcher.text.contains(expected), qPrintable(catcher.text));
+  QVERIFY2(catcher.text.contains(QStringLiteral("hostile.catlas")), qPrintable(catcher.text));
+  if (!entry.isEmpty() && entry != QLatin1String("-")) QVERIFY(catcher.text.contains(entry));
+  QVERIFY(!QFileInfo::exists(dir.filePath(QStringLiteral("evil.yaml"))));
+  QVERIFY(!QFileInfo::exists(QStringLiteral("/tmp/evil.yaml")));
+  QVERIFY(window_->isVisible());
+  QCOMPARE(QString::fromStdString(window_->document()->scene().name), QStringLiteral("cube on a slab"));
 }
 
 int main(int argc, char** argv) {
