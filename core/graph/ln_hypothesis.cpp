@@ -19,13 +19,17 @@ std::vector<ElementRef> sameOrAdjacent(const Object& o, const ElementRef& e) {
 
 std::vector<PrincipalContact> neighbouringPCs(const PrincipalContact& pc, const Object& a, const Object& b) {
   std::vector<PrincipalContact> out;
+  // Sec. 4.2: a neighbouring PC changes the type, or alpha_A, or alpha_B to an adjacent element (with
+  // the types App. A allows there) -- one of the two elements at a time, never both at once.
   for (const ElementRef& ea : sameOrAdjacent(a, pc.a))
-    for (const ElementRef& eb : sameOrAdjacent(b, pc.b))
+    for (const ElementRef& eb : sameOrAdjacent(b, pc.b)) {
+      if (!(ea == pc.a) && !(eb == pc.b)) continue;
       for (ContactType t : possibleTypes(a, ea, b, eb)) {
         const PrincipalContact n{ea, eb, t};
         if (n == pc) continue;
         out.push_back(n);
       }
+    }
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;

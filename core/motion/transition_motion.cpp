@@ -117,6 +117,105 @@ bool cfConnected(const ContactModel& m, const ContactFormation& cf, const Pose& 
 
 namespace {
 
+// The point of element e (of A when ofA, posed; of B otherwise) nearest to q, in B's frame.
+Vec3 nearestPointOf(const ContactModel& m, bool ofA, const ElementRef& e, const Pose& pose, const Vec3& q) {
+  const Object& o = ofA ? m.a() : m.b();
+  const Pose frame = ofA ? pose : Pose::Identity();
+  const Vec3 local = frame.inverse() * q;
+  Vec3 foot = local;
+  if (e.kind == ElementKind::Vertex) foot = o.vertices[e.index].position;
+  else if (e.kind == ElementKind::Edge) foot = projectToEdge(o, e.index, local).foot;
+  else foot = projectToFace(o, e.index, local).foot;
+  return frame * foot;
+}
+
+// The tangent of edge e (of A when ofA) at the point nearest q, in B's frame; zero for other elements.
+Vec3 edgeTangentAt(const ContactModel& m, bool ofA, const ElementRef& e, const Pose& pose, const Vec3& q) {
+  if (e.kind != ElementKind::Edge) return Vec3::Zero();
+  const Object& o = ofA ? m.a() : m.b();
+  const Pose frame = ofA ? pose : Pose::Identity();
+  const Vec3 local = frame.inverse() * q;
+  const Vec3 a = projectToEdge(o, e.index, local).foot;
+  // The tangent from two nearby feet (edges may be curved).
+  const double h = 1e-3 * o.size();
+  Vec3 t = Vec3::Zero();
+  for (const Vec3& d : {Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()}) {
+    const Vec3 b = projectToEdge(o, e.index, a + h * d).foot;
+    if ((b - a).norm() > t.norm()) t = b - a;
+  }
+  return t.norm() > 0 ? Vec3(frame.linear() * t.normalized()) : Vec3::Zero();
+}
+
+}  // namespace
+
+// Sec. 4.4's rotation for a change onto an element bounding the contact (a face tipping onto its edge
+// or vertex, an edge onto its end vertex or its face): A turned by an angular step or two about axes
+// through the nearest point of the new element, in the contact plane (along the new edge, along the
+// contact segment, across the line to the region's centre, and four fixed directions), either way.
+bool pivotChange(const ContactModel& m, const TraceProblem& pb, const GraphState& from, const Hypothesis& h,
+                 TracePoint& p, std::vector<Pose>& path) {
+  if (h.changedFrom.empty()) return false;
+  const PrincipalContact& f = h.changedFrom.front();
+  const PrincipalContact& t = h.changedTo.front();
+  const ContactRegion* reg = nullptr;
+  for (const ContactRegion& r : from.regions)
+    if (r.pc == f) reg = &r;
+  if (!reg || reg->points.empty()) return false;
+  Vec3 centre = Vec3::Zero();
+  for (const Vec3& q : reg->points) centre += q;
+  centre /= double(reg->points.size());
+  const Vec3 n = reg->normal.normalized();
+  const bool aSide = !(t.a == f.a);
+  const Vec3 pivot = nearestPointOf(m, aSide, aSide ? t.a : t.b, from.pose, centre);
+  std::vector<Vec3> axes;
+  auto addAxis = [&](Vec3 d) {
+    d -= d.dot(n) * n;
+    if (d.norm() < 1e-9) return;
+    d.normalize();
+    for (const Vec3& e : axes)
+      if (std::abs(e.dot(d)) > 1 - 1e-9) return;
+    axes.push_back(d);
+  };
+  addAxis(edgeTangentAt(m, aSide, aSide ? t.a : t.b, from.pose, pivot));
+  if (reg->points.size() == 2) addAxis(reg->points[1] - reg->points[0]);
+  addAxis(n.cross(pivot - centre));
+  const Vec3 e0 = n.unitOrthogonal(), e1 = n.cross(e0);
+  for (int k = 0; k < 4; ++k) addAxis(std::cos(k * M_PI / 4) * e0 + std::sin(k * M_PI / 4) * e1);
+  int polished = 0;
+  for (double steps : {1.0, 2.0, 0.5})
+    for (const Vec3& axis : axes)
+      for (double sense : {1.0, -1.0}) {
+        if (pb.cancelled()) return false;
+        Twist tw;
+        tw.rotation = sense * steps * pb.step.angular * axis;
+        tw.pivot = pivot;
+        const Pose q = applyTwist(from.pose, tw);
+        const Analysis an = analyse(m, q);
+        if (an.penetration) continue;
+        if (an.cf == h.cf) {
+          p = {q, an};
+          path.push_back(q);
+          return true;
+        }
+        // Nearly there (the new contact is there, a kept one lifted or another touches): polish it.
+        bool hasTarget = false;
+        for (const ContactRegion& r : an.regions) hasTarget |= r.pc == t;
+        if (!hasTarget || polished >= 2) continue;
+        ++polished;
+        RealiseOptions opt;
+        opt.starts = 1;
+        opt.iterations = 40;
+        const RealiseResult rr = realise(m, h.cf, q, opt);
+        if (!rr.ok || stepDistance(from.pose, rr.pose, pb.step) > 3.0) continue;
+        p = {rr.pose, rr.analysis};
+        path.push_back(rr.pose);
+        return true;
+      }
+  return false;
+}
+
+namespace {
+
 // Where the keep motion should take A for the change: the contact moved onto the new element.
 // A B-side change slides A along B's tangent plane until its contact point lies on the new element of
 // B; an A-side change turns A about the contact point until the new element of A faces B there.
@@ -326,6 +425,20 @@ TransitionResult findTransition(const ContactModel& m, const GraphState& from, c
       r.reached = here.pose;
       r.analysis = here.analysis;
       r.motion = {from.pose, here.pose};
+      r.kind = motionKind(startAn, r.analysis, from.pose, r.reached);
+      return r;
+    }
+  }
+  // The rotation onto an element bounding the contact (Sec. 4.4), right here.
+  {
+    std::vector<Pose> path;
+    TracePoint p{from.pose, startAn};
+    if (pivotChange(m, pb, from, h, p, path)) {
+      r.feasible = true;
+      r.reached = p.pose;
+      r.analysis = p.analysis;
+      r.motion.push_back(from.pose);
+      r.motion.insert(r.motion.end(), path.begin(), path.end());
       r.kind = motionKind(startAn, r.analysis, from.pose, r.reached);
       return r;
     }

@@ -50,6 +50,11 @@ struct TracePoint;
 // turn on A, roll over B's edge); ends with the change itself where CF_i gives way. p and path advance.
 bool guidedKeepMotion(const ContactModel& m, const TraceProblem& pb, const Hypothesis& h, TracePoint& p, std::vector<Pose>& path);
 
+// The rotation onto an element bounding the contact (a face tipping onto its edge or vertex, an edge
+// onto its vertex or face), by an angular step or two about axes through the new element.
+bool pivotChange(const ContactModel& m, const TraceProblem& pb, const GraphState& from, const Hypothesis& h,
+                 TracePoint& p, std::vector<Pose>& path);
+
 // Is there a CF-compliant motion between two configurations of the same CF (same CF-connected region)?
 bool cfConnected(const ContactModel& m, const ContactFormation& cf, const Pose& a, const Analysis& anA, const Pose& b,
                  const TransitionSettings& settings, std::vector<Pose>* path = nullptr);
