@@ -76,5 +76,48 @@ TEST(Generation, OneAndTwoThreadsGiveTheSameGraph) {
   }
 }
 
+// The cube on the slab's top face: from the face-down seed, generation reaches all 26 states of the
+// cube on that face -- 6 face (PL), 12 edge (L) and 8 vertex (P) contacts -- by tipping about edges and
+// vertices. The run stops once all 26 are there (the slab's edges and vertices give further states
+// this test does not wait for); the partial graph passes verify.
+TEST(Generation, CubeOnTheSlabReachesAll26TopFaceStates) {
+  const Scene s = test::loadSample("cube_on_slab");
+  const ContactModel model(s.a, s.b, s.tolerance);
+  const ElementRef top = *s.b.findElement("fB0");
+  auto topFaceCFs = [&](const ContactGraph& g) {
+    std::set<std::string> out;
+    for (const GraphState& st : g.states)
+      if (st.cf.card() == 1 && st.cf.entries().front().first.b == top) out.insert(st.cf.text(s.a, s.b));
+    return out;
+  };
+  GenerationControl control;
+  control.progress = [&](const GenerationProgress&, const ContactGraph& g) {
+    if (topFaceCFs(g).size() >= 26) control.cancel = true;
+  };
+  const std::vector<SeedState> seeds{{parseContactFormation(s.seeds[0].cf, s.a, s.b), poseFromVector(*s.seeds[0].pose)}};
+  const ContactGraph g = generateGraph(model, seeds, GenerationParameters{}, &control);
+  const std::set<std::string> found = topFaceCFs(g);
+  int faces = 0, edges = 0, vertices = 0;
+  for (const std::string& cf : found) {
+    faces += cf.find("-PL-") != std::string::npos && cf.rfind("{(f", 0) == 0;
+    edges += cf.find("-L-") != std::string::npos && cf.rfind("{(e", 0) == 0;
+    vertices += cf.find("-P-") != std::string::npos && cf.rfind("{(v", 0) == 0;
+  }
+  EXPECT_EQ(found.size(), 26u);
+  EXPECT_EQ(faces, 6);
+  EXPECT_EQ(edges, 12);
+  EXPECT_EQ(vertices, 8);
+  // Every state is connected to the seed by arcs with recorded motions (the LN graph is connected).
+  std::set<int> reached{0};
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (const GraphArc& arc : g.arcs)
+      if (reached.count(arc.from) && !reached.count(arc.to)) reached.insert(arc.to), grew = true;
+  }
+  EXPECT_EQ(reached.size(), g.states.size());
+  const VerifyReport v = verifyGraph(model, g);
+  EXPECT_TRUE(v.failures.empty()) << v.failures.front();
+}
+
 }  // namespace
 }  // namespace catlas
