@@ -191,16 +191,16 @@ bool pivotChange(const ContactModel& m, const TraceProblem& pb, const GraphState
         tw.pivot = pivot;
         const Pose q = applyTwist(from.pose, tw);
         const Analysis an = analyse(m, q);
-        if (an.penetration) continue;
-        if (an.cf == h.cf) {
+        if (!an.penetration && an.cf == h.cf) {
           p = {q, an};
           path.push_back(q);
           return true;
         }
-        // Nearly there (the new contact is there, a kept one lifted or another touches): polish it.
-        bool hasTarget = false;
+        // Nearly there (the new contact is there, or A dips into B where a curved face meets its edge,
+        // a second-order effect of turning about a point of the surface): polish it by realise.
+        bool hasTarget = an.penetration;
         for (const ContactRegion& r : an.regions) hasTarget |= r.pc == t;
-        if (!hasTarget || polished >= 2) continue;
+        if (!hasTarget || polished >= 3) continue;
         ++polished;
         RealiseOptions opt;
         opt.starts = 1;
@@ -457,14 +457,22 @@ TransitionResult findTransition(const ContactModel& m, const GraphState& from, c
       return r;
     }
   }
-  // The same keep motion towards a fixed goal, along tau, tracing obstacles (Alg. 2-3).
-  const std::optional<Pose> goal = keepMotionGoal(m, from, h);
-  if (!goal) {
-    r.whyNot = "the change cannot happen here and there is no keep motion towards it";
-    return r;
+  // The same keep motion towards a fixed goal, along tau, tracing obstacles (Alg. 2-3): the goal from
+  // the geometry of the change, else (or when that fails) the configuration of CF_h nearest C_i (realise).
+  TraceResult tr;
+  if (const std::optional<Pose> goal = keepMotionGoal(m, from, h)) {
+    pb.goal = *goal;
+    tr = obstacleTracing(pb, {from.pose, startAn});
   }
-  pb.goal = *goal;
-  const TraceResult tr = obstacleTracing(pb, {from.pose, startAn});
+  if (!tr.reached && !pb.cancelled()) {
+    RealiseOptions opt;
+    opt.starts = 1;
+    const RealiseResult nearest = realise(m, h.cf, from.pose, opt);
+    if (nearest.ok) {
+      pb.goal = nearest.pose;
+      tr = obstacleTracing(pb, {from.pose, startAn});
+    }
+  }
   if (!tr.reached) {
     r.whyNot = "no CF_i-compliant motion reaches the change";
     return r;
