@@ -429,33 +429,27 @@ TransitionResult findTransition(const ContactModel& m, const GraphState& from, c
       return r;
     }
   }
-  // The rotation onto an element bounding the contact (Sec. 4.4), right here.
+  // A motion found by one of the searches below: from C_i along path to p.
+  auto found = [&](const TracePoint& p, const std::vector<Pose>& path) {
+    r.feasible = true;
+    r.reached = p.pose;
+    r.analysis = p.analysis;
+    r.motion.push_back(from.pose);
+    r.motion.insert(r.motion.end(), path.begin(), path.end());
+    r.kind = motionKind(startAn, r.analysis, from.pose, r.reached);
+    return r;
+  };
+  // The rotation onto an element bounding the contact (Sec. 4.4), right here; else a keep motion of
+  // CF_i aimed afresh at every step at where the change can happen.
   {
     std::vector<Pose> path;
     TracePoint p{from.pose, startAn};
-    if (pivotChange(m, pb, from, h, p, path)) {
-      r.feasible = true;
-      r.reached = p.pose;
-      r.analysis = p.analysis;
-      r.motion.push_back(from.pose);
-      r.motion.insert(r.motion.end(), path.begin(), path.end());
-      r.kind = motionKind(startAn, r.analysis, from.pose, r.reached);
-      return r;
-    }
+    if (pivotChange(m, pb, from, h, p, path)) return found(p, path);
   }
-  // A keep motion of CF_i aimed afresh at every step at where the change can happen.
   {
     std::vector<Pose> path;
     TracePoint p{from.pose, startAn};
-    if (guidedKeepMotion(m, pb, h, p, path)) {
-      r.feasible = true;
-      r.reached = p.pose;
-      r.analysis = p.analysis;
-      r.motion.push_back(from.pose);
-      r.motion.insert(r.motion.end(), path.begin(), path.end());
-      r.kind = motionKind(startAn, r.analysis, from.pose, r.reached);
-      return r;
-    }
+    if (guidedKeepMotion(m, pb, h, p, path)) return found(p, path);
   }
   // The same keep motion towards a fixed goal, along tau, tracing obstacles (Alg. 2-3): the goal from
   // the geometry of the change, else (or when that fails) the configuration of CF_h nearest C_i (realise).
