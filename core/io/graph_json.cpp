@@ -135,7 +135,12 @@ ContactGraph loadGraphFile(const std::string& path, const Object& a, const Objec
     const int line = 1 + int(std::count(text.begin(), text.begin() + long(at), '\n'));
     throw InputError({path, line, "graph", ""}, std::string("JSON syntax error: ") + e.what());
   }
-  return graphFromJson(j, a, b, path);
+  try {
+    return graphFromJson(j, a, b, path);
+  } catch (const nlohmann::json::exception& e) {
+    // A value of the wrong type (a string where a number belongs, ...): name the file.
+    throw InputError({path, 0, "graph", ""}, std::string("unexpected JSON value: ") + e.what());
+  }
 }
 
 std::string graphToGraphML(const ContactGraph& g, const Object& a, const Object& b) {

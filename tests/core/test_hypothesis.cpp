@@ -1,6 +1,8 @@
 // LN-CF hypothesis (Sec. 4.2, Theorems 3.1-3.2) and the graph file round trip.
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include <set>
 
 #include "graph/ln_hypothesis.h"
@@ -99,6 +101,21 @@ TEST(GraphFile, BadGraphNamesTheState) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("state 0"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("fA9"), std::string::npos) << e.what();
+  }
+}
+
+TEST(GraphFile, WrongTypeNamesTheFile) {
+  const Scene s = test::loadSample("cube_on_slab");
+  const std::string path = ::testing::TempDir() + "wrong_type.graph.json";
+  {
+    std::ofstream out(path);
+    out << R"({"states":[{"id":"zero","cf":"{(fA1-PL-fB0,1)}","pose":[1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1]}],"arcs":[]})";
+  }
+  try {
+    loadGraphFile(path, s.a, s.b);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("wrong_type.graph.json"), std::string::npos) << e.what();
   }
 }
 
