@@ -193,4 +193,48 @@ int contactDof(const ContactFormation& cf, const Object&, const Object&) {
   return std::max(0, 6 - codim);
 }
 
+int manifoldDof(const ContactModel& m, const ContactFormation& cf, const Pose& pose, const Analysis* hint) {
+  std::vector<PCCondition> conds = buildConditions(m, cf, pose, hint);
+  const std::vector<double> x0 = freeParameters(conds);
+  const int n = 6 + int(x0.size());
+  const double L = m.lengthScale();
+  auto residuals = [&](const Eigen::VectorXd& z) {
+    // z: translation (in units of L), rotation vector, then the free contact parameters.
+    Pose q = pose;
+    const Eigen::Vector3d w = z.segment<3>(3);
+    if (w.norm() > 0) q.linear() = Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix() * pose.linear();
+    q.translation() = pose.translation() + L * z.head<3>();
+    std::vector<double> x(x0.begin(), x0.end());
+    for (int k = 0; k < int(x.size()); ++k) x[k] += z[6 + k];
+    setFreeParameters(conds, x);
+    std::vector<double> r;
+    conditionResiduals(m, conds, q, r);
+    return Eigen::Map<Eigen::VectorXd>(r.data(), long(r.size())).eval();
+  };
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+  const long rows = residuals(zero).size();
+  if (rows == 0) return 6;
+  Eigen::MatrixXd J(rows, n);
+  const double h = 1e-6;
+  for (int k = 0; k < n; ++k) {
+    Eigen::VectorXd zp = zero, zm = zero;
+    zp[k] = h, zm[k] = -h;
+    J.col(k) = (residuals(zp) - residuals(zm)) / (2 * h);
+  }
+  setFreeParameters(conds, x0);
+  // Null space of J, then the rank of its pose part.
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeFullV);
+  const Eigen::VectorXd sv = svd.singularValues();
+  const double tol = 1e-6 * std::max(1.0, sv.size() ? sv[0] : 0.0);
+  int rank = 0;
+  for (long k = 0; k < sv.size(); ++k) rank += sv[k] > tol;
+  const Eigen::MatrixXd null = svd.matrixV().rightCols(n - rank);
+  if (null.cols() == 0) return 0;
+  Eigen::JacobiSVD<Eigen::MatrixXd> poseSvd(null.topRows(6));
+  const Eigen::VectorXd ps = poseSvd.singularValues();
+  int dof = 0;
+  for (long k = 0; k < ps.size(); ++k) dof += ps[k] > 1e-6;
+  return dof;
+}
+
 }  // namespace catlas

@@ -41,4 +41,9 @@ double solveConditions(const ContactModel& model, std::vector<PCCondition>& cond
 // its PCs (v-f 1, v-e 2, v-v 3, e-e cross 1, e-e touch 3, f-f / e-f point 1, line 2, plane 3).
 int contactDof(const ContactFormation& cf, const Object& a, const Object& b);
 
+// The dimension of cf's configuration manifold at pose, from the rank of its conditions' Jacobian
+// (pose twist and contact parameters; only the pose part of the null space counts). Unlike contactDof
+// it sees dependent constraints: a box on two perpendicular planes keeps 1 DOF (6 - 3 - 3 + 1).
+int manifoldDof(const ContactModel& m, const ContactFormation& cf, const Pose& pose, const Analysis* hint = nullptr);
+
 }  // namespace catlas

@@ -34,7 +34,7 @@ struct Generation {
     s.cf = cf;
     s.pose = pose;
     s.regions = an.regions;
-    s.dof = contactDof(cf, m.a(), m.b());
+    s.dof = manifoldDof(m, cf, pose, &an);  // sees dependent constraints (two planes meeting in a line)
     s.seed = seed;
     s.graph = graph;
     g.states.push_back(s);

@@ -446,6 +446,12 @@ TransitionResult findTransition(const ContactModel& m, const GraphState& from, c
     TracePoint p{from.pose, startAn};
     if (pivotChange(m, pb, from, h, p, path)) return found(p, path);
   }
+  // CF_i with no freedom (e.g. three plane contacts in a corner): no CF_i-compliant motion exists, so
+  // the change can only happen right here, by the rotations above.
+  if (manifoldDof(m, from.cf, from.pose, &startAn) == 0) {
+    r.whyNot = "CF_i allows no motion and the change cannot happen here";
+    return r;
+  }
   {
     std::vector<Pose> path;
     TracePoint p{from.pose, startAn};

@@ -34,6 +34,32 @@ TEST(Realise, Example3SeedHasThreePlaneContacts) {
   ASSERT_TRUE(r.ok) << r.message;
   EXPECT_EQ(r.analysis.cf.text(s.a, s.b), "{(fA1-PL-fB2,1),(fA2-PL-fB1,1),(fA3-PL-fB3,1)}");
   EXPECT_EQ(contactDof(cf, s.a, s.b), 0);
+  EXPECT_EQ(manifoldDof(model, cf, r.pose, &r.analysis), 0);
+  // Two of the three plane contacts: the generic count says 0, but the two planes meet in a line and
+  // A can still slide along it (one DOF): the rank of the conditions sees the dependency.
+  const ContactFormation two = parseContactFormation("{(fA1-PL-fB2,1),(fA2-PL-fB1,1)}", s.a, s.b);
+  RealiseResult r2;
+  for (int k = 0; k < 6 && !r2.ok; ++k) {  // from the seed moved off along one axis or another
+    Pose start = r.pose;
+    start.translation()[k / 2] += (k % 2 ? -0.2 : 0.2);
+    r2 = realise(model, two, start);
+  }
+  ASSERT_TRUE(r2.ok) << r2.message;
+  EXPECT_EQ(contactDof(two, s.a, s.b), 0);
+  EXPECT_EQ(manifoldDof(model, two, r2.pose, &r2.analysis), 1);
+}
+
+TEST(Realise, ManifoldDofOfClosedFormContacts) {
+  const Scene cube = test::loadSample("cube_on_slab");
+  const ContactModel cm(cube.a, cube.b, cube.tolerance);
+  const ContactFormation face = parseContactFormation("{(fA1-PL-fB0,1)}", cube.a, cube.b);
+  EXPECT_EQ(manifoldDof(cm, face, poseFromVector({0, 0, 0.5, 0, 0, 0})), 3);  // slide x, y, turn about z
+  const Scene sphere = test::loadSample("sphere_on_slab");
+  const ContactModel sm(sphere.a, sphere.b, sphere.tolerance);
+  const ContactFormation point = parseContactFormation(sphere.seeds[0].cf, sphere.a, sphere.b);
+  const RealiseResult r = realise(sm, point, poseFromVector(*sphere.seeds[0].pose));
+  ASSERT_TRUE(r.ok) << r.message;
+  EXPECT_EQ(manifoldDof(sm, point, r.pose, &r.analysis), 5);
 }
 
 TEST(Realise, Example1SeedFromTheScene) {
