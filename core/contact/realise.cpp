@@ -234,7 +234,9 @@ int manifoldDof(const ContactModel& m, const ContactFormation& cf, const Pose& p
   const Eigen::VectorXd ps = poseSvd.singularValues();
   int dof = 0;
   for (long k = 0; k < ps.size(); ++k) dof += ps[k] > 1e-6;
-  return dof;
+  // Dependent constraints only add freedom, so the generic count is a lower bound; at a pole of a
+  // parametrisation the linearisation loses a direction and the rank would undercount.
+  return std::max(dof, contactDof(cf, m.a(), m.b()));
 }
 
 }  // namespace catlas

@@ -43,7 +43,9 @@ int contactDof(const ContactFormation& cf, const Object& a, const Object& b);
 
 // The dimension of cf's configuration manifold at pose, from the rank of its conditions' Jacobian
 // (pose twist and contact parameters; only the pose part of the null space counts). Unlike contactDof
-// it sees dependent constraints: a box on two perpendicular planes keeps 1 DOF (6 - 3 - 3 + 1).
+// it sees dependent constraints: a box on two perpendicular planes keeps 1 DOF (6 - 3 - 3 + 1). Never
+// below contactDof (dependent constraints only add freedom; at a parametrisation's pole the rank of the
+// linearisation undercounts).
 int manifoldDof(const ContactModel& m, const ContactFormation& cf, const Pose& pose, const Analysis* hint = nullptr);
 
 }  // namespace catlas
