@@ -9,7 +9,10 @@ namespace catlas {
 
 Vec3 LocalCone::mean() const {
   Vec3 m = Vec3::Zero();
-  if (kind == Kind::Vertex || kind == Kind::ConcaveVertex) {
+  // At a convex vertex the surface around it falls away from the outward side, so minus the star's
+  // sum points out. At a concave vertex (a notch's corner) the star rises towards the outside, so that
+  // sign would point into the solid: its faces' normals, summed, point out of it there.
+  if (kind == Kind::Vertex) {
     if (!star.empty()) {
       for (const Vec3& s : star) m -= s;
       if (m.norm() > 1e-12) return m.normalized();

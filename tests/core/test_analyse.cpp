@@ -88,6 +88,20 @@ TEST(Analyse, SphereInAConcaveCornerTouchesAllThreeFaces) {
               "{(fA0-P-fB0,1),(fA0-P-fB1,1),(fA0-P-fB2,1)}", 1e-3 / std::sqrt(3.0)});
 }
 
+// A's corner slid out of B's notch along one notch face's normal: A's vertex leaves B's concave vertex,
+// which must not read as penetration (the concave vertex's outward direction is its faces' normals,
+// not minus its star), and the two plane contacts it slides on remain.
+TEST(Analyse, Example3CornerSlidOutOfTheNotch) {
+  const Scene s = test::loadSample("example3");
+  const ContactModel model(s.a, s.b, s.tolerance);
+  const Analysis seated = analyse(model, parsePose("0 0 0 0 0 -1.5707963267948966"));
+  EXPECT_EQ(seated.cf.text(s.a, s.b), "{(fA1-PL-fB2,1),(fA2-PL-fB1,1),(fA3-PL-fB3,1)}");
+  const Analysis out = analyse(model, parsePose("0.0424 0 0 0 0 -1.5707963267948966"));
+  EXPECT_FALSE(out.penetration) << out.depth;
+  EXPECT_EQ(out.cf.text(s.a, s.b), "{(fA2-PL-fB1,1),(fA3-PL-fB3,1)}");
+  EXPECT_TRUE(analyse(model, parsePose("-0.0424 0 0 0 0 -1.5707963267948966")).penetration);
+}
+
 TEST(Analyse, Example1LensAtTheBottomOfTheDish) {
   const Scene s = test::loadSample("example1");
   const ContactModel model(s.a, s.b, s.tolerance);
