@@ -235,7 +235,28 @@ struct Analyser {
   }
 
   // On element e within tol (the closure counts: a point on its boundary is on it).
-  bool onElement(bool ofA, const ElementRef& e, const Vec3& qB, double tol) const { return project(ofA, e, qB).distance <= tol; }
+  // A face's own vertices count directly: where a face's parametrisation collapses to a corner (a
+  // quarter disc in polar coordinates), projecting onto the corner need not converge.
+  bool onElement(bool ofA, const ElementRef& e, const Vec3& qB, double tol) const {
+    if (project(ofA, e, qB).distance <= tol) return true;
+    if (e.kind != ElementKind::Face) return false;
+    const Object& o = ofA ? m.a() : m.b();
+    const Vec3 q = ofA ? Vec3(inv * qB) : qB;
+    auto atVertex = [&](const ElementRef& v) {
+      return v.kind == ElementKind::Vertex && (o.vertices[v.index].position - q).norm() <= tol;
+    };
+    for (const ElementRef& b : o.boundingElements(e)) {
+      if (atVertex(b)) return true;
+      for (const ElementRef& v : o.boundingElements(b))
+        if (atVertex(v)) return true;
+    }
+    // The projection can stall at a pole of the parametrisation: start it again from each patch's middle.
+    for (int patch : o.faces[e.index].patches) {
+      const Vec2 mid(o.patches[patch].u().mid(), o.patches[patch].v().mid());
+      if (projectToFace(o, e.index, q, patch, &mid).distance <= tol) return true;
+    }
+    return false;
+  }
 
   // Follows the line through c along d while it stays on both elements and within eps: true when the
   // contact runs all the way to the elements' ends (a line contact), with the segment's ends.
@@ -451,10 +472,11 @@ struct Analyser {
     return (r.points[0] - q).norm() <= tol;
   }
 
+  // small is big or lies in big's closure: a face's edges and, through them, its vertices (Def. 2.2).
   bool related(const Object& o, const ElementRef& big, const ElementRef& small) const {
     if (big == small) return true;
     for (const ElementRef& r : o.boundingElements(big))
-      if (r == small) return true;
+      if (r == small || (r.kind != ElementKind::Vertex && related(o, r, small))) return true;
     return false;
   }
 

@@ -100,6 +100,13 @@ TEST(Analyse, Example3CornerSlidOutOfTheNotch) {
   EXPECT_FALSE(out.penetration) << out.depth;
   EXPECT_EQ(out.cf.text(s.a, s.b), "{(fA2-PL-fB1,1),(fA3-PL-fB3,1)}");
   EXPECT_TRUE(analyse(model, parsePose("-0.0424 0 0 0 0 -1.5707963267948966")).penetration);
+  // Sliding out along the other two notch faces' normals: A's corner vertex and its edge along B's
+  // edge lie on the plane contacts' boundaries (at the poles of the quarter discs' parametrisations)
+  // and belong to those plane contacts, not to PCs of their own.
+  EXPECT_EQ(analyse(model, parsePose("0 -0.0424 0 0 0 -1.5707963267948966")).cf.text(s.a, s.b),
+            "{(fA1-PL-fB2,1),(fA3-PL-fB3,1)}");
+  EXPECT_EQ(analyse(model, parsePose("0 0 0.0424 0 0 -1.5707963267948966")).cf.text(s.a, s.b),
+            "{(fA1-PL-fB2,1),(fA2-PL-fB1,1)}");
 }
 
 TEST(Analyse, Example1LensAtTheBottomOfTheDish) {
