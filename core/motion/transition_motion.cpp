@@ -228,11 +228,6 @@ std::optional<Pose> keepMotionGoal(const ContactModel& m, const GraphState& from
     if (r.pc == f) reg = &r;
   if (!reg) return std::nullopt;
   const Vec3 p = reg->points.front(), n = reg->normal;
-  auto nearestOn = [&](const Object& o, const ElementRef& e, const Vec3& q) {
-    if (e.kind == ElementKind::Vertex) return Vec3(o.vertices[e.index].position);
-    const Projection pr = e.kind == ElementKind::Edge ? projectToEdge(o, e.index, q) : projectToFace(o, e.index, q);
-    return pr.foot;
-  };
   if (!(t.b == f.b) && t.b.kind == ElementKind::Face && f.b.kind != ElementKind::Face) {
     // From B's edge or vertex onto one of its faces: roll A about the contact until the contact
     // normal is that face's normal there.
@@ -246,14 +241,14 @@ std::optional<Pose> keepMotionGoal(const ContactModel& m, const GraphState& from
     return applyTwist(from.pose, tw);
   }
   if (!(t.b == f.b)) {
-    Vec3 d = nearestOn(m.b(), t.b, p) - p;
+    Vec3 d = nearestPointOf(m, false, t.b, from.pose, p) - p;
     d -= d.dot(n) * n;
     Pose g = from.pose;
     g.translation() += d;
     return g;
   }
   if (!(t.a == f.a)) {
-    const Vec3 target = from.pose * nearestOn(m.a(), t.a, from.pose.inverse() * p);
+    const Vec3 target = nearestPointOf(m, true, t.a, from.pose, p);
     Vec3 d = target - p;
     if (d.norm() < 1e-12) return std::nullopt;
     // Turn about the contact point, the new element towards B: axis across the direction to it.
