@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <numbers>
 
 namespace catlas {
@@ -230,6 +231,22 @@ Jet2 reciprocal(const Jet2& b) {
   return chain(b, {g, -g * g, 2 * g * g * g});
 }
 
+// a^b with a jet exponent. For a > 0 it is exp(b log a). Elsewhere the value is std::pow's, as muparser
+// gives it ((-2)^2 = 4, 0^0 = 1: a formula like v^v must not turn into NaN at v = 0, where muparser
+// checked it); if b is locally constant the derivatives are those of x^c, and with a varying exponent
+// a^b has no real derivatives at a <= 0 (NaN, as the real analysis says). Found by fuzz_formula.
+Jet2 power(const Jet2& a, const Jet2& b) {
+  if (a.f > 0) {
+    const Jet2 e = product(b, chain(a, unaryDerivs(Op::Log, a.f, 0)));
+    Jet2 r = chain(e, unaryDerivs(Op::Exp, e.f, 0));
+    r.f = std::pow(a.f, b.f);  // the exact value, not exp(log) rounded twice
+    return r;
+  }
+  if (b.fu == 0 && b.fv == 0 && b.fuu == 0 && b.fuv == 0 && b.fvv == 0) return chain(a, unaryDerivs(Op::PowConst, a.f, b.f));
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  return {std::pow(a.f, b.f), nan, nan, nan, nan, nan};
+}
+
 double binaryValue(Op op, double a, double b) {
   switch (op) {
     case Op::Add: return a + b;
@@ -270,6 +287,18 @@ double Parser::evaluateConstant(const Code& code) {
 Jet1 chain1(const Jet1& a, const Derivs& d) { return {d.g0, d.g1 * a.fu, d.g1 * a.fv}; }
 Jet1 product1(const Jet1& a, const Jet1& b) { return {a.f * b.f, a.fu * b.f + a.f * b.fu, a.fv * b.f + a.f * b.fv}; }
 Jet1 sum1(const Jet1& a, const Jet1& b, double sign) { return {a.f + sign * b.f, a.fu + sign * b.fu, a.fv + sign * b.fv}; }
+// As power() above, to first order.
+Jet1 power1(const Jet1& a, const Jet1& b) {
+  if (a.f > 0) {
+    const Jet1 e = product1(b, chain1(a, unaryDerivs(Op::Log, a.f, 0)));
+    Jet1 r = chain1(e, unaryDerivs(Op::Exp, e.f, 0));
+    r.f = std::pow(a.f, b.f);
+    return r;
+  }
+  if (b.fu == 0 && b.fv == 0) return chain1(a, unaryDerivs(Op::PowConst, a.f, b.f));
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  return {std::pow(a.f, b.f), nan, nan};
+}
 
 }  // namespace
 
@@ -296,14 +325,7 @@ Jet2 JetProgram::jet(double u, double v) const {
       case Op::Sub: st[top - 1] = sum(st[top - 1], st[top], -1), --top; break;
       case Op::Mul: st[top - 1] = product(st[top - 1], st[top]), --top; break;
       case Op::Div: st[top - 1] = product(st[top - 1], reciprocal(st[top])), --top; break;
-      case Op::Pow: {
-        // a^b = exp(b log a), for a > 0 (as in real analysis; elsewhere the caller falls back).
-        const Jet2 logA = chain(st[top - 1], unaryDerivs(Op::Log, st[top - 1].f, 0));
-        const Jet2 e = product(st[top], logA);
-        st[top - 1] = chain(e, unaryDerivs(Op::Exp, e.f, 0));
-        --top;
-        break;
-      }
+      case Op::Pow: st[top - 1] = power(st[top - 1], st[top]), --top; break;
       default: st[top] = chain(st[top], unaryDerivs(i.op, st[top].f, i.c));
     }
   }
@@ -327,13 +349,7 @@ Jet1 JetProgram::jet1(double u, double v) const {
         st[top - 1] = product1(st[top - 1], chain1(st[top], {g, -g * g, 0})), --top;
         break;
       }
-      case Op::Pow: {
-        const Jet1 logA = chain1(st[top - 1], unaryDerivs(Op::Log, st[top - 1].f, 0));
-        const Jet1 e = product1(st[top], logA);
-        st[top - 1] = chain1(e, unaryDerivs(Op::Exp, e.f, 0));
-        --top;
-        break;
-      }
+      case Op::Pow: st[top - 1] = power1(st[top - 1], st[top]), --top; break;
       default: st[top] = chain1(st[top], unaryDerivs(i.op, st[top].f, i.c));
     }
   }

@@ -65,6 +65,25 @@ TEST(JetProgram, PowersWithConstantExponentsAtZero) {
   EXPECT_EQ(k.fuu, 0.0);
 }
 
+// Found by fuzz_formula: with a varying exponent, a^b at a <= 0 has the value muparser gives it (0^0 = 1,
+// (-2)^2 = 4), not exp(b log a) = NaN; exponents that are constant there keep x^c's derivatives.
+TEST(JetProgram, VariableExponentsAtZeroAndNegativeBases) {
+  const auto p = JetProgram::compile("4*v^v - 0^2^4^2", {});
+  ASSERT_TRUE(p.has_value());
+  EXPECT_EQ(p->jet(0, 0).f, 4.0);
+  EXPECT_EQ(p->jet1(0, 0).f, 4.0);
+  const auto q = JetProgram::compile("(u-3)^(v+2)", {});
+  ASSERT_TRUE(q.has_value());
+  EXPECT_DOUBLE_EQ(q->jet(1, 0).f, 4.0);  // (-2)^2
+  EXPECT_TRUE(std::isnan(q->jet(1, 0).fv)) << "no real derivative in the exponent at a negative base";
+  const auto r = JetProgram::compile("u^(2+0*v)", {});
+  ASSERT_TRUE(r.has_value());
+  EXPECT_DOUBLE_EQ(r->jet(-1.5, 0.3).fu, -3.0);  // d/du u^2 at a negative base
+  EXPECT_DOUBLE_EQ(r->jet1(-1.5, 0.3).fu, -3.0);
+  const Expression e("4*v^v - 0^2^4^2", {});
+  EXPECT_EQ(e(0, 0), e.jet(0, 0).f);
+}
+
 TEST(JetProgram, EveryFunctionAgainstNumericDerivatives) {
   struct Case {
     const char* text;
