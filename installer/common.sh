@@ -14,6 +14,7 @@ CATLAS_PACKAGES=(
   graphviz libgraphviz-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth
+  clang libclang-rt-14-dev
 )
 
 catlas_install_missing() {

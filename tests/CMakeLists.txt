@@ -14,3 +14,8 @@ gtest_discover_tests(catlas_core_tests DISCOVERY_TIMEOUT 60)
 if(CATLAS_BUILD_GUI)
   add_subdirectory(ui)
 endif()
+
+# The fuzz harnesses replayed over their regression inputs (libFuzzer builds add them from the top).
+if(NOT CATLAS_FUZZ)
+  add_subdirectory(fuzz)
+endif()
