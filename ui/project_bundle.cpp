@@ -42,6 +42,9 @@ bool addFile(const QDir& base, const QString& file, BundleContents& out, QString
   return readFileBytes(file, out.files[name], error);
 }
 
+// Unix zip tools store the file mode in the high 16 bits of the external attributes (S_IFLNK = 0120000).
+bool isSymlinkEntry(const QuaZipFileInfo64& info) { return ((info.externalAttr >> 16) & 0170000) == 0120000; }
+
 }  // namespace
 
 QString unsafeEntryReason(const QString& name) {
@@ -121,6 +124,10 @@ bool readBundle(const QString& path, BundleContents& out, QString* error) {
   for (const QuaZipFileInfo64& info : entries) {  // check every name and size before reading any data
     if (const QString why = unsafeEntryReason(info.name); !why.isEmpty()) {
       *error = QStringLiteral("%1: entry '%2' refused: %3").arg(path, info.name, why);
+      return false;
+    }
+    if (isSymlinkEntry(info)) {  // a link could point anywhere once extracted; a project holds plain files
+      *error = QStringLiteral("%1: entry '%2' refused: a symbolic link").arg(path, info.name);
       return false;
     }
     total += qint64(info.uncompressedSize);

@@ -19,3 +19,10 @@ else()
                        SKIP_REGULAR_EXPRESSION "SKIP   : MainWindowTests::initTestCase")
 endif()
 set_tests_properties(catlas_ui_tests PROPERTIES TIMEOUT 120)
+
+# Hostile bundles: no window needed (readBundle only), so a plain gtest without a display. QuaZip::QuaZip
+# is global once ui/ has found it (its config sets IMPORTED_GLOBAL; finding it again here would fail).
+find_package(GTest REQUIRED)
+add_executable(catlas_hostile_bundle_tests test_hostile_bundles.cpp)
+target_link_libraries(catlas_hostile_bundle_tests PRIVATE catlas_ui QuaZip::QuaZip GTest::gtest GTest::gtest_main)
+gtest_discover_tests(catlas_hostile_bundle_tests DISCOVERY_TIMEOUT 60)
