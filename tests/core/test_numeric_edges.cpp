@@ -1,0 +1,114 @@
+// Numeric edge cases (robustness issue): poles and seams of parametrisations, contacts exactly at an
+// edge or a vertex, nearly parallel faces, tiny and huge objects (scale 1e-3 and 1e3), rotations of
+// exactly +-pi. Each case states the CF the geometry gives, and for the scaled scenes also the
+// penetration verdict just below and the empty CF just above (the tolerance is relative to size).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "contact/analyse.h"
+#include "test_helpers.h"
+
+namespace catlas {
+namespace {
+
+Pose pose6(double tx, double ty, double tz, double rx, double ry, double rz) { return poseFromVector({tx, ty, tz, rx, ry, rz}); }
+
+std::string cfAt(const Scene& s, const Pose& p) {
+  const ContactModel model(s.a, s.b, s.tolerance);
+  const Analysis an = analyse(model, p);
+  return an.penetration ? "penetration" : an.cf.text(s.a, s.b);
+}
+
+// The sphere's parametrisation (u around z, v from the north pole) has poles at v = 0 and v = pi and a
+// seam at u = 0 = 2 pi: the contact at each is one point contact, not zero or two.
+TEST(NumericEdges, SphereTouchingAtItsPolesAndSeam) {
+  const Scene s = test::loadSample("sphere_on_slab");
+  EXPECT_EQ(cfAt(s, pose6(0, 0, 1, 0, 0, 0)), "{(fA0-P-fB0,1)}");                   // south pole v = pi
+  EXPECT_EQ(cfAt(s, pose6(0, 0, 1, M_PI, 0, 0)), "{(fA0-P-fB0,1)}");                // north pole v = 0
+  EXPECT_EQ(cfAt(s, pose6(0, 0, 1, 0, M_PI / 2, 0)), "{(fA0-P-fB0,1)}");            // seam u = 0, v = pi/2
+  EXPECT_EQ(cfAt(s, pose6(0, 0, 1, 0, -M_PI / 2, 0)), "{(fA0-P-fB0,1)}");           // u = pi, v = pi/2
+  EXPECT_EQ(cfAt(s, pose6(0, 0, 1 - 1e-3, 0, M_PI / 2, 0)), "penetration");
+}
+
+// Def. 3.1: a contact exactly at a point of an edge belongs to the edge, exactly at a vertex to the
+// vertex, even though the faces around them touch at the same point.
+TEST(NumericEdges, ContactExactlyAtAnEdgeOrAVertex) {
+  const Scene s = test::loadSample("sphere_on_slab");
+  EXPECT_EQ(cfAt(s, pose6(5, 0, 1, 0, 0, 0)), "{(fA0-P-eB1,1)}");
+  EXPECT_EQ(cfAt(s, pose6(5, 5, 1, 0, 0, 0)), "{(fA0-P-vB2,1)}");
+  EXPECT_EQ(cfAt(s, pose6(-5, -5, 1, 0, 0, 0)), "{(fA0-P-vB0,1)}");
+  // The cube's vertex exactly on the slab's vertex, the cube otherwise off the slab.
+  const Scene c = test::loadSample("cube_on_slab");
+  EXPECT_EQ(cfAt(c, pose6(5.5, 5.5, 0.5, 0, 0, 0)), "{(vA4-P-vB2,1)}");
+}
+
+// Nearly parallel faces: tilted by 1e-7 the cube's bottom still lies on the slab within the contact
+// tolerance (a plane contact); tilted by 0.05 rad only its lowest edge touches (a line contact).
+TEST(NumericEdges, NearlyParallelFaces) {
+  const Scene s = test::loadSample("cube_on_slab");
+  auto restingTiltedBy = [](double t) { return pose6(0, 0, 0.5 * std::cos(t) + 0.5 * std::sin(t), t, 0, 0); };
+  EXPECT_EQ(cfAt(s, restingTiltedBy(1e-7)), "{(fA1-PL-fB0,1)}");
+  const std::string tilted = cfAt(s, restingTiltedBy(0.05));
+  EXPECT_EQ(tilted.find("-L-fB0,1)}"), tilted.size() - 10) << tilted;
+  EXPECT_EQ(tilted.rfind("{(eA", 0), 0u) << tilted;
+}
+
+// Rotations of exactly +-pi (the rotation vector's antipodal ambiguity): the same orientation, the
+// same CF.
+TEST(NumericEdges, RotationsOfPlusMinusPi) {
+  const Scene s = test::loadSample("cube_on_slab");
+  EXPECT_EQ(cfAt(s, pose6(0, 0, 0.5, M_PI, 0, 0)), "{(fA0-PL-fB0,1)}");   // upside down: the top face down
+  EXPECT_EQ(cfAt(s, pose6(0, 0, 0.5, -M_PI, 0, 0)), "{(fA0-PL-fB0,1)}");
+  EXPECT_EQ(cfAt(s, pose6(0, 0, 0.5, 0, 0, M_PI)), "{(fA1-PL-fB0,1)}");
+  EXPECT_EQ(cfAt(s, pose6(0, 0, 0.5, 0, 0, -M_PI)), "{(fA1-PL-fB0,1)}");
+  EXPECT_EQ(cfAt(s, parsePose("0 0 0.5 3.141592653589793 0 0")), "{(fA0-PL-fB0,1)}");
+}
+
+// A cube of half-size h on a slab of half-width 10 h and thickness 2 h, as one scene text.
+Scene scaledCubeOnSlab(double h) {
+  std::ostringstream t;
+  t.precision(17);
+  t << "name: cube on slab scaled " << h << "\n"
+    << "A:\n  name: cube\n  constants: {h: " << h << "}\n  faces:\n"
+    << "    - {name: fA0, x: u, y: v, z: h, u: [-h, h], v: [-h, h]}\n"
+    << "    - {name: fA1, x: u, y: v, z: -h, u: [-h, h], v: [-h, h]}\n"
+    << "    - {name: fA2, x: -h, y: u, z: v, u: [-h, h], v: [-h, h]}\n"
+    << "    - {name: fA3, x: h, y: u, z: v, u: [-h, h], v: [-h, h]}\n"
+    << "    - {name: fA4, x: u, y: -h, z: v, u: [-h, h], v: [-h, h]}\n"
+    << "    - {name: fA5, x: u, y: h, z: v, u: [-h, h], v: [-h, h]}\n"
+    << "B:\n  name: slab\n  constants: {w: " << 10 * h << ", d: " << 2 * h << "}\n  faces:\n"
+    << "    - {name: fB0, x: u, y: v, z: 0, u: [-w, w], v: [-w, w]}\n"
+    << "    - {name: fB1, x: u, y: v, z: -d, u: [-w, w], v: [-w, w]}\n"
+    << "    - {name: fB2, x: -w, y: u, z: v, u: [-w, w], v: [-d, 0]}\n"
+    << "    - {name: fB3, x: w, y: u, z: v, u: [-w, w], v: [-d, 0]}\n"
+    << "    - {name: fB4, x: u, y: -w, z: v, u: [-w, w], v: [-d, 0]}\n"
+    << "    - {name: fB5, x: u, y: w, z: v, u: [-w, w], v: [-d, 0]}\n";
+  return loadSceneText(t.str(), "scaled-cube-on-slab.yaml", ".");
+}
+
+void expectScaleInvariantContacts(double h) {
+  SCOPED_TRACE("half-size " + std::to_string(h));
+  const Scene s = scaledCubeOnSlab(h);
+  const double gap = 1e-3 * h;  // the unit cases' 1e-3, scaled with the objects
+  EXPECT_EQ(cfAt(s, pose6(0, 0, h, 0, 0, 0.3)), "{(fA1-PL-fB0,1)}");
+  EXPECT_EQ(cfAt(s, pose6(0, 0, h - gap, 0, 0, 0.3)), "penetration");
+  EXPECT_EQ(cfAt(s, pose6(0, 0, h + gap, 0, 0, 0.3)), "{}");
+  const std::string edge = cfAt(s, pose6(0, 0, h * std::sqrt(2.0), M_PI / 4, 0, 0));
+  EXPECT_EQ(edge.rfind("{(eA", 0), 0u) << edge;
+  EXPECT_NE(edge.find("-L-fB0,1)}"), std::string::npos) << edge;
+  // A vertex down: the diagonal (-1,-1,-1) turned to point straight down.
+  Pose p = Pose::Identity();
+  p.linear() = Eigen::AngleAxisd(std::acos(1 / std::sqrt(3.0)), Vec3(1, -1, 0).normalized()).toRotationMatrix();
+  p.translation() = Vec3(0, 0, h * std::sqrt(3.0));
+  const std::string vertex = cfAt(s, p);
+  EXPECT_EQ(vertex.rfind("{(vA", 0), 0u) << vertex;
+  EXPECT_NE(vertex.find("-P-fB0,1)}"), std::string::npos) << vertex;
+}
+
+TEST(NumericEdges, TinyObjects) { expectScaleInvariantContacts(5e-4); }
+TEST(NumericEdges, HugeObjects) { expectScaleInvariantContacts(5e2); }
+
+}  // namespace
+}  // namespace catlas
