@@ -71,7 +71,9 @@ TEST(HostileInputs, FormulaNestedFiveHundredDeepLoads) {
 
 TEST(HostileInputs, FormulaNestedAHundredThousandDeepIsRefusedOrLoads) {
   const std::string outcome = loadOnWorkerThread(objectWithX(nested("sin(", "u", ")", 100000)));
-  if (!outcome.empty()) EXPECT_NE(outcome.find("hostile.yaml"), std::string::npos) << outcome.substr(0, 300);
+  if (!outcome.empty()) {
+    EXPECT_NE(outcome.find("hostile.yaml"), std::string::npos) << outcome.substr(0, 300);
+  }
   EXPECT_LT(outcome.size(), 1200u);
 }
 
@@ -80,7 +82,9 @@ TEST(HostileInputs, MegabyteFormula) {
   while (sum.size() < (1u << 20)) sum += "+0*u";
   const long before = peakRssMiB();
   const std::string outcome = loadOnWorkerThread(objectWithX(sum));
-  if (!outcome.empty()) EXPECT_NE(outcome.find("hostile.yaml"), std::string::npos) << outcome.substr(0, 300);
+  if (!outcome.empty()) {
+    EXPECT_NE(outcome.find("hostile.yaml"), std::string::npos) << outcome.substr(0, 300);
+  }
   EXPECT_LT(outcome.size(), 1200u);
   EXPECT_LT(peakRssMiB() - before, 1024) << "a 1 MiB formula may not take gigabytes";
 }

@@ -6,6 +6,7 @@
 #   tests/fuzz/run.sh 10            # the short run installer/test.sh does
 #   tests/fuzz/run.sh 1800          # the long run (30 min per target)
 #   FUZZ_TARGETS="formula cf_text" tests/fuzz/run.sh 300
+#   FUZZ_NO_BUILD=1 FUZZ_TARGETS=bundle tests/fuzz/run.sh 1800 &   # a second run beside a first one
 set -euo pipefail
 SECONDS_PER_TARGET="${1:-60}"
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
@@ -14,18 +15,20 @@ FUZZ_TARGETS="${FUZZ_TARGETS:-object_yaml scene_yaml formula cf_text graph_json 
 JOBS="$(nproc 2>/dev/null || echo 2)"
 
 mkdir -p "$BUILD"
-cmake -S "$ROOT" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DCATLAS_FUZZ=ON \
-  -DCATLAS_BUILD_TESTS=OFF -DCATLAS_BUILD_BENCH=OFF > "$BUILD/configure.log" 2>&1 \
-  || { cat "$BUILD/configure.log"; exit 2; }
-# Only the fuzz targets (not the app or the GUI binary): the whole-tree ASan build is the slow part.
-built=()
-for t in $FUZZ_TARGETS; do [ -f "$ROOT/tests/fuzz/fuzz_$t.cpp" ] && built+=("fuzz_$t"); done
-case " $FUZZ_TARGETS " in *" bundle "*) built+=(make_bundle_seed) ;; esac
-cmake --build "$BUILD" -j "$JOBS" --target "${built[@]}"
+if [ -z "${FUZZ_NO_BUILD:-}" ]; then
+  cmake -S "$ROOT" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DCATLAS_FUZZ=ON \
+    -DCATLAS_BUILD_TESTS=OFF -DCATLAS_BUILD_BENCH=OFF > "$BUILD/configure.log" 2>&1 \
+    || { cat "$BUILD/configure.log"; exit 2; }
+  # Only the fuzz targets (not the app or the GUI binary): the whole-tree ASan build is the slow part.
+  built=()
+  for t in $FUZZ_TARGETS; do [ -f "$ROOT/tests/fuzz/fuzz_$t.cpp" ] && built+=("fuzz_$t"); done
+  case " $FUZZ_TARGETS " in *" bundle "*) built+=(make_bundle_seed) ;; esac
+  cmake --build "$BUILD" -j "$JOBS" --target "${built[@]}"
+fi
 
-SEEDS="$BUILD/seeds"
-rm -rf "$SEEDS"
+SEEDS="$(mktemp -d "$BUILD/seeds.XXXXXX")"  # one per run, so that runs side by side do not collide
+trap 'rm -rf "$SEEDS"' EXIT
 mkdir -p "$SEEDS"/{object_yaml,scene_yaml,formula,cf_text,graph_json,bundle,mesh} "$BUILD/findings" "$BUILD/corpus"
 
 # Objects: every object file of samples/ and tests/fixtures/ (scenes are told apart by their "A:" key).
@@ -81,16 +84,18 @@ for t in $FUZZ_TARGETS; do
   log="$BUILD/findings/$t.log"
   echo "[fuzz] $t for ${SECONDS_PER_TARGET}s"
   rc=0
+  started=$SECONDS
   # -timeout: one input may take at most 20 s (a huge valid object); -rss_limit_mb bounds memory.
   "$bin" "$corpus" "$SEEDS/$t" "$ROOT/tests/fuzz/regressions/$t" $(dict_of "$t") \
     -max_total_time="$SECONDS_PER_TARGET" -max_len=8192 -timeout=20 -rss_limit_mb=2048 \
     -artifact_prefix="$BUILD/findings/$t-" -print_final_stats=1 > "$log" 2>&1 || rc=$?
+  ran=$((SECONDS - started))
   execs="$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)"
   cov="$(grep -oE 'cov: [0-9]+' "$log" | tail -1 | grep -oE '[0-9]+' || echo 0)"
   size="$(find "$corpus" -type f | wc -l)"
   result=ok
   if [ "$rc" -ne 0 ]; then result="FINDING(rc=$rc)"; failed=1; tail -40 "$log"; fi
-  printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$(date -u +%FT%TZ)" "$t" "$SECONDS_PER_TARGET" "$execs" "$cov" "$size" "$result" >> "$STATS"
+  printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$(date -u +%FT%TZ)" "$t" "$ran" "$execs" "$cov" "$size" "$result" >> "$STATS"
   echo "[fuzz] $t: $execs inputs, coverage $cov, corpus $size, $result"
 done
 exit "$failed"
