@@ -1,0 +1,140 @@
+#include "io/mesh_import.h"
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "io/input_error.h"
+#include "mesh/planar_faces.h"
+#include "topology/brep_builder.h"
+
+namespace catlas {
+namespace {
+
+struct FaceText {
+  std::string name;
+  std::vector<std::array<std::string, 3>> patches;  // x, y, z formulas on u, v in [0, 1]
+};
+
+struct MeshObject {
+  std::vector<FaceText> faces;
+  std::size_t triangles = 0, patches = 0;
+};
+
+std::string number(double x) {
+  std::ostringstream os;
+  os.precision(12);
+  os << x;
+  return os.str();
+}
+
+// a + b u + c v + d u v with zero terms left out and unit coefficients written bare: "-0.5 + u".
+std::string bilinear(double a, double b, double c, double d, double zero) {
+  std::string s;
+  auto term = [&](double k, const char* var) {
+    if (std::abs(k) <= zero) return;
+    const bool first = s.empty();
+    if (!first) s += k < 0 ? " - " : " + ";
+    else if (k < 0) s += "-";
+    const double m = std::abs(k);
+    if (!*var) s += number(m);
+    else s += (m == 1.0 ? std::string() : number(m) + "*") + var;
+  };
+  term(a, "");
+  term(b, "u");
+  term(c, "v");
+  term(d, "u*v");
+  return s.empty() ? "0" : s;
+}
+
+MeshObject meshObject(const std::string& path, const std::string& role, const MeshImportOptions& options) {
+  TriangleMesh mesh = readMeshFile(path, options.read);
+  checkClosedSolid(mesh, path);
+  const std::vector<PlanarFace> faces = planarFaces(mesh);
+  MeshObject out;
+  out.triangles = mesh.triangles.size();
+  for (const PlanarFace& f : faces) out.patches += f.patches.size();
+  if (out.patches > options.maxPatches) {
+    std::ostringstream os;
+    os << "the mesh's " << out.triangles << " triangles give " << faces.size() << " planar faces (" << out.patches
+       << " patches), more than the limit of " << options.maxPatches
+       << " patches; Contact Atlas needs polyhedra with few faces: simplify the mesh first";
+    throw InputError({path, 0, "", ""}, os.str());
+  }
+  // Differences of coordinates leave rounding noise where a coefficient should be 0: drop it.
+  const double zero = 1e-12 * std::max(mesh.size(), 1e-300);
+  for (size_t k = 0; k < faces.size(); ++k) {
+    FaceText ft;
+    ft.name = "f" + role + std::to_string(k);
+    for (const PlanarPatch& p : faces[k].patches) {
+      const auto& q = p.corners;  // q00, q10, q11, q01
+      std::array<std::string, 3> xyz;
+      for (int c = 0; c < 3; ++c)
+        xyz[c] = bilinear(q[0][c], q[1][c] - q[0][c], q[3][c] - q[0][c], q[2][c] - q[1][c] - q[3][c] + q[0][c], zero);
+      ft.patches.push_back(xyz);
+    }
+    out.faces.push_back(std::move(ft));
+  }
+  return out;
+}
+
+Object buildMeshObject(const MeshObject& m, const std::string& path, const std::string& role) {
+  ObjectSpec spec;
+  spec.role = role;
+  spec.file = path;
+  const Constants none;
+  for (const FaceText& ft : m.faces) {
+    FaceSpec fs;
+    fs.name = ft.name;
+    for (const auto& xyz : ft.patches) {
+      fs.patches.emplace_back(Expression(xyz[0], none), Expression(xyz[1], none), Expression(xyz[2], none), Interval{0, 1},
+                              Interval{0, 1});
+      fs.patchLines.push_back(0);
+    }
+    spec.faces.push_back(std::move(fs));
+  }
+  return buildObject(std::move(spec));
+}
+
+}  // namespace
+
+Object loadMeshObject(const std::string& path, const std::string& role, const MeshImportOptions& options) {
+  return buildMeshObject(meshObject(path, role, options), path, role);
+}
+
+std::string meshObjectYaml(const std::string& path, const std::string& role, const MeshImportOptions& options,
+                           std::string* summary) {
+  const MeshObject m = meshObject(path, role, options);
+  const Object o = buildMeshObject(m, path, role);
+  std::ostringstream s;
+  s << m.triangles << " triangles -> " << m.faces.size() << " planar faces, " << m.patches << " patches; " << o.edges.size()
+    << " edges, " << o.vertices.size() << " vertices";
+  if (summary) *summary = s.str();
+  std::ostringstream y;
+  const std::string file = std::filesystem::path(path).filename().string();
+  y << "# Imported from " << file << " by catlas import-mesh: " << s.str() << ".\n"
+    << "# Each patch is planar: s(u,v) = q00 + u (q10 - q00) + v (q01 - q00) + u v (q11 - q10 - q01 + q00);\n"
+    << "# a triangle p0 p1 p2 is written with q01 = q00 (its side u = 0 is a pole at p0).\n"
+    << "name: " << std::filesystem::path(path).stem().string() << "\n"
+    << "source: \"mesh " << file << (options.read.scale != 1.0 ? ", scale " + number(options.read.scale) : "") << "\"\n"
+    << "faces:\n";
+  auto patchKeys = [&](const std::array<std::string, 3>& xyz, const std::string& indent) {
+    y << indent << "x: " << xyz[0] << "\n" << indent << "y: " << xyz[1] << "\n" << indent << "z: " << xyz[2] << "\n"
+      << indent << "u: [0, 1]\n" << indent << "v: [0, 1]\n";
+  };
+  for (const FaceText& ft : m.faces) {
+    y << "  - name: " << ft.name << "\n";
+    if (ft.patches.size() == 1) {
+      patchKeys(ft.patches.front(), "    ");
+      continue;
+    }
+    y << "    patches:\n";
+    for (const auto& xyz : ft.patches) {
+      y << "      - x: " << xyz[0] << "\n";
+      y << "        y: " << xyz[1] << "\n        z: " << xyz[2] << "\n        u: [0, 1]\n        v: [0, 1]\n";
+    }
+  }
+  return y.str();
+}
+
+}  // namespace catlas

@@ -1,0 +1,217 @@
+// Mesh import (io/mesh_import.h): closed meshes become polyhedral basic objects with planar faces
+// (coplanar triangles merged), straight edges and vertices derived by the B-rep builder; bad meshes are
+// refused with a message naming the file, and over-limit meshes before anything big is allocated.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+
+#include "io/mesh_import.h"
+#include "mesh_fixtures.h"
+#include "test_helpers.h"
+
+namespace catlas {
+namespace {
+
+using test::MeshData;
+
+int countEdges(const Object& o, EdgeClass c) {
+  int n = 0;
+  for (const Edge& e : o.edges) n += e.cls == c;
+  return n;
+}
+
+void expectCube(const Object& o) {
+  ASSERT_EQ(o.faces.size(), 6u) << o.sourceFile;
+  EXPECT_EQ(o.edges.size(), 12u);
+  EXPECT_EQ(o.vertices.size(), 8u);
+  for (const Face& f : o.faces) {
+    EXPECT_TRUE(f.planar) << f.name;
+    EXPECT_EQ(f.patches.size(), 1u) << f.name << ": the two triangles of a side are one quadrilateral patch";
+    EXPECT_EQ(f.edges.size(), 4u) << f.name;
+  }
+  for (const Edge& e : o.edges) {
+    EXPECT_TRUE(e.straight) << e.name;
+    EXPECT_EQ(e.cls, EdgeClass::Convex) << e.name;
+    EXPECT_NEAR(e.length, 1.0, 1e-9) << e.name;
+  }
+  for (const Vertex& v : o.vertices) EXPECT_EQ(v.cls, VertexClass::Convex) << v.name;
+}
+
+TEST(MeshImport, CubeFromAsciiStl) {
+  const Object o = loadMeshObject(test::writeText("cube.stl", test::asciiStl(test::cubeMesh())), "A");
+  expectCube(o);
+  EXPECT_EQ(o.faces.front().name, "fA0");
+  EXPECT_EQ(o.edges.front().name, "eA0");
+}
+
+TEST(MeshImport, CubeFromObjWithMixedTriangleOrientation) {
+  MeshData m = test::cubeMesh();
+  for (size_t t = 0; t < m.triangles.size(); t += 3) std::swap(m.triangles[t][1], m.triangles[t][2]);
+  expectCube(loadMeshObject(test::writeText("cube.obj", test::obj(m)), "B"));
+}
+
+TEST(MeshImport, SubdividedCubeSidesStillGiveOnePatchEach) {
+  // Each side a 3 x 3 grid of squares (18 triangles): collinear boundary vertices are dropped and the
+  // side becomes one quadrilateral; the neighbours' sides meet it in part, which the builder accepts.
+  MeshData m;
+  const int n = 3;
+  auto id = [&](int i, int j, int k) { return (i * (n + 1) + j) * (n + 1) + k; };
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= n; ++j)
+      for (int k = 0; k <= n; ++k) m.points.push_back({double(i) / n, double(j) / n, double(k) / n});
+  auto quad = [&](int a, int b, int c, int d) { m.triangles.push_back({a, b, c}), m.triangles.push_back({a, c, d}); };
+  for (int a = 0; a < n; ++a)
+    for (int b = 0; b < n; ++b) {
+      quad(id(a, b, 0), id(a, b + 1, 0), id(a + 1, b + 1, 0), id(a + 1, b, 0));
+      quad(id(a, b, n), id(a + 1, b, n), id(a + 1, b + 1, n), id(a, b + 1, n));
+      quad(id(a, 0, b), id(a + 1, 0, b), id(a + 1, 0, b + 1), id(a, 0, b + 1));
+      quad(id(a, n, b), id(a, n, b + 1), id(a + 1, n, b + 1), id(a + 1, n, b));
+      quad(id(0, a, b), id(0, a, b + 1), id(0, a + 1, b + 1), id(0, a + 1, b));
+      quad(id(n, a, b), id(n, a + 1, b), id(n, a + 1, b + 1), id(n, a, b + 1));
+    }
+  expectCube(loadMeshObject(test::writeText("grid_cube.off", test::off(m)), "A"));
+}
+
+TEST(MeshImport, LShapedPrismHasOneConcaveEdge) {
+  const Object o = loadMeshObject(test::writeText("l_prism.obj", test::obj(test::lPrismMesh())), "A");
+  EXPECT_EQ(o.faces.size(), 8u);
+  EXPECT_EQ(o.edges.size(), 18u);
+  EXPECT_EQ(o.vertices.size(), 12u);
+  EXPECT_EQ(countEdges(o, EdgeClass::Concave), 1);
+  EXPECT_EQ(countEdges(o, EdgeClass::Convex), 17);
+  for (const Edge& e : o.edges) {
+    EXPECT_TRUE(e.straight) << e.name;
+    if (e.cls != EdgeClass::Concave) continue;
+    const Vertex& v0 = o.vertices[e.vertices[0]];
+    EXPECT_NEAR(v0.position.x(), 1, 1e-9);
+    EXPECT_NEAR(v0.position.y(), 1, 1e-9);
+  }
+  int convexConcave = 0;
+  for (const Vertex& v : o.vertices) convexConcave += v.cls == VertexClass::ConvexConcave;
+  EXPECT_EQ(convexConcave, 2) << "the two ends of the concave edge";
+  for (const Face& f : o.faces) {
+    EXPECT_TRUE(f.planar) << f.name;
+    EXPECT_LE(f.patches.size(), 2u) << f.name << ": an L is two quadrilaterals";
+  }
+}
+
+TEST(MeshImport, TetrahedronFromPly) {
+  const Object o = loadMeshObject(test::writeText("tetra.ply", test::ply(test::tetrahedronMesh())), "A");
+  EXPECT_EQ(o.faces.size(), 4u);
+  EXPECT_EQ(o.edges.size(), 6u);
+  EXPECT_EQ(o.vertices.size(), 4u);
+  for (const Face& f : o.faces) EXPECT_EQ(f.patches.size(), 1u);
+  EXPECT_EQ(countEdges(o, EdgeClass::Convex), 6);
+}
+
+TEST(MeshImport, ScaleMultipliesCoordinates) {
+  MeshImportOptions opt;
+  opt.read.scale = 0.01;
+  const Object o = loadMeshObject(test::writeText("cube100.stl", test::asciiStl(test::cubeMesh(50))), "A", opt);
+  expectCube(o);
+}
+
+TEST(MeshImport, YamlRoundTripGivesTheSameObject) {
+  const std::string path = test::writeText("l_prism_rt.stl", test::asciiStl(test::lPrismMesh()));
+  std::string summary;
+  const std::string yaml = meshObjectYaml(path, "B", {}, &summary);
+  EXPECT_NE(summary.find("20 triangles -> 8 planar faces, 10 patches; 18 edges, 12 vertices"), std::string::npos) << summary;
+  const Object direct = loadMeshObject(path, "B");
+  const Object fromYaml = loadObjectText(yaml, "B", "l_prism.yaml");
+  ASSERT_EQ(fromYaml.faces.size(), direct.faces.size()) << yaml;
+  EXPECT_EQ(fromYaml.edges.size(), direct.edges.size());
+  EXPECT_EQ(fromYaml.vertices.size(), direct.vertices.size());
+  for (size_t f = 0; f < direct.faces.size(); ++f) {
+    EXPECT_EQ(fromYaml.faces[f].name, direct.faces[f].name);
+    EXPECT_NEAR((fromYaml.faces[f].planeNormal - direct.faces[f].planeNormal).norm(), 0, 1e-12);
+  }
+}
+
+void expectRefused(const std::string& path, const std::string& words, const MeshImportOptions& opt = {}) {
+  try {
+    loadMeshObject(path, "A", opt);
+    FAIL() << path << " was accepted";
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find(path), std::string::npos) << msg;
+    EXPECT_NE(msg.find(words), std::string::npos) << msg;
+  }
+}
+
+TEST(MeshImport, OpenMeshIsRefusedNamingTheFileAndAnEdge) {
+  MeshData m = test::cubeMesh();
+  m.triangles.pop_back();  // a hole in the last side
+  expectRefused(test::writeText("open_cube.stl", test::asciiStl(m)), "the mesh is not closed: the edge from (");
+}
+
+TEST(MeshImport, NonManifoldEdgeIsRefused) {
+  MeshData m = test::cubeMesh();
+  m.points.push_back({0, 0, 2});
+  m.triangles.push_back({4, 5, 8});  // a fin on the top edge 4-5
+  m.triangles.push_back({5, 4, 8});
+  expectRefused(test::writeText("fin.obj", test::obj(m)), "is shared by 4 triangles");
+}
+
+TEST(MeshImport, TwoSeparateSolidsAreRefused) {
+  MeshData m = test::cubeMesh();
+  const MeshData t = test::tetrahedronMesh();
+  for (const auto& p : t.points) m.points.push_back({p[0] + 3, p[1], p[2]});
+  for (const auto& tr : t.triangles) m.triangles.push_back({tr[0] + 8, tr[1] + 8, tr[2] + 8});
+  expectRefused(test::writeText("two.obj", test::obj(m)), "more than one separate piece");
+}
+
+TEST(MeshImport, OverTheTriangleLimitIsRefusedBeforeReading) {
+  MeshImportOptions small;
+  small.read.maxTriangles = 10;
+  expectRefused(test::writeText("cube_limit.stl", test::asciiStl(test::cubeMesh())), "more than the limit of 10", small);
+  expectRefused(test::writeText("cube_limit.obj", test::obj(test::cubeMesh())), "more than the limit of 10", small);
+  expectRefused(test::writeText("cube_limit.off", test::off(test::cubeMesh())), "12 triangles, more than the limit of 10", small);
+  expectRefused(test::writeText("cube_limit.ply", test::ply(test::cubeMesh())), "12 triangles, more than the limit of 10", small);
+}
+
+TEST(MeshImport, MillionTriangleBinaryStlIsRefusedQuickly) {
+  // The robustness issue's 10^6-face mesh: a real 50 MB binary STL. The header's count refuses it.
+  const std::string path = test::meshDir() + "/million.stl";
+  {
+    std::ofstream out(path, std::ios::binary);
+    char header[80] = "binary STL";
+    out.write(header, 80);
+    const std::uint32_t n = 1000000;
+    out.write(reinterpret_cast<const char*>(&n), 4);
+    std::vector<char> facets(50ull * n, 0);
+    out.write(facets.data(), std::streamsize(facets.size()));
+  }
+  const auto start = std::chrono::steady_clock::now();
+  expectRefused(path, "the mesh has 1000000 triangles, more than the limit of 20000");
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_LT(seconds, 0.5);
+  std::filesystem::remove(path);
+}
+
+TEST(MeshImport, BigAsciiStlIsRefusedAtTheLimitWithoutReadingTheRest) {
+  MeshData m;
+  m.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  m.triangles.assign(30000, {0, 1, 2});
+  expectRefused(test::writeText("big_ascii.stl", test::asciiStl(m)), "more than 20000 triangles");
+}
+
+TEST(MeshImport, TooManyPatchesIsRefused) {
+  MeshImportOptions opt;
+  opt.maxPatches = 5;
+  expectRefused(test::writeText("cube_patches.stl", test::asciiStl(test::cubeMesh())), "more than the limit of 5 patches", opt);
+}
+
+TEST(MeshImport, GarbageIsAnInputErrorNeverACrash) {
+  std::string noise;
+  for (int i = 0; i < 5000; ++i) noise += char((i * 7919 + 13) % 256);
+  for (const char* name : {"noise.stl", "noise.obj", "noise.ply", "noise.off", "noise.glb", "noise.gltf"})
+    EXPECT_THROW(loadMeshObject(test::writeText(name, noise), "A"), InputError) << name;
+  EXPECT_THROW(loadMeshObject(test::writeText("empty.stl", ""), "A"), InputError);
+  EXPECT_THROW(loadMeshObject(test::writeText("words.obj", "this is not\na mesh at all\n"), "A"), InputError);
+  expectRefused(test::meshDir() + "/no_such_file.stl", "cannot open");
+}
+
+
+}  // namespace
+}  // namespace catlas
