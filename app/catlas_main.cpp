@@ -1,5 +1,6 @@
 // catlas: the headless command line of Contact Atlas (batch use and tests).
 // Exit codes: 0 success, 1 a check failed (verify/audit), 2 bad input or usage.
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <iostream>
@@ -18,6 +19,7 @@
 #include "io/inspect_report.h"
 #include "graph/audit.h"
 #include "io/input_error.h"
+#include "io/mesh_import.h"
 #include "io/object_file.h"
 #include "io/scene_file.h"
 
@@ -25,7 +27,9 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: catlas <command> [options]\n"
-    "  inspect FILE [--json]     objects, elements and their App. A classes (object or scene file)\n"
+    "  inspect FILE [--json]     objects, elements and their App. A classes (object, scene or mesh file)\n"
+    "  import-mesh MESH --out OBJECT.yaml [--role A|B] [--scale S] [--max-triangles N]\n"
+    "                            a closed mesh (.stl .obj .ply .off .gltf .glb) as an object file\n"
     "  classify SCENE --pose \"tx ty tz rx ry rz\" [--json]\n"
     "                            the contact formation at a pose of A in B's frame\n"
     "  realise SCENE --cf \"{...}\" [--pose \"tx ty tz rx ry rz\"] [--json]\n"
@@ -52,13 +56,28 @@ bool hasFlag(std::vector<std::string>& args, const std::string& flag) {
   return false;
 }
 
+std::string takeOption(std::vector<std::string>& args, const std::string& name) {
+  for (auto it = args.begin(); it != args.end(); ++it)
+    if (*it == name) {
+      if (it + 1 == args.end()) throw catlas::InputError({"", 0, name, ""}, "needs a value");
+      std::string v = *(it + 1);
+      args.erase(it, it + 2);
+      return v;
+    }
+  return {};
+}
+
 int inspect(std::vector<std::string> args) {
   const bool json = hasFlag(args, "--json");
   if (args.size() != 1) return usage("inspect needs exactly one FILE");
   const std::string& path = args[0];
   nlohmann::json out = {{"objects", nlohmann::json::array()}};
   std::string text;
-  if (catlas::isSceneFile(path)) {
+  if (catlas::isMeshPath(path)) {
+    const catlas::Object o = catlas::loadMeshObject(path, "A");
+    out["objects"].push_back(catlas::inspectJson(o, "A"));
+    text = catlas::inspectText(o, path);
+  } else if (catlas::isSceneFile(path)) {
     const catlas::Scene s = catlas::loadSceneFile(path);
     out["scene"] = s.name;
     out["objects"].push_back(catlas::inspectJson(s.a, "A"));
@@ -79,15 +98,25 @@ int inspect(std::vector<std::string> args) {
   return 0;
 }
 
-std::string takeOption(std::vector<std::string>& args, const std::string& name) {
-  for (auto it = args.begin(); it != args.end(); ++it)
-    if (*it == name) {
-      if (it + 1 == args.end()) throw catlas::InputError({"", 0, name, ""}, "needs a value");
-      std::string v = *(it + 1);
-      args.erase(it, it + 2);
-      return v;
-    }
-  return {};
+
+// Writes the object YAML for a mesh after building it (so a file that is written also loads).
+int importMesh(std::vector<std::string> args) {
+  const std::string out = takeOption(args, "--out"), role = takeOption(args, "--role");
+  const std::string scale = takeOption(args, "--scale"), maxTriangles = takeOption(args, "--max-triangles");
+  if (args.size() != 1 || out.empty()) return usage("import-mesh needs MESH and --out OBJECT.yaml");
+  if (!role.empty() && role != "A" && role != "B") return usage("--role must be A or B");
+  catlas::MeshImportOptions options;
+  try {
+    if (!scale.empty()) options.read.scale = catlas::evaluateConstant(scale, {});
+    if (!maxTriangles.empty()) options.read.maxTriangles = std::size_t(std::max(1.0, catlas::evaluateConstant(maxTriangles, {})));
+  } catch (const std::invalid_argument& e) {
+    throw catlas::InputError({"", 0, "import-mesh", ""}, std::string("--scale / --max-triangles: ") + e.what());
+  }
+  std::string summary;
+  const std::string yaml = catlas::meshObjectYaml(args[0], role.empty() ? "A" : role, options, &summary);
+  catlas::writeFileAtomically(out, yaml);
+  std::cout << args[0] << ": " << summary << "\nwrote " << out << "\n";
+  return 0;
 }
 
 nlohmann::json analysisJson(const catlas::Scene& s, const catlas::Pose& pose, const catlas::Analysis& an) {
@@ -313,6 +342,7 @@ int main(int argc, char** argv) {
   args.erase(args.begin());
   try {
     if (cmd == "inspect") return inspect(args);
+    if (cmd == "import-mesh") return importMesh(args);
     if (cmd == "classify") return classify(args);
     if (cmd == "realise" || cmd == "realize") return realiseCommand(args);
     if (cmd == "generate") return generateCommand(args);

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "io/mesh_import.h"
 #include "io/object_file.h"
 #include "io/yaml_util.h"
 
@@ -11,10 +12,27 @@ namespace {
 Object readRole(const YAML::Node& root, const char* role, const std::string& file, const std::string& baseDir) {
   const YAML::Node n = root[role];
   if (!n) throw InputError({file, lineOf(root), "scene", ""}, std::string("the scene must name object ") + role);
-  if (n.IsScalar()) {
-    std::filesystem::path p(n.Scalar());
+  // A mesh is named by a path with a mesh extension, or by {mesh: PATH, scale: S, max_triangles: N}.
+  const bool meshMap = n.IsMap() && n["mesh"];
+  if (n.IsScalar() || meshMap) {
+    InputLocation w{file, lineOf(n), std::string("object ") + role, ""};
+    MeshImportOptions mesh;
+    if (meshMap) {
+      checkKeys(n, {"mesh", "scale", "max_triangles"}, w);
+      if (n["scale"]) mesh.read.scale = numberOrFormula(n["scale"], {}, w, "scale");
+      if (n["max_triangles"]) {
+        const double m = numberOrFormula(n["max_triangles"], {}, w, "max_triangles");
+        if (!(m >= 1 && m <= 1e9)) throw InputError({file, lineOf(n["max_triangles"]), w.element, ""}, "max_triangles must be a count from 1 up");
+        mesh.read.maxTriangles = std::size_t(m);
+      }
+      if (!(mesh.read.scale > 0)) throw InputError({file, lineOf(n["scale"]), w.element, ""}, "scale must be positive");
+    }
+    std::filesystem::path p(meshMap ? scalarText(n["mesh"], w, "mesh") : n.Scalar());
     if (p.is_relative()) p = std::filesystem::path(baseDir) / p;
+    if (meshMap && !isMeshPath(p.string()))
+      throw InputError({file, lineOf(n["mesh"]), w.element, ""}, "a mesh must be a .stl, .obj, .ply, .off, .gltf or .glb file");
     try {
+      if (meshMap || isMeshPath(p.string())) return loadMeshObject(p.string(), role, mesh);
       return loadObjectFile(p.string(), role);
     } catch (const InputError& e) {
       if (e.where().line == 0 && e.where().file == p.string())

@@ -2,10 +2,12 @@
 // (coplanar triangles merged), straight edges and vertices derived by the B-rep builder; bad meshes are
 // refused with a message naming the file, and over-limit meshes before anything big is allocated.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <chrono>
 #include <cmath>
 
+#include "contact/analyse.h"
 #include "io/mesh_import.h"
 #include "mesh_fixtures.h"
 #include "test_helpers.h"
@@ -212,6 +214,74 @@ TEST(MeshImport, GarbageIsAnInputErrorNeverACrash) {
   expectRefused(test::meshDir() + "/no_such_file.stl", "cannot open");
 }
 
+
+TEST(MeshImport, SceneWithAMeshCubeOnASlabGivesOnePlaneContact) {
+  const Scene s = test::loadSample("mesh_cube_on_slab");
+  expectCube(s.a);
+  EXPECT_TRUE(s.a.faces[1].planar);
+  EXPECT_NEAR(s.a.faces[1].planeNormal.z(), -1, 1e-12) << "fA1 is the bottom";
+  const ContactModel model(s.a, s.b, s.tolerance);
+  const Pose pose = poseFromVector({1, 2, 0.5, 0, 0, 0.7});
+  const Analysis at = analyse(model, pose);
+  EXPECT_FALSE(at.penetration);
+  EXPECT_EQ(at.cf.text(s.a, s.b), "{(fA1-PL-fB0,1)}");
+  Pose lower = pose;
+  lower.translation().z() -= 1e-3;
+  EXPECT_TRUE(analyse(model, lower).penetration);
+}
+
+TEST(MeshImport, SceneMeshMapWithScaleAndErrorsNameTheScene) {
+  const std::string dir = test::meshDir();
+  test::writeText("cube_mm.obj", test::obj(test::cubeMesh(500)));
+  test::writeText("cube.stl", test::asciiStl(test::cubeMesh()));
+  const Scene s = loadSceneText("A: {mesh: cube_mm.obj, scale: 0.001}\nB: cube_mm.obj\n", "mm.yaml", dir);
+  expectCube(s.a);
+  EXPECT_NEAR(s.b.size(), 1000 * std::sqrt(3.0), 1e-9);
+  try {
+    loadSceneText("A: cube.stl\nB: {mesh: missing.stl}\n", "bad.yaml", dir);
+    FAIL() << "a missing mesh was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.yaml:2: object B:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("missing.stl: cannot open"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(loadSceneText("A: {mesh: cube_mm.obj, scael: 2}\nB: cube_mm.obj\n", "typo.yaml", dir), InputError);
+}
+
+
+// Runs the CLI with stderr merged into the output.
+std::pair<int, std::string> runCli(const std::string& args) {
+  FILE* pipe = popen((std::string("'") + CATLAS_CLI + "' " + args + " 2>&1").c_str(), "r");
+  std::string out;
+  char buf[4096];
+  for (size_t n; pipe && (n = fread(buf, 1, sizeof buf, pipe)) > 0;) out.append(buf, n);
+  const int status = pipe ? pclose(pipe) : -1;
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+TEST(MeshImport, CliImportMeshWritesAnObjectFileAndInspectReadsMeshes) {
+  const std::string mesh = test::writeText("cli_l.off", test::off(test::lPrismMesh()));
+  const std::string yaml = test::meshDir() + "/cli_l.yaml";
+  auto [code, out] = runCli("import-mesh '" + mesh + "' --out '" + yaml + "' --role B");
+  EXPECT_EQ(code, 0) << out;
+  EXPECT_NE(out.find("20 triangles -> 8 planar faces"), std::string::npos) << out;
+  const Object o = loadObjectFile(yaml, "B");
+  EXPECT_EQ(o.faces.size(), 8u);
+  EXPECT_EQ(o.faces.front().name, "fB0");
+  EXPECT_EQ(countEdges(o, EdgeClass::Concave), 1);
+  std::tie(code, out) = runCli("inspect '" + mesh + "'");
+  EXPECT_EQ(code, 0) << out;
+  EXPECT_NE(out.find("(8 faces, 18 edges, 12 vertices)"), std::string::npos) << out;
+  EXPECT_NE(out.find("straight, concave"), std::string::npos) << out;
+  MeshData open = test::tetrahedronMesh();
+  open.triangles.pop_back();
+  const std::string bad = test::writeText("cli_open.obj", test::obj(open));
+  std::tie(code, out) = runCli("inspect '" + bad + "'");
+  EXPECT_EQ(code, 2) << out;
+  EXPECT_NE(out.find("catlas: error: " + bad + ": the mesh is not closed"), std::string::npos) << out;
+  std::tie(code, out) = runCli("import-mesh '" + bad + "' --out '" + test::meshDir() + "/never.yaml'");
+  EXPECT_EQ(code, 2) << out;
+  EXPECT_FALSE(std::filesystem::exists(test::meshDir() + "/never.yaml"));
+}
 
 }  // namespace
 }  // namespace catlas
