@@ -107,6 +107,33 @@ TEST(MeshImport, TetrahedronFromPly) {
   EXPECT_EQ(countEdges(o, EdgeClass::Convex), 6);
 }
 
+TEST(MeshImport, GltfNodeTransformIsApplied) {
+  // tests/fixtures/tetra_translated.gltf: the tetrahedron (0,0,0) (1,0,0) (0,1,0) (0,0,1) in a buffer
+  // embedded as base64, placed by its node one unit up.
+  const Object o = loadMeshObject(std::string(CATLAS_FIXTURES_DIR) + "/tetra_translated.gltf", "A");
+  EXPECT_EQ(o.faces.size(), 4u);
+  EXPECT_EQ(o.edges.size(), 6u);
+  ASSERT_EQ(o.vertices.size(), 4u);
+  double top = 0;
+  for (const Vertex& v : o.vertices) top = std::max(top, v.position.z());
+  EXPECT_NEAR(top, 2, 1e-9);
+}
+
+TEST(MeshImport, CubeFromBinaryStl) {
+  const MeshData m = test::cubeMesh();
+  std::string bytes(80, ' ');
+  const std::uint32_t n = std::uint32_t(m.triangles.size());
+  bytes.append(reinterpret_cast<const char*>(&n), 4);
+  for (const auto& t : m.triangles) {
+    float f[12] = {};
+    for (int k = 0; k < 3; ++k)
+      for (int c = 0; c < 3; ++c) f[3 + 3 * k + c] = float(m.points[t[k]][c]);
+    bytes.append(reinterpret_cast<const char*>(f), sizeof f);
+    bytes.append(2, '\0');
+  }
+  expectCube(loadMeshObject(test::writeText("cube_binary.stl", bytes), "A"));
+}
+
 TEST(MeshImport, ScaleMultipliesCoordinates) {
   MeshImportOptions opt;
   opt.read.scale = 0.01;
