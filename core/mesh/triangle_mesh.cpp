@@ -112,22 +112,26 @@ void checkClosedSolid(TriangleMesh& mesh, const std::string& file) {
       const int a = mesh.triangles[t][k], b = mesh.triangles[t][(k + 1) % 3];
       uses[edgeKey(a, b)].push_back({t, a < b});
     }
+  // Count the bad edges, and name the first one in triangle order (stable, unlike the map's order).
   int open = 0, fans = 0;
   long long firstOpen = -1, firstFan = -1;
-  for (const auto& [key, list] : uses) {
-    if (list.size() == 1 && open++ == 0) firstOpen = key;
-    if (list.size() > 2 && fans++ == 0) firstFan = key;
-  }
+  for (const auto& [key, list] : uses) open += list.size() == 1, fans += list.size() > 2;
+  for (const auto& tr : mesh.triangles)
+    for (int k = 0; k < 3; ++k) {
+      const long long key = edgeKey(tr[k], tr[(k + 1) % 3]);
+      const size_t count = uses[key].size();
+      if (count == 1 && firstOpen < 0) firstOpen = key;
+      if (count > 2 && firstFan < 0) firstFan = key;
+    }
   auto edgeText = [&](long long key) {
     return "from " + fmt(mesh.vertices[int(key >> 32)]) + " to " + fmt(mesh.vertices[int(key & 0xffffffff)]);
   };
   if (open > 0)
-    throw InputError(where, "the mesh is not closed: the edge " + edgeText(firstOpen) + " belongs to one triangle only (" +
-                                std::to_string(open) + " open edges in all); an object must be a closed solid");
+    throw InputError(where, "the mesh is not closed: the edge " + edgeText(firstOpen) + " belongs to one triangle only (open edges: " +
+                                std::to_string(open) + "); an object must be a closed solid");
   if (fans > 0)
     throw InputError(where, "the mesh is not a manifold: the edge " + edgeText(firstFan) + " is shared by " +
-                                std::to_string(uses[firstFan].size()) + " triangles (" + std::to_string(fans) +
-                                " such edges in all)");
+                                std::to_string(uses[firstFan].size()) + " triangles (such edges: " + std::to_string(fans) + ")");
   // Orient by breadth-first search: neighbours must run their shared edge in opposite senses.
   const int n = int(mesh.triangles.size());
   std::vector<std::vector<int>> adjacent(n);
