@@ -62,6 +62,27 @@ inline MeshData lPrismMesh() {
   return m;
 }
 
+// A square frame: [0,3]^2 with the square hole [1,2]^2, over z in [0, 1]. Its top and bottom faces have a
+// hole (two boundary loops); the hole's four vertical edges are concave. Triangle orientation is left
+// mixed on purpose (the importer orients).
+inline MeshData frameMesh() {
+  const double outer[4][2] = {{0, 0}, {3, 0}, {3, 3}, {0, 3}}, inner[4][2] = {{1, 1}, {2, 1}, {2, 2}, {1, 2}};
+  MeshData m;
+  for (int z = 0; z < 2; ++z) {
+    for (const auto& p : outer) m.points.push_back({p[0], p[1], double(z)});
+    for (const auto& p : inner) m.points.push_back({p[0], p[1], double(z)});
+  }
+  auto quad = [&](int a, int b, int c, int d) { m.triangles.push_back({a, b, c}), m.triangles.push_back({a, c, d}); };
+  for (int k = 0; k < 4; ++k) {
+    const int a = k, b = (k + 1) % 4, c = 4 + (k + 1) % 4, d = 4 + k;
+    quad(a, b, c, d);               // bottom ring
+    quad(8 + a, 8 + b, 8 + c, 8 + d);  // top ring
+    quad(a, b, 8 + b, 8 + a);       // outer wall
+    quad(d, c, 8 + c, 8 + d);       // hole wall
+  }
+  return m;
+}
+
 inline MeshData tetrahedronMesh() {
   return {{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}}};
 }

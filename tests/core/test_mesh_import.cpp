@@ -98,6 +98,23 @@ TEST(MeshImport, LShapedPrismHasOneConcaveEdge) {
   }
 }
 
+TEST(MeshImport, FrameWithAHoleKeepsItsRingFacesWhole) {
+  const Object o = loadMeshObject(test::writeText("frame.obj", test::obj(test::frameMesh())), "A");
+  EXPECT_EQ(o.faces.size(), 10u);
+  EXPECT_EQ(o.edges.size(), 24u);
+  EXPECT_EQ(o.vertices.size(), 16u);
+  EXPECT_EQ(countEdges(o, EdgeClass::Concave), 4);
+  EXPECT_EQ(countEdges(o, EdgeClass::Convex), 20);
+  int rings = 0;
+  for (const Face& f : o.faces) {
+    EXPECT_TRUE(f.planar) << f.name;
+    if (f.edges.size() != 8) continue;
+    ++rings;
+    EXPECT_EQ(f.patches.size(), 4u) << f.name << ": four trapezoids";
+  }
+  EXPECT_EQ(rings, 2) << "top and bottom are faces with a hole, bounded by 8 edges each";
+}
+
 TEST(MeshImport, TetrahedronFromPly) {
   const Object o = loadMeshObject(test::writeText("tetra.ply", test::ply(test::tetrahedronMesh())), "A");
   EXPECT_EQ(o.faces.size(), 4u);
