@@ -34,14 +34,15 @@ inline std::string writeText(const std::string& name, const std::string& text) {
   return path;
 }
 
-// The unit cube [-0.5, 0.5]^3, two triangles per side.
-inline MeshData cubeMesh(double h = 0.5) {
+// The box lo..hi, two triangles per side; cubeMesh() is the unit cube [-0.5, 0.5]^3.
+inline MeshData boxMesh(const Point& lo, const Point& hi) {
   MeshData m;
-  for (int i = 0; i < 8; ++i) m.points.push_back({i & 1 ? h : -h, i & 2 ? h : -h, i & 4 ? h : -h});
+  for (int i = 0; i < 8; ++i) m.points.push_back({i & 1 ? hi[0] : lo[0], i & 2 ? hi[1] : lo[1], i & 4 ? hi[2] : lo[2]});
   m.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
                  {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
   return m;
 }
+inline MeshData cubeMesh(double h = 0.5) { return boxMesh({-h, -h, -h}, {h, h, h}); }
 
 // An L-shaped prism: the L (0,0) (2,0) (2,1) (1,1) (1,2) (0,2) extruded over z in [0, 1]. Its caps are
 // non-convex, and the vertical edge at (1, 1) is concave.

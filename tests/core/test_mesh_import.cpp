@@ -274,6 +274,33 @@ TEST(MeshImport, SceneWithAMeshCubeOnASlabGivesOnePlaneContact) {
   EXPECT_TRUE(analyse(model, lower).penetration);
 }
 
+TEST(MeshImport, PolyhedralPairCubeOnAMeshSlab) {
+  // Both objects from meshes: the contacts of a face, an edge and a vertex of the cube on the slab's top.
+  const std::string dir = test::meshDir();
+  test::writeText("pair_cube.stl", test::asciiStl(test::cubeMesh()));
+  test::writeText("pair_slab.obj", test::obj(test::boxMesh({-5, -5, -1}, {5, 5, 0})));
+  const Scene s = loadSceneText("A: pair_cube.stl\nB: pair_slab.obj\n", "pair.yaml", dir);
+  const ContactModel model(s.a, s.b, s.tolerance);
+  auto faceWithNormal = [](const Object& o, const Vec3& n) {
+    for (const Face& f : o.faces)
+      if ((f.planeNormal - n).norm() < 1e-9) return f.name;
+    return std::string("none");
+  };
+  const std::string bottom = faceWithNormal(s.a, -Vec3::UnitZ()), top = faceWithNormal(s.b, Vec3::UnitZ());
+  EXPECT_EQ(analyse(model, poseFromVector({1, 2, 0.5, 0, 0, 0.7})).cf.text(s.a, s.b), "{(" + bottom + "-PL-" + top + ",1)}");
+  const Analysis edgeDown = analyse(model, poseFromVector({0, 0, std::sqrt(0.5), M_PI / 4, 0, 0}));
+  ASSERT_EQ(edgeDown.regions.size(), 1u) << edgeDown.cf.text(s.a, s.b);
+  EXPECT_EQ(edgeDown.regions[0].pc.a.kind, ElementKind::Edge);
+  EXPECT_EQ(edgeDown.regions[0].pc.type, ContactType::Line) << edgeDown.cf.text(s.a, s.b);
+  Pose p = Pose::Identity();
+  p.linear() = Eigen::AngleAxisd(std::acos(1 / std::sqrt(3.0)), Vec3(1, -1, 0).normalized()).toRotationMatrix();
+  p.translation() = Vec3(0.2, 0.1, std::sqrt(3.0) / 2);
+  const Analysis vertexDown = analyse(model, p);
+  ASSERT_EQ(vertexDown.regions.size(), 1u) << vertexDown.cf.text(s.a, s.b);
+  EXPECT_EQ(vertexDown.regions[0].pc.a.kind, ElementKind::Vertex);
+  EXPECT_EQ(vertexDown.regions[0].pc.type, ContactType::Point) << vertexDown.cf.text(s.a, s.b);
+}
+
 TEST(MeshImport, SceneMeshMapWithScaleAndErrorsNameTheScene) {
   const std::string dir = test::meshDir();
   test::writeText("cube_mm.obj", test::obj(test::cubeMesh(500)));
