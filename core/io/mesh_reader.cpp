@@ -31,14 +31,23 @@ std::string lowerExtension(const std::string& path) {
   throw InputError({path, 0, "", ""}, os.str());
 }
 
-// Counts faces without building anything, and throws as soon as the count is over the limit.
-// Formats it cannot count cheaply (glTF) are bounded by file size instead.
+// A closed mesh has fewer vertices than corners of triangles, so more than 3 per allowed triangle is
+// refused too: a header claiming 10^9 vertices must not make assimp reserve them.
+[[noreturn]] void tooManyVertices(const std::string& path, std::size_t count, bool atLeast, std::size_t limit) {
+  std::ostringstream os;
+  os << "the mesh has " << (atLeast ? "more than " : "") << count << " vertices, more than 3 per triangle of the limit of "
+     << limit << " triangles; simplify it before importing";
+  throw InputError({path, 0, "", ""}, os.str());
+}
+
+// Counts faces (and vertices) without building anything, and throws as soon as a count is over the
+// limit. Formats it cannot count cheaply (glTF) are bounded by file size instead.
 void preScan(const std::string& path, const std::string& ext, std::size_t limit) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({path, 0, "", ""}, "cannot open the file (missing or unreadable)");
   std::error_code ec;
   const auto bytes = std::filesystem::file_size(path, ec);
-  if (ec) throw InputError({path, 0, "", ""}, "cannot open the file (missing, unreadable or not a file)");
+  if (!in || ec) throw InputError({path, 0, "", ""}, "cannot open the file (missing, unreadable or not a file)");
+  const std::size_t maxVertices = 3 * limit + 3;
   if (ext == ".stl") {
     char header[84] = {};
     in.read(header, 84);
@@ -54,33 +63,38 @@ void preScan(const std::string& path, const std::string& ext, std::size_t limit)
     for (std::string word; in >> word;)
       if (word == "facet" && ++count > limit) tooBig(path, limit, true, limit);
   } else if (ext == ".obj") {
-    std::size_t count = 0;
+    std::size_t count = 0, vertices = 0;
     for (std::string line; std::getline(in, line);) {
-      if (line.size() < 2 || line[0] != 'f' || !std::isspace(static_cast<unsigned char>(line[1]))) continue;
+      if (line.size() < 2 || !std::isspace(static_cast<unsigned char>(line[1]))) continue;
+      if (line[0] == 'v' && ++vertices > maxVertices) tooManyVertices(path, maxVertices, true, limit);
+      if (line[0] != 'f') continue;
       std::istringstream ls(line.substr(1));
       std::size_t corners = 0;
       for (std::string w; ls >> w;) ++corners;
       if (corners >= 3 && (count += corners - 2) > limit) tooBig(path, limit, true, limit);
     }
-  } else if (ext == ".ply" || ext == ".off") {
-    // PLY: "element face N" in the header; OFF: "nv nf ne" on the first line with numbers.
-    for (std::string line; std::getline(in, line);) {
+  } else if (ext == ".ply") {
+    // "element vertex N" and "element face N" in the header (the same in ASCII and binary PLY).
+    for (std::string line; std::getline(in, line) && line.rfind("end_header", 0) != 0;) {
       std::istringstream ls(line);
       std::string a, b;
       long long n = -1;
-      if (ext == ".ply") {
-        if (line.rfind("end_header", 0) == 0) break;
-        if (ls >> a >> b >> n && a == "element" && b == "face") {
-          if (n > 0 && std::size_t(n) > limit) tooBig(path, std::size_t(n), false, limit);
-          break;
-        }
-      } else {
-        if (line.rfind("OFF", 0) == 0) line = line.substr(3), ls = std::istringstream(line);
-        long long nv = -1;
-        if (line.find_first_not_of(" \t\r") == std::string::npos || line[line.find_first_not_of(" \t\r")] == '#') continue;
-        if (ls >> nv >> n && n > 0 && std::size_t(n) > limit) tooBig(path, std::size_t(n), false, limit);
-        break;
-      }
+      if (!(ls >> a >> b >> n) || a != "element" || n < 0) continue;
+      if (b == "face" && std::size_t(n) > limit) tooBig(path, std::size_t(n), false, limit);
+      if (b == "vertex" && std::size_t(n) > maxVertices) tooManyVertices(path, std::size_t(n), false, limit);
+    }
+  } else if (ext == ".off") {
+    // "nv nf ne" on the first line with numbers (after "OFF", possibly on the same line; # comments).
+    for (std::string line; std::getline(in, line);) {
+      if (line.rfind("OFF", 0) == 0) line = line.substr(3);
+      const auto first = line.find_first_not_of(" \t\r");
+      if (first == std::string::npos || line[first] == '#') continue;
+      std::istringstream ls(line);
+      long long nv = -1, nf = -1;
+      ls >> nv >> nf;
+      if (nf > 0 && std::size_t(nf) > limit) tooBig(path, std::size_t(nf), false, limit);
+      if (nv > 0 && std::size_t(nv) > maxVertices) tooManyVertices(path, std::size_t(nv), false, limit);
+      break;
     }
   } else if (bytes > 1000ull * limit + (1u << 20)) {
     std::ostringstream os;
@@ -106,8 +120,15 @@ TriangleMesh readMeshFile(const std::string& path, const MeshReadOptions& option
   // Only triangles are wanted: points and lines are dropped, polygons triangulated, the node hierarchy
   // (glTF, OBJ groups) flattened into world coordinates.
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-  const aiScene* scene = importer.ReadFile(
-      path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType | aiProcess_PreTransformVertices);
+  // ValidateDataStructure checks every index against its mesh's vertex count (a corrupt file must not
+  // make us read outside the arrays); allocation failures inside assimp are reported the same way.
+  const aiScene* scene = nullptr;
+  try {
+    scene = importer.ReadFile(path, aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                                        aiProcess_SortByPType | aiProcess_PreTransformVertices);
+  } catch (const std::exception& e) {
+    throw InputError(where, std::string("cannot read the mesh: ") + e.what());
+  }
   if (!scene) throw InputError(where, std::string("cannot read the mesh: ") + importer.GetErrorString());
   std::size_t total = 0;
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) total += scene->mMeshes[m]->mNumFaces;
@@ -126,6 +147,10 @@ TriangleMesh readMeshFile(const std::string& path, const MeshReadOptions& option
     for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
       const aiFace& face = mesh->mFaces[f];
       if (face.mNumIndices != 3) continue;
+      for (unsigned k = 0; k < 3; ++k)
+        if (face.mIndices[k] >= mesh->mNumVertices)
+          throw InputError(where, "face " + std::to_string(f) + " uses vertex " + std::to_string(face.mIndices[k]) +
+                                      ", but the mesh has only " + std::to_string(mesh->mNumVertices));
       triangles.push_back({base + int(face.mIndices[0]), base + int(face.mIndices[1]), base + int(face.mIndices[2])});
     }
   }

@@ -256,6 +256,22 @@ TEST(MeshImport, GarbageIsAnInputErrorNeverACrash) {
   EXPECT_THROW(loadMeshObject(test::writeText("empty.stl", ""), "A"), InputError);
   EXPECT_THROW(loadMeshObject(test::writeText("words.obj", "this is not\na mesh at all\n"), "A"), InputError);
   expectRefused(test::meshDir() + "/no_such_file.stl", "cannot open");
+  expectRefused(test::meshDir(), "not a mesh file name");
+}
+
+TEST(MeshImport, CorruptIndicesAndLyingHeadersAreInputErrors) {
+  MeshData m = test::tetrahedronMesh();
+  m.triangles.back()[2] = 99;  // no such vertex
+  for (const auto& [name, text] : {std::pair{"bad_index.obj", test::obj(m)}, {"bad_index.ply", test::ply(m)}})
+    EXPECT_THROW(loadMeshObject(test::writeText(name, text), "A"), InputError) << name;
+  // assimp's OFF reader clamps a bad index to the last vertex (and logs it), which here rebuilds the
+  // tetrahedron: no error, and no reading outside the arrays either.
+  EXPECT_EQ(loadMeshObject(test::writeText("bad_index.off", test::off(m)), "A").faces.size(), 4u);
+  // Headers promising far more than the file holds are refused from the header, before assimp reserves.
+  expectRefused(test::writeText("liar.off", "OFF\n4000000000 4 0\n0 0 0\n"), "4000000000 vertices");
+  expectRefused(test::writeText("liar.ply", "ply\nformat ascii 1.0\nelement vertex 4000000000\nproperty float x\n"
+                                            "element face 4\nproperty list uchar int vertex_indices\nend_header\n"),
+                "4000000000 vertices");
 }
 
 
