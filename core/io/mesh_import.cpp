@@ -47,6 +47,24 @@ std::string bilinear(double a, double b, double c, double d, double zero) {
   return s.empty() ? "0" : s;
 }
 
+// The builder takes derived vertices closer than 1e-3 of the object's size for one (100 x its join
+// tolerance), so a mesh with smaller features (a short edge, a thin step) would come out wrong: refuse.
+void checkFeatureSize(const TriangleMesh& mesh, const std::vector<PlanarFace>& faces, const std::string& path) {
+  const std::vector<int> corners = cornerVertices(mesh, faces);
+  const double limit = 1.5 * 100 * kJoinTolerance * mesh.size();
+  for (size_t i = 0; i < corners.size(); ++i)
+    for (size_t k = i + 1; k < corners.size(); ++k) {
+      const Vec3 &a = mesh.vertices[corners[i]], &b = mesh.vertices[corners[k]];
+      if ((a - b).norm() >= limit) continue;
+      std::ostringstream os;
+      os.precision(6);
+      os << "the corners (" << a.x() << ", " << a.y() << ", " << a.z() << ") and (" << b.x() << ", " << b.y() << ", " << b.z()
+         << ") are " << (a - b).norm() << " apart, less than 1.5e-3 of the object's size (" << mesh.size()
+         << "), which the B-rep builder cannot tell apart; remove such small features from the mesh";
+      throw InputError({path, 0, "", ""}, os.str());
+    }
+}
+
 MeshObject meshObject(const std::string& path, const std::string& role, const MeshImportOptions& options) {
   TriangleMesh mesh = readMeshFile(path, options.read);
   checkClosedSolid(mesh, path);
@@ -61,6 +79,7 @@ MeshObject meshObject(const std::string& path, const std::string& role, const Me
        << " patches; Contact Atlas needs polyhedra with few faces: simplify the mesh first";
     throw InputError({path, 0, "", ""}, os.str());
   }
+  checkFeatureSize(mesh, faces, path);
   // Differences of coordinates leave rounding noise where a coefficient should be 0: drop it.
   const double zero = 1e-12 * std::max(mesh.size(), 1e-300);
   for (size_t k = 0; k < faces.size(); ++k) {

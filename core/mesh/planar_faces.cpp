@@ -203,4 +203,18 @@ std::vector<PlanarFace> planarFaces(const TriangleMesh& mesh, const PlanarFaceOp
   return faces;
 }
 
+std::vector<int> cornerVertices(const TriangleMesh& mesh, const std::vector<PlanarFace>& faces) {
+  std::vector<std::vector<int>> facesAt(mesh.vertices.size());
+  for (int f = 0; f < int(faces.size()); ++f)
+    for (int t : faces[f].triangles)
+      for (int v : mesh.triangles[t])
+        if (facesAt[v].empty() || facesAt[v].back() != f) facesAt[v].push_back(f);
+  std::vector<int> out;
+  for (int v = 0; v < int(mesh.vertices.size()); ++v) {
+    std::sort(facesAt[v].begin(), facesAt[v].end());
+    if (std::unique(facesAt[v].begin(), facesAt[v].end()) - facesAt[v].begin() >= 3) out.push_back(v);
+  }
+  return out;
+}
+
 }  // namespace catlas

@@ -35,4 +35,8 @@ struct PlanarFaceOptions {
 // Faces in a stable order: by their first triangle in the file.
 std::vector<PlanarFace> planarFaces(const TriangleMesh& mesh, const PlanarFaceOptions& options = {});
 
+// Mesh vertices where three or more faces meet: the B-rep's vertices (two planes meet in a line, so
+// a boundary can only turn where a third face comes in).
+std::vector<int> cornerVertices(const TriangleMesh& mesh, const std::vector<PlanarFace>& faces);
+
 }  // namespace catlas

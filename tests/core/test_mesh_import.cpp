@@ -242,6 +242,12 @@ TEST(MeshImport, BigAsciiStlIsRefusedAtTheLimitWithoutReadingTheRest) {
   expectRefused(test::writeText("big_ascii.stl", test::asciiStl(m)), "more than 20000 triangles");
 }
 
+TEST(MeshImport, FeaturesTooSmallForTheBuilderAreRefused) {
+  // A 1000 x 1 x 0.1 plank: its 0.1 edges are 1e-4 of its size, below the builder's vertex tolerance.
+  expectRefused(test::writeText("plank.stl", test::asciiStl(test::boxMesh({0, 0, 0}, {1000, 1, 0.1}))),
+                "less than 1.5e-3 of the object's size");
+}
+
 TEST(MeshImport, TooManyPatchesIsRefused) {
   MeshImportOptions opt;
   opt.maxPatches = 5;
