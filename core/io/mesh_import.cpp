@@ -1,6 +1,8 @@
 #include "io/mesh_import.h"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <sstream>
 
@@ -21,15 +23,20 @@ struct MeshObject {
   std::size_t triangles = 0, patches = 0;
 };
 
-std::string number(double x) {
-  std::ostringstream os;
-  os.precision(12);
-  os << x;
-  return os.str();
+// The shortest decimal within tol of x (tol is 1e-8 of the object's size): mesh coordinates are floats
+// (assimp's ai_real), and 0.1f reads far better as "0.1" than as "0.100000001490116". The error is far
+// inside the weld (1e-7), plane (1e-6) and join (1e-5) tolerances, and the same text is used in memory.
+std::string number(double x, double tol) {
+  char buf[40];
+  for (int digits = 1; digits <= 17; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, x);
+    if (std::abs(std::strtod(buf, nullptr) - x) <= tol) break;
+  }
+  return buf;
 }
 
 // a + b u + c v + d u v with zero terms left out and unit coefficients written bare: "-0.5 + u".
-std::string bilinear(double a, double b, double c, double d, double zero) {
+std::string bilinear(double a, double b, double c, double d, double zero, double tol) {
   std::string s;
   auto term = [&](double k, const char* var) {
     if (std::abs(k) <= zero) return;
@@ -37,8 +44,9 @@ std::string bilinear(double a, double b, double c, double d, double zero) {
     if (!first) s += k < 0 ? " - " : " + ";
     else if (k < 0) s += "-";
     const double m = std::abs(k);
-    if (!*var) s += number(m);
-    else s += (m == 1.0 ? std::string() : number(m) + "*") + var;
+    const std::string digits = number(m, tol);
+    if (!*var) s += digits;
+    else s += (digits == "1" ? std::string() : digits + "*") + var;
   };
   term(a, "");
   term(b, "u");
@@ -81,7 +89,7 @@ MeshObject meshObject(const std::string& path, const std::string& role, const Me
   }
   checkFeatureSize(mesh, faces, path);
   // Differences of coordinates leave rounding noise where a coefficient should be 0: drop it.
-  const double zero = 1e-12 * std::max(mesh.size(), 1e-300);
+  const double zero = 1e-12 * std::max(mesh.size(), 1e-300), tol = 1e-8 * mesh.size();
   for (size_t k = 0; k < faces.size(); ++k) {
     FaceText ft;
     ft.name = "f" + role + std::to_string(k);
@@ -89,7 +97,7 @@ MeshObject meshObject(const std::string& path, const std::string& role, const Me
       const auto& q = p.corners;  // q00, q10, q11, q01
       std::array<std::string, 3> xyz;
       for (int c = 0; c < 3; ++c)
-        xyz[c] = bilinear(q[0][c], q[1][c] - q[0][c], q[3][c] - q[0][c], q[2][c] - q[1][c] - q[3][c] + q[0][c], zero);
+        xyz[c] = bilinear(q[0][c], q[1][c] - q[0][c], q[3][c] - q[0][c], q[2][c] - q[1][c] - q[3][c] + q[0][c], zero, tol);
       ft.patches.push_back(xyz);
     }
     out.faces.push_back(std::move(ft));
@@ -135,7 +143,7 @@ std::string meshObjectYaml(const std::string& path, const std::string& role, con
     << "# Each patch is planar: s(u,v) = q00 + u (q10 - q00) + v (q01 - q00) + u v (q11 - q10 - q01 + q00);\n"
     << "# a triangle p0 p1 p2 is written with q01 = q00 (its side u = 0 is a pole at p0).\n"
     << "name: " << std::filesystem::path(path).stem().string() << "\n"
-    << "source: \"mesh " << file << (options.read.scale != 1.0 ? ", scale " + number(options.read.scale) : "") << "\"\n"
+    << "source: \"mesh " << file << (options.read.scale != 1.0 ? ", scale " + number(options.read.scale, 1e-15 * options.read.scale) : "") << "\"\n"
     << "faces:\n";
   auto patchKeys = [&](const std::array<std::string, 3>& xyz, const std::string& indent) {
     y << indent << "x: " << xyz[0] << "\n" << indent << "y: " << xyz[1] << "\n" << indent << "z: " << xyz[2] << "\n"
