@@ -26,8 +26,9 @@ std::string lowerExtension(const std::string& path) {
 
 [[noreturn]] void tooBig(const std::string& path, std::size_t count, bool atLeast, std::size_t limit) {
   std::ostringstream os;
-  os << "the mesh has " << (atLeast ? "more than " : "") << count << " triangles, more than the limit of " << limit
-     << "; simplify it (decimate it, or merge its coplanar triangles) before importing";
+  if (atLeast) os << "the mesh has more triangles than the limit of " << limit << " (counting stopped there)";
+  else os << "the mesh has " << count << " triangles, more than the limit of " << limit;
+  os << "; simplify it (decimate it, or merge its coplanar triangles) before importing";
   throw InputError({path, 0, "", ""}, os.str());
 }
 
@@ -35,8 +36,9 @@ std::string lowerExtension(const std::string& path) {
 // refused too: a header claiming 10^9 vertices must not make assimp reserve them.
 [[noreturn]] void tooManyVertices(const std::string& path, std::size_t count, bool atLeast, std::size_t limit) {
   std::ostringstream os;
-  os << "the mesh has " << (atLeast ? "more than " : "") << count << " vertices, more than 3 per triangle of the limit of "
-     << limit << " triangles; simplify it before importing";
+  if (atLeast) os << "the mesh has more than " << count << " vertices";
+  else os << "the mesh has " << count << " vertices";
+  os << ", more than 3 per triangle of the limit of " << limit << " triangles; simplify it before importing";
   throw InputError({path, 0, "", ""}, os.str());
 }
 

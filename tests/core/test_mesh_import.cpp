@@ -210,8 +210,8 @@ TEST(MeshImport, TwoSeparateSolidsAreRefused) {
 TEST(MeshImport, OverTheTriangleLimitIsRefusedBeforeReading) {
   MeshImportOptions small;
   small.read.maxTriangles = 10;
-  expectRefused(test::writeText("cube_limit.stl", test::asciiStl(test::cubeMesh())), "more than the limit of 10", small);
-  expectRefused(test::writeText("cube_limit.obj", test::obj(test::cubeMesh())), "more than the limit of 10", small);
+  expectRefused(test::writeText("cube_limit.stl", test::asciiStl(test::cubeMesh())), "more triangles than the limit of 10", small);
+  expectRefused(test::writeText("cube_limit.obj", test::obj(test::cubeMesh())), "more triangles than the limit of 10", small);
   expectRefused(test::writeText("cube_limit.off", test::off(test::cubeMesh())), "12 triangles, more than the limit of 10", small);
   expectRefused(test::writeText("cube_limit.ply", test::ply(test::cubeMesh())), "12 triangles, more than the limit of 10", small);
 }
@@ -239,7 +239,7 @@ TEST(MeshImport, BigAsciiStlIsRefusedAtTheLimitWithoutReadingTheRest) {
   MeshData m;
   m.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
   m.triangles.assign(30000, {0, 1, 2});
-  expectRefused(test::writeText("big_ascii.stl", test::asciiStl(m)), "more than 20000 triangles");
+  expectRefused(test::writeText("big_ascii.stl", test::asciiStl(m)), "more triangles than the limit of 20000 (counting stopped there)");
 }
 
 TEST(MeshImport, FeaturesTooSmallForTheBuilderAreRefused) {
