@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <sstream>
 
 #include "io/input_error.h"
@@ -73,6 +74,47 @@ void checkFeatureSize(const TriangleMesh& mesh, const std::vector<PlanarFace>& f
     }
 }
 
+// The builder finds where patch sides coincide by sampling each side at 129 points and taking a run of
+// two samples within its join tolerance (1e-5 of the size) for a match. Two sides leaving one corner at
+// a small angle theta are that close over their first sample when L / 128 * sin(theta) < tolerance (L
+// the shorter side), and are then wrongly taken for a shared side: a fine polygon (a 128-gon cap) fails
+// with "the faces cannot be oriented consistently". Refuse such meshes with the reason instead.
+void checkSharpCorners(const std::vector<PlanarFace>& faces, double size, const std::string& role, const std::string& path) {
+  struct Ray {
+    Vec3 dir;
+    double length;
+    int face;
+  };
+  std::map<std::array<double, 3>, std::vector<Ray>> at;
+  for (int f = 0; f < int(faces.size()); ++f)
+    for (const PlanarPatch& p : faces[f].patches)
+      for (int k = 0; k < 4; ++k) {
+        const Vec3 &a = p.corners[k], &b = p.corners[(k + 1) % 4];
+        const double length = (b - a).norm();
+        if (length == 0) continue;  // a triangle's pole
+        at[{a.x(), a.y(), a.z()}].push_back({(b - a) / length, length, f});
+        at[{b.x(), b.y(), b.z()}].push_back({(a - b) / length, length, f});
+      }
+  const double tolerance = 1.25 * kJoinTolerance * size;  // a quarter more, for the refinement's slack
+  for (const auto& [point, rays] : at)
+    for (size_t i = 0; i < rays.size(); ++i)
+      for (size_t k = i + 1; k < rays.size(); ++k) {
+        const double sine = rays[i].dir.cross(rays[k].dir).norm();
+        if (rays[i].dir.dot(rays[k].dir) < 0 || sine < 1e-9) continue;  // apart, or one line (a real match)
+        if (std::min(rays[i].length, rays[k].length) / 128 * sine >= tolerance) continue;
+        const int fa = rays[i].face, fb = rays[k].face;
+        std::ostringstream os;
+        os.precision(4);
+        os << "face f" << role << fa << (fa != fb ? " and face f" + role + std::to_string(fb) : std::string()) << ": at ("
+           << point[0] << ", " << point[1] << ", " << point[2] << ") two patch sides meet at "
+           << std::asin(std::min(1.0, sine)) * 180 / M_PI
+           << " degrees, too sharp for the B-rep builder to tell them apart (it samples a side at 1/128 of its length, "
+              "within 1e-5 of the object's size); the mesh has too many short sides there (a fine polygon?): use a "
+              "coarser mesh";
+        throw InputError({path, 0, "", ""}, os.str());
+      }
+}
+
 MeshObject meshObject(const std::string& path, const std::string& role, const MeshImportOptions& options) {
   TriangleMesh mesh = readMeshFile(path, options.read);
   checkClosedSolid(mesh, path);
@@ -88,6 +130,7 @@ MeshObject meshObject(const std::string& path, const std::string& role, const Me
     throw InputError({path, 0, "", ""}, os.str());
   }
   checkFeatureSize(mesh, faces, path);
+  checkSharpCorners(faces, mesh.size(), role, path);
   // Differences of coordinates leave rounding noise where a coefficient should be 0: drop it.
   const double zero = 1e-12 * std::max(mesh.size(), 1e-300), tol = 1e-8 * mesh.size();
   for (size_t k = 0; k < faces.size(); ++k) {

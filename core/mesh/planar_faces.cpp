@@ -71,14 +71,20 @@ bool insideOrOn(const Vec2& p, const Vec2& a, const Vec2& b, const Vec2& c, doub
 }
 
 // Ear clipping of a counter-clockwise simple polygon; empty when no ear is found (numerically bad input).
+// The search for the next ear starts alternately at the clipped vertex's two neighbours, so a convex
+// polygon is cut into a strip of triangles (pairing into bands across it) rather than a fan: fan
+// triangles all share one corner, and the builder compares every pair of patch sides whose bounding
+// boxes touch, which for a fan is every pair.
 std::vector<Tri> earClip(const std::vector<int>& loop, const std::vector<Vec2>& p, double eps) {
   std::vector<int> idx(loop.size());
   for (size_t i = 0; i < idx.size(); ++i) idx[i] = int(i);
   std::vector<Tri> out;
+  size_t start = 0;
   while (idx.size() > 3) {
     bool clipped = false;
     const size_t m = idx.size();
-    for (size_t i = 0; i < m && !clipped; ++i) {
+    for (size_t k = 0; k < m && !clipped; ++k) {
+      const size_t i = (start + k) % m;
       const int a = idx[(i + m - 1) % m], v = idx[i], b = idx[(i + 1) % m];
       if (cross2(p[v] - p[a], p[b] - p[v]) <= eps) continue;  // reflex or straight
       bool empty = true;
@@ -91,6 +97,7 @@ std::vector<Tri> earClip(const std::vector<int>& loop, const std::vector<Vec2>& 
       out.push_back({loop[a], loop[v], loop[b]});
       idx.erase(idx.begin() + long(i));
       clipped = true;
+      start = out.size() % 2 ? (i + m - 2) % (m - 1) : i % (m - 1);  // at a, then at b, alternately
     }
     if (!clipped) return {};
   }

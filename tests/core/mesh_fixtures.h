@@ -2,6 +2,7 @@
 // Small meshes written by the mesh-import tests into a temporary directory: a cube, an L-shaped prism,
 // a tetrahedron, in the text formats assimp reads (ASCII STL, OBJ, OFF, PLY).
 #include <array>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -80,6 +81,23 @@ inline MeshData frameMesh() {
     quad(8 + a, 8 + b, 8 + c, 8 + d);  // top ring
     quad(a, b, 8 + b, 8 + a);       // outer wall
     quad(d, c, 8 + c, 8 + d);       // hole wall
+  }
+  return m;
+}
+
+// A prism over a regular n-gon of radius 1 (a faceted cylinder), z in [0, 2]; caps fanned from their centres.
+inline MeshData prismMesh(int n) {
+  MeshData m;
+  for (int z = 0; z < 2; ++z)
+    for (int k = 0; k < n; ++k) m.points.push_back({std::cos(2 * M_PI * k / n), std::sin(2 * M_PI * k / n), 2.0 * z});
+  m.points.push_back({0, 0, 0});
+  m.points.push_back({0, 0, 2});
+  for (int k = 0; k < n; ++k) {
+    const int a = k, b = (k + 1) % n;
+    m.triangles.push_back({a, b, n + b});
+    m.triangles.push_back({a, n + b, n + a});
+    m.triangles.push_back({2 * n, b, a});
+    m.triangles.push_back({2 * n + 1, n + a, n + b});
   }
   return m;
 }

@@ -248,6 +248,25 @@ TEST(MeshImport, FeaturesTooSmallForTheBuilderAreRefused) {
                 "less than 1.5e-3 of the object's size");
 }
 
+TEST(MeshImport, FacetedCylinderCapsAreReCutAndTooFinePolygonsRefused) {
+  // A 48-gon prism: each cap's 48 fan triangles (and the centre vertex) become 23 quadrilaterals.
+  const Object o = loadMeshObject(test::writeText("prism48.obj", test::obj(test::prismMesh(48))), "A");
+  EXPECT_EQ(o.faces.size(), 50u);
+  EXPECT_EQ(o.edges.size(), 144u);
+  EXPECT_EQ(o.vertices.size(), 96u);
+  EXPECT_EQ(countEdges(o, EdgeClass::Convex), 144);
+  int caps = 0;
+  for (const Face& f : o.faces)
+    if (f.edges.size() == 48) {
+      ++caps;
+      EXPECT_EQ(f.patches.size(), 23u) << f.name;
+    }
+  EXPECT_EQ(caps, 2);
+  // A 128-gon's corners are too sharp for the builder's side matching (it would fail to orient the
+  // faces); the importer says why instead.
+  expectRefused(test::writeText("prism128.obj", test::obj(test::prismMesh(128))), "too sharp for the B-rep builder");
+}
+
 TEST(MeshImport, TooManyPatchesIsRefused) {
   MeshImportOptions opt;
   opt.maxPatches = 5;
