@@ -23,10 +23,14 @@ struct MeshData {
   std::vector<Tri> triangles;  // counter-clockwise seen from outside, unless a test scrambles them
 };
 
+// One directory per test process (ctest runs each test in its own); removed when the process's tests end.
+inline std::filesystem::path meshDirPath() {
+  return std::filesystem::temp_directory_path() / ("catlas_mesh_tests_" + std::to_string(::getpid()));
+}
+
 inline std::string meshDir() {
-  const auto dir = std::filesystem::temp_directory_path() / ("catlas_mesh_tests_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  return dir.string();
+  std::filesystem::create_directories(meshDirPath());
+  return meshDirPath().string();
 }
 
 inline std::string writeText(const std::string& name, const std::string& text) {

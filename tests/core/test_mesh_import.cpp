@@ -17,6 +17,16 @@ namespace {
 
 using test::MeshData;
 
+// Removes the generated meshes after the last test of this process.
+class MeshDirCleanup : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    std::error_code ec;
+    std::filesystem::remove_all(test::meshDirPath(), ec);
+  }
+};
+const auto* const kCleanup = ::testing::AddGlobalTestEnvironment(new MeshDirCleanup);
+
 int countEdges(const Object& o, EdgeClass c) {
   int n = 0;
   for (const Edge& e : o.edges) n += e.cls == c;
