@@ -56,17 +56,6 @@ bool hasFlag(std::vector<std::string>& args, const std::string& flag) {
   return false;
 }
 
-std::string takeOption(std::vector<std::string>& args, const std::string& name) {
-  for (auto it = args.begin(); it != args.end(); ++it)
-    if (*it == name) {
-      if (it + 1 == args.end()) throw catlas::InputError({"", 0, name, ""}, "needs a value");
-      std::string v = *(it + 1);
-      args.erase(it, it + 2);
-      return v;
-    }
-  return {};
-}
-
 int inspect(std::vector<std::string> args) {
   const bool json = hasFlag(args, "--json");
   if (args.size() != 1) return usage("inspect needs exactly one FILE");
@@ -98,6 +87,16 @@ int inspect(std::vector<std::string> args) {
   return 0;
 }
 
+std::string takeOption(std::vector<std::string>& args, const std::string& name) {
+  for (auto it = args.begin(); it != args.end(); ++it)
+    if (*it == name) {
+      if (it + 1 == args.end()) throw catlas::InputError({"", 0, name, ""}, "needs a value");
+      std::string v = *(it + 1);
+      args.erase(it, it + 2);
+      return v;
+    }
+  return {};
+}
 
 // Writes the object YAML for a mesh after building it (so a file that is written also loads).
 int importMesh(std::vector<std::string> args) {
