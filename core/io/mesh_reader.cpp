@@ -1,0 +1,167 @@
+#include "io/mesh_reader.h"
+
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "io/input_error.h"
+
+namespace catlas {
+namespace {
+
+std::string lowerExtension(const std::string& path) {
+  std::string e = std::filesystem::path(path).extension().string();
+  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return e;
+}
+
+[[noreturn]] void tooBig(const std::string& path, std::size_t count, bool atLeast, std::size_t limit) {
+  std::ostringstream os;
+  if (atLeast) os << "the mesh has more triangles than the limit of " << limit << " (counting stopped there)";
+  else os << "the mesh has " << count << " triangles, more than the limit of " << limit;
+  os << "; simplify it (decimate it, or merge its coplanar triangles) before importing";
+  throw InputError({path, 0, "", ""}, os.str());
+}
+
+// A closed mesh has fewer vertices than corners of triangles, so more than 3 per allowed triangle is
+// refused too: a header claiming 10^9 vertices must not make assimp reserve them.
+[[noreturn]] void tooManyVertices(const std::string& path, std::size_t count, bool atLeast, std::size_t limit) {
+  std::ostringstream os;
+  if (atLeast) os << "the mesh has more than " << count << " vertices";
+  else os << "the mesh has " << count << " vertices";
+  os << ", more than 3 per triangle of the limit of " << limit << " triangles; simplify it before importing";
+  throw InputError({path, 0, "", ""}, os.str());
+}
+
+// Counts faces (and vertices) without building anything, and throws as soon as a count is over the
+// limit. Formats it cannot count cheaply (glTF) are bounded by file size instead.
+void preScan(const std::string& path, const std::string& ext, std::size_t limit) {
+  std::ifstream in(path, std::ios::binary);
+  std::error_code ec;
+  const auto bytes = std::filesystem::file_size(path, ec);
+  if (!in || ec) throw InputError({path, 0, "", ""}, "cannot open the file (missing, unreadable or not a file)");
+  const std::size_t maxVertices = 3 * limit + 3;
+  if (ext == ".stl") {
+    char header[84] = {};
+    in.read(header, 84);
+    std::uint32_t n = 0;
+    std::memcpy(&n, header + 80, 4);
+    if (in.gcount() == 84 && bytes == 84 + 50ull * n) {  // binary STL: the count is in the header
+      if (n > limit) tooBig(path, n, false, limit);
+      return;
+    }
+    in.clear();
+    in.seekg(0);
+    std::size_t count = 0;
+    for (std::string word; in >> word;)
+      if (word == "facet" && ++count > limit) tooBig(path, limit, true, limit);
+  } else if (ext == ".obj") {
+    std::size_t count = 0, vertices = 0;
+    for (std::string line; std::getline(in, line);) {
+      if (line.size() < 2 || !std::isspace(static_cast<unsigned char>(line[1]))) continue;
+      if (line[0] == 'v' && ++vertices > maxVertices) tooManyVertices(path, maxVertices, true, limit);
+      if (line[0] != 'f') continue;
+      std::istringstream ls(line.substr(1));
+      std::size_t corners = 0;
+      for (std::string w; ls >> w;) ++corners;
+      if (corners >= 3 && (count += corners - 2) > limit) tooBig(path, limit, true, limit);
+    }
+  } else if (ext == ".ply") {
+    // "element vertex N" and "element face N" in the header (the same in ASCII and binary PLY).
+    for (std::string line; std::getline(in, line) && line.rfind("end_header", 0) != 0;) {
+      std::istringstream ls(line);
+      std::string a, b;
+      long long n = -1;
+      if (!(ls >> a >> b >> n) || a != "element" || n < 0) continue;
+      if (b == "face" && std::size_t(n) > limit) tooBig(path, std::size_t(n), false, limit);
+      if (b == "vertex" && std::size_t(n) > maxVertices) tooManyVertices(path, std::size_t(n), false, limit);
+    }
+  } else if (ext == ".off") {
+    // "nv nf ne" on the first line with numbers (after "OFF", possibly on the same line; # comments).
+    for (std::string line; std::getline(in, line);) {
+      if (line.rfind("OFF", 0) == 0) line = line.substr(3);
+      const auto first = line.find_first_not_of(" \t\r");
+      if (first == std::string::npos || line[first] == '#') continue;
+      std::istringstream ls(line);
+      long long nv = -1, nf = -1;
+      ls >> nv >> nf;
+      if (nf > 0 && std::size_t(nf) > limit) tooBig(path, std::size_t(nf), false, limit);
+      if (nv > 0 && std::size_t(nv) > maxVertices) tooManyVertices(path, std::size_t(nv), false, limit);
+      break;
+    }
+  } else if (bytes > 1000ull * limit + (1u << 20)) {
+    std::ostringstream os;
+    os << "the file is " << bytes / (1 << 20) << " MB, too large for a mesh of at most " << limit << " triangles";
+    throw InputError({path, 0, "", ""}, os.str());
+  }
+}
+
+}  // namespace
+
+bool isMeshPath(const std::string& path) {
+  const std::string e = lowerExtension(path);
+  return e == ".stl" || e == ".obj" || e == ".ply" || e == ".off" || e == ".gltf" || e == ".glb";
+}
+
+TriangleMesh readMeshFile(const std::string& path, const MeshReadOptions& options) {
+  const InputLocation where{path, 0, "", ""};
+  if (!isMeshPath(path))
+    throw InputError(where, "not a mesh file name (expected .stl, .obj, .ply, .off, .gltf or .glb)");
+  if (!(options.scale > 0) || !std::isfinite(options.scale)) throw InputError(where, "scale must be a positive number");
+  preScan(path, lowerExtension(path), options.maxTriangles);
+  Assimp::Importer importer;
+  // Only triangles are wanted: points and lines are dropped, polygons triangulated, the node hierarchy
+  // (glTF, OBJ groups) flattened into world coordinates.
+  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  // ValidateDataStructure checks every index against its mesh's vertex count (a corrupt file must not
+  // make us read outside the arrays); allocation failures inside assimp are reported the same way.
+  const aiScene* scene = nullptr;
+  try {
+    scene = importer.ReadFile(path, aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                                        aiProcess_SortByPType | aiProcess_PreTransformVertices);
+  } catch (const std::exception& e) {
+    throw InputError(where, std::string("cannot read the mesh: ") + e.what());
+  }
+  if (!scene) throw InputError(where, std::string("cannot read the mesh: ") + importer.GetErrorString());
+  std::size_t total = 0;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) total += scene->mMeshes[m]->mNumFaces;
+  if (total > options.maxTriangles) tooBig(path, total, false, options.maxTriangles);
+  std::vector<Vec3> points;
+  std::vector<std::array<int, 3>> triangles;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh* mesh = scene->mMeshes[m];
+    const int base = int(points.size());
+    for (unsigned i = 0; i < mesh->mNumVertices; ++i) {
+      const aiVector3D& v = mesh->mVertices[i];
+      const Vec3 p = options.scale * Vec3(v.x, v.y, v.z);
+      if (!p.allFinite()) throw InputError(where, "vertex " + std::to_string(i) + " has a coordinate that is not a finite number");
+      points.push_back(p);
+    }
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+      const aiFace& face = mesh->mFaces[f];
+      if (face.mNumIndices != 3) continue;
+      for (unsigned k = 0; k < 3; ++k)
+        if (face.mIndices[k] >= mesh->mNumVertices)
+          throw InputError(where, "face " + std::to_string(f) + " uses vertex " + std::to_string(face.mIndices[k]) +
+                                      ", but the mesh has only " + std::to_string(mesh->mNumVertices));
+      triangles.push_back({base + int(face.mIndices[0]), base + int(face.mIndices[1]), base + int(face.mIndices[2])});
+    }
+  }
+  if (triangles.empty()) throw InputError(where, "the file holds no triangles (is it a mesh?)");
+  Vec3 lo = points.front(), hi = points.front();
+  for (const Vec3& p : points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  // Far below the B-rep builder's join tolerance (1e-5), far above float rounding (1e-7 relative of a
+  // coordinate, which the diagonal bounds).
+  return weldVertices(points, triangles, 1e-7 * (hi - lo).norm() + 1e-300);
+}
+
+}  // namespace catlas
