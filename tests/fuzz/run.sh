@@ -56,11 +56,14 @@ if [ -x "$BUILD/tests/fuzz/make_bundle_seed" ]; then
     "$ROOT/samples/sphere_on_slab/sphere.yaml" "$ROOT/samples/sphere_on_slab/slab.yaml" -- \
     "$SEEDS/bundle/sphere_on_slab.catlas" "$ROOT/tests/ui/fixtures/sphere_on_slab.graph.json"
 fi
-# Meshes: the mesh samples and fixtures, when mesh import exists.
-for f in "$ROOT"/samples/*/*.{stl,obj,ply,off,gltf,glb} "$ROOT"/tests/fixtures/*.{stl,obj,ply,off}; do
-  [ -f "$f" ] && cp "$f" "$SEEDS/mesh/"
+# Meshes: the mesh samples and fixtures, each behind the byte that selects its format (fuzz_mesh.cpp:
+# 0 .stl, 1 .obj, 2 .ply, 3 .off, 4 .gltf).
+for f in "$ROOT"/samples/*/*.{stl,obj,ply,off,gltf} "$ROOT"/tests/fixtures/*.{stl,obj,ply,off,gltf} \
+         "$ROOT"/tests/fuzz/seeds/mesh/*; do
+  [ -f "$f" ] || continue
+  case "${f##*.}" in stl) b='\x00' ;; obj) b='\x01' ;; ply) b='\x02' ;; off) b='\x03' ;; gltf) b='\x04' ;; esac
+  { printf "$b"; cat "$f"; } > "$SEEDS/mesh/$(basename "$f")"
 done
-true
 
 dict_of() {
   case "$1" in
