@@ -27,7 +27,11 @@ std::optional<GuiOptions> parseGuiOptions(const QStringList& arguments, QString*
   const QCommandLineOption timeLimit(QStringLiteral("time-limit"),
                                      QStringLiteral("Cancel a generation running longer than SECONDS (partial graph)"),
                                      QStringLiteral("SECONDS"));
-  parser.addOptions({graph, generate, select, screenshot, timeLimit});
+  const QCommandLineOption recover(QStringLiteral("recover"),
+                                   QStringLiteral("Open the project a crashed session autosaved (instead of SCENE)"));
+  const QCommandLineOption noRecover(QStringLiteral("no-recover"),
+                                     QStringLiteral("Delete the autosave a crashed session left, without asking"));
+  parser.addOptions({graph, generate, select, screenshot, timeLimit, recover, noRecover});
   parser.process(arguments);  // --help / --version print and exit; unknown options print and exit(1)
   GuiOptions o;
   const QStringList positional = parser.positionalArguments();
@@ -43,6 +47,22 @@ std::optional<GuiOptions> parseGuiOptions(const QStringList& arguments, QString*
   }
   o.generate = parser.isSet(generate);
   o.screenshot = parser.value(screenshot);
+  if (parser.isSet(recover) && parser.isSet(noRecover)) {
+    *error = QStringLiteral("--recover and --no-recover exclude each other");
+    return std::nullopt;
+  }
+  const QString env = qEnvironmentVariable("CATLAS_RECOVERY").trimmed().toLower();
+  using Choice = MainWindow::RecoveryChoice;
+  if (parser.isSet(recover)) o.recovery = Choice::Recover;
+  else if (parser.isSet(noRecover)) o.recovery = Choice::Discard;
+  else if (env == QLatin1String("recover")) o.recovery = Choice::Recover;
+  else if (env == QLatin1String("discard")) o.recovery = Choice::Discard;
+  else if (env == QLatin1String("keep")) o.recovery = Choice::Keep;
+  else if (env.isEmpty() || env == QLatin1String("ask")) o.recovery = o.screenshot.isEmpty() ? Choice::Ask : Choice::Keep;
+  else {
+    *error = QStringLiteral("CATLAS_RECOVERY must be recover, discard, keep or ask (not '%1')").arg(env);
+    return std::nullopt;
+  }
   if (parser.isSet(timeLimit)) {
     bool ok = false;
     o.timeLimitSeconds = parser.value(timeLimit).toDouble(&ok);
@@ -93,8 +113,11 @@ bool saveWindowScreenshot(MainWindow& window, const QString& path) {
 int applyGuiOptions(MainWindow& window, const GuiOptions& o) {
   const bool batch = !o.screenshot.isEmpty();
   if (batch) window.setErrorReporting(MainWindow::ErrorReporting::StandardError);
-  if (!o.scene.isEmpty() && !window.openScene(o.scene) && batch) return 2;
-  if (!o.graph.isEmpty() && window.document() && !window.openGraph(o.graph) && batch) return 2;
+  const bool recovered = window.offerRecovery(o.recovery);
+  if (recovered && !o.scene.isEmpty())
+    std::cerr << "contact-atlas: recovered the autosaved project; " << o.scene.toStdString() << " not opened\n";
+  if (!recovered && !o.scene.isEmpty() && !window.openScene(o.scene) && batch) return 2;
+  if (!recovered && !o.graph.isEmpty() && window.document() && !window.openGraph(o.graph) && batch) return 2;
   if (o.generate && window.startGeneration()) {
     if (batch || o.select) waitForGeneration(window, o.timeLimitSeconds);
     else if (o.timeLimitSeconds > 0)

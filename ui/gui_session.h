@@ -1,15 +1,15 @@
 #pragma once
 // The command line of contact-atlas: [SCENE|BUNDLE.catlas] [--graph GRAPH.json] [--generate] [--select STATE_ID] [--screenshot OUT.png]
-// [--time-limit SECONDS].
+// [--time-limit SECONDS] [--recover | --no-recover].
 // With --screenshot the window opens the scene, optionally generates (waiting for the worker),
 // selects the state, writes the whole window to OUT.png and the process exits.
 #include <QString>
 #include <QStringList>
 #include <optional>
 
-namespace catlas::ui {
+#include "main_window.h"
 
-class MainWindow;
+namespace catlas::ui {
 
 struct GuiOptions {
   QString scene;
@@ -18,6 +18,10 @@ struct GuiOptions {
   std::optional<int> select;
   QString screenshot;
   double timeLimitSeconds = 0;  // > 0: cancel a generation running longer (its graph is then partial)
+  // The autosave a crashed session left: --recover opens it (instead of SCENE), --no-recover deletes
+  // it; else $CATLAS_RECOVERY (recover, discard, keep, ask) decides; else a dialog asks, except with
+  // --screenshot, which never blocks (the autosave is kept for a later start).
+  MainWindow::RecoveryChoice recovery = MainWindow::RecoveryChoice::Ask;
 };
 
 // nullopt and *error for a bad value; --help / --version (and unknown options) print and exit, as

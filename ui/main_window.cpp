@@ -3,6 +3,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QDateTime>
 #include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -29,6 +30,7 @@
 #include "motion_dock.h"
 #include "plan_dock.h"
 #include "project_bundle.h"
+#include "project_settings.h"
 #include "scene_dock.h"
 #include "seeds_dock.h"
 #include "state_view_3d.h"
@@ -41,6 +43,7 @@ namespace {
 constexpr int kMaxRecentFiles = 8;
 constexpr int kLiveGraphIntervalMs = 400;
 const QString kRecentKey = QStringLiteral("recentFiles");
+const QString kLastSaveKey = QStringLiteral("autosave/lastExplicitSave");
 
 // A above B (boxes apart), for a scene whose seeds could not be realised: a view placement only.
 Pose abovePose(const SceneDocument& doc) {
@@ -77,7 +80,70 @@ MainWindow::MainWindow(QWidget* parent)
   createStatusBar();
   connectViews();
   restoreSettings();
+  createAutosave();
   updateTitle();
+}
+
+void MainWindow::createAutosave() {
+  autosave_ = new Autosave(Autosave::defaultDirectory(), [this](const QString& path, QString* error) {
+    if (!doc_) {
+      *error = tr("no project open");
+      return false;
+    }
+    return writeProject(projectSnapshot(), path, error);
+  }, this);
+  const QSettings settings;
+  autosave_->setIntervals(settings.value(QStringLiteral("autosave/intervalSeconds"), 120).toInt() * 1000,
+                          settings.value(QStringLiteral("autosave/debounceMs"), 2000).toInt());
+  if (!autosave_->claim())
+    statusBar()->showMessage(tr("Another Contact Atlas owns the autosave: this window is not autosaved"));
+  connect(autosave_, &Autosave::failed, this,
+          [this](const QString& m) { statusBar()->showMessage(tr("Autosave failed: %1").arg(m)); });
+  // Every authoring edit is an undo command: the stack's index moving is "the project changed".
+  connect(undoStack_, &QUndoStack::indexChanged, this, [this] {
+    if (doc_) autosave_->markDirty();
+  });
+}
+
+ProjectSnapshot MainWindow::projectSnapshot() const {
+  return {&doc_->scene(), &seeds_, parameters_, graph_.get(), &review_};
+}
+
+bool MainWindow::offerRecovery(RecoveryChoice choice) {
+  const std::optional<QString> file = autosave_->recoverable(QSettings().value(kLastSaveKey).toDateTime());
+  if (!file || choice == RecoveryChoice::Keep) return false;
+  if (choice == RecoveryChoice::Ask) {
+    QMessageBox box(QMessageBox::Question, tr("Recover project"),
+                    tr("Contact Atlas did not close cleanly. A project was autosaved at %1.\nRecover it?")
+                        .arg(QFileInfo(*file).lastModified().toString(Qt::TextDate)),
+                    QMessageBox::NoButton, this);
+    QPushButton* recover = box.addButton(tr("Recover"), QMessageBox::AcceptRole);
+    QPushButton* discard = box.addButton(tr("Discard"), QMessageBox::DestructiveRole);
+    box.addButton(tr("Later"), QMessageBox::RejectRole);  // keeps the file for the next start
+    box.exec();
+    if (box.clickedButton() == discard) choice = RecoveryChoice::Discard;
+    else if (box.clickedButton() == recover) choice = RecoveryChoice::Recover;
+    else return false;
+  }
+  if (choice == RecoveryChoice::Discard) {
+    autosave_->removeFile();
+    return false;
+  }
+  recovering_ = true;
+  const bool ok = openBundle(*file);
+  recovering_ = false;
+  if (!ok) return false;
+  recovered_ = true;
+  autosave_->adopt();
+  autosave_->markDirty();  // unsaved work: it stays recoverable until it is saved
+  updateTitle();
+  statusBar()->showMessage(tr("Recovered the autosaved project: save it (Ctrl+S) to keep it"));
+  return true;
+}
+
+void MainWindow::setGenerationParameters(const GenerationParameters& p, const QString& what) {
+  if (!doc_) return;
+  undoStack_->push(new GenerationSettingsCommand(what, parameters_, p, [] {}));
 }
 
 MainWindow::~MainWindow() {
@@ -232,6 +298,7 @@ void MainWindow::restoreSettings() {
 
 void MainWindow::closeEvent(QCloseEvent* e) {
   runner_->cancel();
+  autosave_->discard();  // a clean exit: nothing to recover
   QSettings settings;
   settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
   settings.setValue(QStringLiteral("window/state"), saveState());
@@ -322,9 +389,33 @@ bool MainWindow::openBundle(const QString& path) {
   if (!openScene(QDir(dir->path()).filePath(contents.sceneEntry))) return false;
   bundleDir_ = std::move(dir);  // after openScene: the scene now lives in this folder
   if (!contents.graphEntry.isEmpty() && !openGraph(QDir(bundleDir_->path()).filePath(contents.graphEntry))) return false;
-  addRecentFile(QFileInfo(path).absoluteFilePath());
+  applyProjectSettings(contents, path);
+  if (!recovering_) {
+    addRecentFile(QFileInfo(path).absoluteFilePath());
+    autosave_->markClean();  // just opened: the bundle itself is the saved state
+  }
+  updateTitle();
   statusBar()->showMessage(tr("Opened project %1").arg(path), 5000);
   return true;
+}
+
+// The bundle's seeds and generation settings replace the scene file's (a bundle without settings.json,
+// written before they were kept, keeps the scene's). A bad settings.json is reported and the scene's
+// seeds and steps stay: the project still opens.
+void MainWindow::applyProjectSettings(const BundleContents& contents, const QString& bundle) {
+  if (contents.settingsEntry.isEmpty()) return;
+  ProjectSettings settings;
+  QString error;
+  if (!projectSettingsFromJson(contents.files.at(contents.settingsEntry), bundle + QLatin1Char(':') + contents.settingsEntry,
+                               doc_->a(), doc_->b(), doc_->generationParameters(), settings, &error)) {
+    reportError(tr("Cannot read project settings"), error);
+    return;
+  }
+  parameters_ = settings.parameters;
+  seeds_.clear();
+  for (const SeedState& s : settings.seeds) seeds_.push_back(realiseSeed(*doc_, s));
+  refreshSeeds();
+  if (!graph_) showInitialState();
 }
 
 void MainWindow::saveBundleDialog() {
@@ -338,19 +429,15 @@ void MainWindow::saveBundleDialog() {
 
 bool MainWindow::saveBundle(const QString& path) {
   if (!doc_) return false;
-  QByteArray graphJson, reviewJson;
-  if (graph_) {
-    graphJson = QByteArray::fromStdString(graphToJson(*graph_, doc_->scene().name, doc_->a(), doc_->b()).dump(2));
-    if (!review_.empty()) reviewJson = review_.toJson(QStringLiteral("graph.json"));
-  }
-  BundleContents contents;
   QString error;
-  const QStringList objects{QString::fromStdString(doc_->a().sourceFile), QString::fromStdString(doc_->b().sourceFile)};
-  if (!collectBundle(QString::fromStdString(doc_->scene().file), objects, graphJson, reviewJson, contents, &error) ||
-      !writeBundle(path, contents, &error)) {
+  if (!writeProject(projectSnapshot(), path, &error)) {
     reportError(tr("Cannot save project"), error);
     return false;
   }
+  QSettings().setValue(kLastSaveKey, QDateTime::currentDateTime());
+  autosave_->markClean();  // the saved bundle is newer than anything the autosave holds
+  recovered_ = false;
+  updateTitle();
   statusBar()->showMessage(tr("Saved project %1").arg(path), 5000);
   return true;
 }
@@ -360,6 +447,8 @@ void MainWindow::setDocument(std::shared_ptr<SceneDocument> doc, std::vector<See
   runner_->waitForFinished();
   doc_ = std::move(doc);
   seeds_ = std::move(seeds);
+  parameters_ = doc_->generationParameters();
+  recovered_ = false;
   graph_.reset();
   graphPath_.clear();
   motionDock_->clear();
@@ -375,6 +464,7 @@ void MainWindow::setDocument(std::shared_ptr<SceneDocument> doc, std::vector<See
   showInitialState();
   stateView_->fitView();
   updateTitle();
+  if (!recovering_) autosave_->markClean();  // a freshly opened scene has nothing to recover
 }
 
 void MainWindow::showInitialState() {
@@ -468,6 +558,7 @@ void MainWindow::updateTitle() {
   QString title = tr("Contact Atlas");
   if (doc_) title += QStringLiteral(" \u2014 ") + QString::fromStdString(doc_->scene().name);
   if (graph_) title += graph_->partial ? tr(" \u2014 partial graph") : tr(" \u2014 %1 states").arg(graph_->states.size());
+  if (recovered_) title += tr(" (recovered, not saved)");
   setWindowTitle(title);
 }
 
@@ -668,7 +759,7 @@ bool MainWindow::startGeneration() {
     reportError(tr("Cannot generate"), tr("the scene has no seed states: add one in the Seeds dock"));
     return false;
   }
-  if (!runner_->start(doc_, generatorSeeds(seeds_), doc_->generationParameters())) return false;
+  if (!runner_->start(doc_, generatorSeeds(seeds_), parameters_)) return false;
   graph_.reset();
   graphPath_.clear();
   motionDock_->clear();
@@ -731,6 +822,7 @@ void MainWindow::onGenerationFinished(const GraphSnapshot& snapshot) {
   setGenerating(false);
   pendingSnapshot_ = {};
   showGraph(snapshot.graph);
+  autosave_->markDirty();  // a generated graph is work worth recovering
   updateProgressLabel(snapshot.progress);
   const QString how = graph_->partial ? tr("cancelled: partial graph") : tr("done");
   progressLabel_->setText(progressLabel_->text() + QStringLiteral(" \u2014 ") + how);

@@ -9,7 +9,9 @@
 #include <memory>
 #include <vector>
 
+#include "autosave.h"
 #include "generation_runner.h"
+#include "project_io.h"
 #include "review_marks.h"
 #include "scene_document.h"
 #include "seed_list.h"
@@ -46,8 +48,20 @@ class MainWindow : public QMainWindow {
   bool openGraph(const QString& path);
   // Project bundles (.catlas): scene, object files, graph and review marks in one zip. Opening
   // extracts into a private temporary folder; saving writes the bundle atomically.
+  // Seeds and generation settings are kept in the bundle too (settings.json, project_settings.h).
   bool openBundle(const QString& path);
   bool saveBundle(const QString& path);
+  // Crash recovery (autosave.h): what to do with the autosave a dead session left. Ask shows a dialog
+  // (Recover / Discard / Later); the others never block (tests, --screenshot, --recover / --no-recover).
+  enum class RecoveryChoice { Ask, Recover, Discard, Keep };
+  // True when the autosave was recovered (it is then the shown, unsaved project).
+  bool offerRecovery(RecoveryChoice choice);
+  Autosave* autosave() const { return autosave_; }
+  bool isRecoveredProject() const { return recovered_; }
+  // The settings the next generation runs with: the scene's steps, or the bundle's, or as edited.
+  const GenerationParameters& generationParameters() const { return parameters_; }
+  // An undoable edit (Edit > Undo restores the previous settings).
+  void setGenerationParameters(const GenerationParameters& p, const QString& what);
   QString graphPath() const { return graphPath_; }
   bool startGeneration();
   void cancelGeneration();
@@ -136,9 +150,13 @@ class MainWindow : public QMainWindow {
   void setGenerating(bool running);
   void updateProgressLabel(const GenerationProgress& p);
   void updateTitle();
+  ProjectSnapshot projectSnapshot() const;
+  void createAutosave();
+  void applyProjectSettings(const BundleContents& contents, const QString& bundle);
 
   std::shared_ptr<SceneDocument> doc_;
   std::vector<SeedEntry> seeds_;
+  GenerationParameters parameters_;
   std::shared_ptr<const ContactGraph> graph_;
   QString graphPath_;  // the file graph_ was read from or last saved to; empty for a fresh generation
   std::unique_ptr<QTemporaryDir> bundleDir_;  // the open bundle's extracted files
@@ -148,6 +166,9 @@ class MainWindow : public QMainWindow {
   QTimer liveGraphTimer_;
   GenerationRunner* runner_;
   QUndoStack* undoStack_;
+  Autosave* autosave_ = nullptr;
+  bool recovering_ = false;  // opening the autosave: it must not be deleted as "another project opened"
+  bool recovered_ = false;   // the shown project came from the autosave and is not saved yet
   ErrorReporting errorReporting_ = ErrorReporting::Dialog;
   QString lastError_;
 

@@ -55,7 +55,8 @@ QString unsafeEntryReason(const QString& name) {
 }
 
 bool collectBundle(const QString& sceneFile, const QStringList& objectFiles, const QByteArray& graphJson,
-                   const QByteArray& reviewJson, BundleContents& out, QString* error) {
+                   const QByteArray& reviewJson, const QByteArray& settingsJson, BundleContents& out,
+                   QString* error) {
   out = {};
   const QDir base = QFileInfo(sceneFile).absoluteDir();
   if (!addFile(base, sceneFile, out, &out.sceneEntry, error)) return false;
@@ -67,8 +68,15 @@ bool collectBundle(const QString& sceneFile, const QStringList& objectFiles, con
     out.files[out.graphEntry] = graphJson;
     if (!reviewJson.isEmpty()) out.files[QFileInfo(reviewSidecarPath(out.graphEntry)).fileName()] = reviewJson;
   }
+  if (!settingsJson.isEmpty()) {
+    out.settingsEntry = QStringLiteral("settings.json");
+    if (out.files.count(out.settingsEntry)) out.settingsEntry = QStringLiteral("contact-atlas-settings.json");
+    out.files[out.settingsEntry] = settingsJson;
+  }
+  // Version 1 still: "settings" is optional, so older bundles open unchanged.
   const QJsonObject manifest{{QStringLiteral("format"), kFormat}, {QStringLiteral("version"), 1},
-                             {QStringLiteral("scene"), out.sceneEntry}, {QStringLiteral("graph"), out.graphEntry}};
+                             {QStringLiteral("scene"), out.sceneEntry}, {QStringLiteral("graph"), out.graphEntry},
+                             {QStringLiteral("settings"), out.settingsEntry}};
   out.files[kManifest] = QJsonDocument(manifest).toJson();
   return true;
 }
@@ -152,8 +160,10 @@ bool readBundle(const QString& path, BundleContents& out, QString* error) {
   }
   out.sceneEntry = manifest.value(QStringLiteral("scene")).toString();
   out.graphEntry = manifest.value(QStringLiteral("graph")).toString();
-  if (!out.files.count(out.sceneEntry) || (!out.graphEntry.isEmpty() && !out.files.count(out.graphEntry))) {
-    *error = QStringLiteral("%1: the manifest names a scene or graph the bundle does not hold").arg(path);
+  out.settingsEntry = manifest.value(QStringLiteral("settings")).toString();
+  const auto missing = [&](const QString& e) { return !e.isEmpty() && !out.files.count(e); };
+  if (!out.files.count(out.sceneEntry) || missing(out.graphEntry) || missing(out.settingsEntry)) {
+    *error = QStringLiteral("%1: the manifest names a scene, graph or settings the bundle does not hold").arg(path);
     return false;
   }
   return true;

@@ -42,4 +42,18 @@ void ReviewMarkCommand::undo() {
   changed_(stateId_);
 }
 
+GenerationSettingsCommand::GenerationSettingsCommand(const QString& text, GenerationParameters& settings,
+                                                     GenerationParameters after, std::function<void()> changed)
+    : QUndoCommand(text), settings_(settings), before_(settings), after_(std::move(after)), changed_(std::move(changed)) {}
+
+void GenerationSettingsCommand::redo() {
+  settings_ = after_;
+  changed_();
+}
+
+void GenerationSettingsCommand::undo() {
+  settings_ = before_;
+  changed_();
+}
+
 }  // namespace catlas::ui

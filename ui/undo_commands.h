@@ -1,6 +1,6 @@
 #pragma once
 // Undoable authoring edits (QUndoCommand per user action, as in Tiled's editor): adding or removing
-// a seed, and setting a state's review mark. Each command edits the window's data through the
+// a seed, setting a state's review mark, changing the generation settings. Each command edits the window's data through the
 // references it is given and then calls `changed` so the window refreshes views and saves; the
 // commands know nothing of widgets.
 #include <QObject>
@@ -10,6 +10,7 @@
 #include <optional>
 #include <vector>
 
+#include "graph/contact_graph.h"
 #include "review_marks.h"
 #include "seed_list.h"
 
@@ -44,6 +45,20 @@ class ReviewMarkCommand : public QUndoCommand {
   int stateId_;
   ReviewMark before_, after_;
   std::function<void(int)> changed_;
+};
+
+// Replaces the generation settings (e.g. the step sizes the Step size dock proposes); undo restores them.
+class GenerationSettingsCommand : public QUndoCommand {
+ public:
+  GenerationSettingsCommand(const QString& text, GenerationParameters& settings, GenerationParameters after,
+                            std::function<void()> changed);
+  void redo() override;
+  void undo() override;
+
+ private:
+  GenerationParameters& settings_;
+  GenerationParameters before_, after_;
+  std::function<void()> changed_;
 };
 
 }  // namespace catlas::ui

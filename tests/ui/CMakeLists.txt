@@ -2,7 +2,7 @@
 # X server with Mesa's llvmpipe OpenGL); without xvfb-run, on Qt's offscreen platform.
 set(CMAKE_AUTOMOC ON)
 find_package(Qt6 REQUIRED COMPONENTS Test)
-add_executable(catlas_ui_tests test_main_window.cpp)
+add_executable(catlas_ui_tests test_main.cpp test_main_window.cpp test_project.cpp)
 target_link_libraries(catlas_ui_tests PRIVATE catlas_ui Qt6::Test)
 target_compile_definitions(catlas_ui_tests PRIVATE
   CATLAS_FIXTURES_DIR="${CMAKE_SOURCE_DIR}/tests/fixtures"
@@ -19,3 +19,4 @@ else()
                        SKIP_REGULAR_EXPRESSION "SKIP   : MainWindowTests::initTestCase")
 endif()
 set_tests_properties(catlas_ui_tests PROPERTIES TIMEOUT 120)
+

@@ -39,32 +39,13 @@
 #include "seeds_dock.h"
 #include "state_view_3d.h"
 #include "ui_resources.h"
+#include "ui_test_util.h"
 
 using namespace catlas;
 using namespace catlas::ui;
+using namespace catlas::ui::test;
 
 namespace {
-
-QString samplePath(const QString& name) {
-  return QStringLiteral(CATLAS_SAMPLES_DIR "/%1/scene.yaml").arg(name);
-}
-
-QString fixturePath(const QString& name) { return QStringLiteral(CATLAS_FIXTURES_DIR "/%1").arg(name); }
-
-// A graph `catlas generate samples/sphere_on_slab/scene.yaml` wrote (states with recorded arc motions).
-QString sphereGraphPath() { return QStringLiteral(CATLAS_UI_FIXTURES_DIR "/sphere_on_slab.graph.json"); }
-
-QByteArray readFile(const QString& path) {
-  QFile f(path);
-  return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
-}
-
-void writeFile(const QString& path, const QByteArray& text) {
-  QFile f(path);
-  QVERIFY(f.open(QIODevice::WriteOnly));
-  f.write(text);
-}
-
 
 QStringList faceNames(const Object& o) {
   QStringList names;
@@ -77,24 +58,6 @@ QStringList sorted(QStringList names) {
   names.sort();
   return names;
 }
-
-// Closes the next message box that appears and records its text.
-struct MessageBoxCatcher {
-  QString text;
-  bool seen = false;
-  void arm() {
-    QTimer::singleShot(50, [this] { poll(); });
-  }
-  void poll() {
-    if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget())) {
-      text = box->text();
-      seen = true;
-      box->done(QMessageBox::Ok);
-      return;
-    }
-    QTimer::singleShot(50, [this] { poll(); });
-  }
-};
 
 struct StateSpec {
   QString cf;
@@ -648,12 +611,6 @@ void MainWindowTests::reviewMarksRoundTripThroughSidecar() {
 }
 
 // A copy of the graph fixture in dir, so its review sidecar is written there.
-static QString copiedGraph(const QTemporaryDir& dir) {
-  const QString path = dir.filePath(QStringLiteral("graph.json"));
-  QFile::copy(sphereGraphPath(), path);
-  return path;
-}
-
 void MainWindowTests::handCheckMarksColourCountFilterAndPersist() {
   QVERIFY(window_->openScene(samplePath(QStringLiteral("sphere_on_slab"))));
   QTemporaryDir dir;
@@ -719,12 +676,6 @@ void MainWindowTests::unreadableSidecarIsReportedAndNotOverwritten() {
   QVERIFY2(catcher.text.contains(QStringLiteral("graph.review.json")), qPrintable(catcher.text));
   QVERIFY(window_->setReviewMark(1, ReviewStatus::Confirmed, QString()));
   QCOMPARE(readFile(sidecar), QByteArray("{ not json"));
-}
-
-static QPushButton* buttonNamed(QWidget* parent, const QString& text) {
-  for (QPushButton* b : parent->findChildren<QPushButton*>())
-    if (b->text() == text) return b;
-  return nullptr;
 }
 
 // Ctrl+Z / Ctrl+Shift+Z as the keyboard sends them to the active window.
@@ -896,7 +847,7 @@ void MainWindowTests::hostileBundleIsRefused() {
   const QString bundle = dir.filePath(QStringLiteral("inner/hostile.catlas"));
   BundleContents contents;
   QString error;
-  QVERIFY(collectBundle(samplePath(QStringLiteral("sphere_on_slab")), {}, {}, {}, contents, &error));
+  QVERIFY(collectBundle(samplePath(QStringLiteral("sphere_on_slab")), {}, {}, {}, {}, contents, &error));
   if (entry == QLatin1String("-")) {
     writeFile(bundle, "just text, not a zip");
   } else {
@@ -920,12 +871,7 @@ void MainWindowTests::hostileBundleIsRefused() {
   QCOMPARE(QString::fromStdString(window_->document()->scene().name), QStringLiteral("cube on a slab"));
 }
 
-int main(int argc, char** argv) {
-  QTemporaryDir settingsDir;
-  qputenv("XDG_CONFIG_HOME", settingsDir.path().toUtf8());
-  setDefaultSurfaceFormat();
-  QApplication app(argc, argv);
-  initApplication();
+int runMainWindowTests(int argc, char** argv) {
   MainWindowTests tests;
   return QTest::qExec(&tests, argc, argv);
 }
