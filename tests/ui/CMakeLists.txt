@@ -20,3 +20,18 @@ else()
 endif()
 set_tests_properties(catlas_ui_tests PROPERTIES TIMEOUT 120)
 
+# Kill-during-save robustness: bundle_save_stress saves a project in a loop; the test SIGKILLs it 100
+# times at random moments and opens what is left (no display needed: QtCore only).
+add_executable(bundle_save_stress bundle_save_stress.cpp)
+target_link_libraries(bundle_save_stress PRIVATE catlas_ui)
+
+add_executable(catlas_kill_save_tests test_kill_during_save.cpp)
+target_link_libraries(catlas_kill_save_tests PRIVATE catlas_ui Qt6::Test)
+target_compile_definitions(catlas_kill_save_tests PRIVATE
+  CATLAS_UI_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures"
+  CATLAS_STRESS_HELPER="$<TARGET_FILE:bundle_save_stress>")
+add_dependencies(catlas_kill_save_tests bundle_save_stress)
+add_test(NAME catlas_kill_save_tests COMMAND catlas_kill_save_tests)
+set_tests_properties(catlas_kill_save_tests PROPERTIES TIMEOUT 120 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+# Loads only the libraries it uses (not all of Qt Widgets and OpenGL): it is started 100 times.
+target_link_options(bundle_save_stress PRIVATE -Wl,--as-needed)
