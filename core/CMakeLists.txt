@@ -5,6 +5,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
 pkg_check_modules(FCL REQUIRED IMPORTED_TARGET fcl)
+find_package(assimp REQUIRED)  # io/scene_export: a state's meshes out as glTF / OBJ
 
 file(GLOB_RECURSE CATLAS_CORE_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
@@ -13,5 +14,5 @@ target_include_directories(catlas_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(catlas_core
   PUBLIC Eigen3::Eigen
   PUBLIC nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::MUPARSER PkgConfig::FCL yaml-cpp)
+  PRIVATE PkgConfig::MUPARSER PkgConfig::FCL yaml-cpp assimp::assimp)
 target_compile_definitions(catlas_core PUBLIC CATLAS_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")

@@ -3,7 +3,8 @@ include(GoogleTest)
 
 file(GLOB CATLAS_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
 add_executable(catlas_core_tests ${CATLAS_CORE_TESTS})
-target_link_libraries(catlas_core_tests PRIVATE catlas_core GTest::gtest GTest::gtest_main)
+find_package(assimp REQUIRED)  # re-imports the exported state scenes
+target_link_libraries(catlas_core_tests PRIVATE catlas_core assimp::assimp GTest::gtest GTest::gtest_main)
 target_compile_definitions(catlas_core_tests PRIVATE
   CATLAS_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures"
   CATLAS_CLI="$<TARGET_FILE:catlas>")
