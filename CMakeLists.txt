@@ -31,3 +31,26 @@ if(CATLAS_BUILD_BENCH)
     add_subdirectory(bench)
   endif()
 endif()
+
+# ---- Packaging (CPack): `cmake --build build --target package` writes a Debian package of the CLI
+# (catlas), the desktop tool (contact-atlas, with its .desktop entry, icon and AppStream metainfo) and
+# the samples. installer/package.sh builds and installs it; installer/README.md says what is in it.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/samples/ DESTINATION share/contact-atlas/samples)
+install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION share/doc/contact-atlas)
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME contact-atlas)
+set(CPACK_PACKAGE_VENDOR "Contact Atlas")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
+set(CPACK_PACKAGE_DESCRIPTION
+    "Builds contact state graphs between two 3D curved objects after Tang & Xiao (IJRR 2008): the catlas\n command line (inspect, classify, realise, generate, verify, audit) and the contact-atlas desktop tool.")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_STRIP_FILES ON)  # the Release binaries without their symbol tables: a much smaller package
+set(CPACK_DEBIAN_PACKAGE_MAINTAINER "Contact Atlas maintainers <maintainers@users.noreply.contactatlas.example>")
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)  # contact-atlas_0.1.0_amd64.deb
+# Runtime dependencies from the binaries' shared libraries (dpkg-shlibdeps): Qt 6, QuaZip, Graphviz,
+# yaml-cpp, muparser, FCL, assimp ... exactly the versions this machine built against.
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# Qt loads its platform plugin and Mesa's GL at run time: shlibdeps cannot see those.
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "qt6-qpa-plugins, libgl1")
+include(CPack)
