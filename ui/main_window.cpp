@@ -18,6 +18,7 @@
 #include <QStatusBar>
 #include <QToolBar>
 #include <QUndoStack>
+#include <cmath>
 #include <iostream>
 
 #include "cf_labels.h"
@@ -34,6 +35,8 @@
 #include "scene_dock.h"
 #include "seeds_dock.h"
 #include "state_view_3d.h"
+#include "step_size_dock.h"
+#include "io/scene_export.h"
 #include "undo_commands.h"
 #include "window_capture.h"
 
@@ -143,12 +146,49 @@ bool MainWindow::offerRecovery(RecoveryChoice choice) {
 
 void MainWindow::setGenerationParameters(const GenerationParameters& p, const QString& what) {
   if (!doc_) return;
-  undoStack_->push(new GenerationSettingsCommand(what, parameters_, p, [] {}));
+  undoStack_->push(new GenerationSettingsCommand(what, parameters_, p, [this] { stepSizeDock_->setCurrentSettings(parameters_); }));
+}
+
+bool MainWindow::measureStepSizes() {
+  if (!doc_) return false;
+  const Analysis& a = stateView_->currentAnalysis();
+  if (a.penetration || a.cf.empty()) {
+    reportError(tr("Cannot measure step sizes"), tr("the shown pose is not a contact state (no contact, or penetration)"));
+    return false;
+  }
+  stepSizeDock_->show();
+  stepSizeDock_->raise();
+  stepSizeDock_->measure(doc_->model(), a.cf, stateView_->currentPose(),
+                         stateDock_->shownTitle() + QStringLiteral(" ") + canonicalCfText(a.cf, doc_->a(), doc_->b()));
+  return true;
+}
+
+void MainWindow::applyMeasuredSteps(double angularStep, double parametricStep) {
+  GenerationParameters p = parameters_;
+  p.angularStep = angularStep;
+  p.parametricStep = parametricStep;
+  setGenerationParameters(p, tr("Apply measured steps (angular %1\u00b0, parametric %2)")
+                                 .arg(angularStep * 180 / M_PI, 0, 'f', 3).arg(parametricStep, 0, 'g', 4));
+}
+
+bool MainWindow::exportStateScene(const QString& path) {
+  const auto format = sceneExportFormatForPath(path.toStdString());
+  std::string error;
+  if (!doc_) error = "open a scene first";
+  else if (!format) error = path.toStdString() + ": the name must end in .gltf, .glb or .obj";
+  else catlas::exportStateScene(doc_->mesh(true), stateView_->currentPose(), doc_->mesh(false), path.toStdString(), *format, &error);
+  if (!error.empty()) {
+    reportError(tr("Cannot export"), QString::fromStdString(error));
+    return false;
+  }
+  statusBar()->showMessage(tr("Exported the shown state's scene to %1").arg(path), 5000);
+  return true;
 }
 
 MainWindow::~MainWindow() {
   runner_->cancel();
   runner_->waitForFinished();
+  stepSizeDock_->clear();  // a running measurement uses doc_'s model: wait before doc_ goes
 }
 
 void MainWindow::createActions() {
@@ -193,6 +233,12 @@ void MainWindow::createMenus() {
   exportMenu->addAction(tr("Graph as &JSON\u2026"), this, [this] { exportDialog(false, tr("Graph JSON (*.json)")); });
   exportMenu->addAction(tr("Graph as Graph&ML\u2026"), this, [this] { exportDialog(false, tr("GraphML (*.graphml)")); });
   exportMenu->addAction(tr("Graph as &DOT\u2026"), this, [this] { exportDialog(false, tr("Graphviz DOT (*.dot *.gv)")); });
+  exportMenu->addSeparator();
+  exportMenu->addAction(tr("State as gl&TF / OBJ\u2026"), this, [this] {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export state"), QString(),
+                                                      tr("glTF 2 (*.gltf);;Binary glTF (*.glb);;Wavefront OBJ (*.obj)"));
+    if (!path.isEmpty()) exportStateScene(path);
+  });
   file->addAction(screenshotAction_);
   file->addSeparator();
   file->addAction(quitAction_);
@@ -233,13 +279,18 @@ void MainWindow::createDocks() {
   stateDock_ = new StateDock(this);
   motionDock_ = new MotionDock(this);
   planDock_ = new PlanDock(this);
+  stepSizeDock_ = new StepSizeDock(this);
   addDockWidget(Qt::LeftDockWidgetArea, sceneDock_);
   addDockWidget(Qt::LeftDockWidgetArea, seedsDock_);
   addDockWidget(Qt::RightDockWidgetArea, stateDock_);
   addDockWidget(Qt::RightDockWidgetArea, motionDock_);
   addDockWidget(Qt::LeftDockWidgetArea, planDock_);
+  addDockWidget(Qt::RightDockWidgetArea, stepSizeDock_);
+  tabifyDockWidget(motionDock_, stepSizeDock_);
+  motionDock_->raise();
   for (QDockWidget* d : {static_cast<QDockWidget*>(sceneDock_), static_cast<QDockWidget*>(seedsDock_),
-                         static_cast<QDockWidget*>(stateDock_), static_cast<QDockWidget*>(motionDock_), static_cast<QDockWidget*>(planDock_)})
+                         static_cast<QDockWidget*>(stateDock_), static_cast<QDockWidget*>(motionDock_), static_cast<QDockWidget*>(planDock_),
+                         static_cast<QDockWidget*>(stepSizeDock_)})
     viewMenu_->addAction(d->toggleViewAction());
   resizeDocks({sceneDock_, stateDock_}, {300, 320}, Qt::Horizontal);
 }
@@ -280,6 +331,8 @@ void MainWindow::connectViews() {
   connect(seedsDock_, &SeedsDock::addShownStateRequested, this, &MainWindow::addShownStateAsSeed);
   connect(seedsDock_, &SeedsDock::addTypedCfRequested, this, &MainWindow::addTypedSeed);
   connect(seedsDock_, &SeedsDock::removeRequested, this, &MainWindow::removeSeed);
+  connect(stepSizeDock_, &StepSizeDock::measureRequested, this, &MainWindow::measureStepSizes);
+  connect(stepSizeDock_, &StepSizeDock::applyRequested, this, &MainWindow::applyMeasuredSteps);
   connect(runner_, &GenerationRunner::progressed, this, &MainWindow::onGenerationProgress);
   connect(runner_, &GenerationRunner::finished, this, &MainWindow::onGenerationFinished);
   connect(runner_, &GenerationRunner::failed, this, &MainWindow::onGenerationFailed);
@@ -412,6 +465,7 @@ void MainWindow::applyProjectSettings(const BundleContents& contents, const QStr
     return;
   }
   parameters_ = settings.parameters;
+  stepSizeDock_->setCurrentSettings(parameters_);
   seeds_.clear();
   for (const SeedState& s : settings.seeds) seeds_.push_back(realiseSeed(*doc_, s));
   refreshSeeds();
@@ -445,9 +499,11 @@ bool MainWindow::saveBundle(const QString& path) {
 void MainWindow::setDocument(std::shared_ptr<SceneDocument> doc, std::vector<SeedEntry> seeds) {
   runner_->cancel();
   runner_->waitForFinished();
+  stepSizeDock_->clear();  // waits for a measurement on the old document's model
   doc_ = std::move(doc);
   seeds_ = std::move(seeds);
   parameters_ = doc_->generationParameters();
+  stepSizeDock_->setCurrentSettings(parameters_);
   recovered_ = false;
   graph_.reset();
   graphPath_.clear();

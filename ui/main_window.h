@@ -33,6 +33,7 @@ class PlanDock;
 class SceneDock;
 class SeedsDock;
 class StateView3D;
+class StepSizeDock;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -83,6 +84,14 @@ class MainWindow : public QMainWindow {
   // A graph saved as JSON becomes the graph's file: its review marks are then saved beside it.
   bool exportGraphView(const QString& path);
   bool exportGraph(const QString& path);
+  // The shown state's 3D scene (A at its pose, B) as glTF 2 / binary glTF / OBJ (by suffix), via assimp.
+  bool exportStateScene(const QString& path);
+  // Sec. 4.6: measures the CF-compliant ranges from the shown state (Step size dock, in the
+  // background: the dock's finished() follows); false when the shown pose is not a contact state.
+  bool measureStepSizes();
+  // Puts measured steps into the generation settings (undoable).
+  void applyMeasuredSteps(double angularStep, double parametricStep);
+  StepSizeDock* stepSizeDock() const { return stepSizeDock_; }
   void setErrorReporting(ErrorReporting mode) { errorReporting_ = mode; }
   QString lastError() const { return lastError_; }
 
@@ -180,6 +189,7 @@ class MainWindow : public QMainWindow {
   StateDock* stateDock_ = nullptr;
   MotionDock* motionDock_ = nullptr;
   PlanDock* planDock_ = nullptr;
+  StepSizeDock* stepSizeDock_ = nullptr;
   QLabel* cfLabel_ = nullptr;
   QLabel* progressLabel_ = nullptr;
   QLabel* reviewLabel_ = nullptr;

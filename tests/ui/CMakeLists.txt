@@ -2,7 +2,7 @@
 # X server with Mesa's llvmpipe OpenGL); without xvfb-run, on Qt's offscreen platform.
 set(CMAKE_AUTOMOC ON)
 find_package(Qt6 REQUIRED COMPONENTS Test)
-add_executable(catlas_ui_tests test_main.cpp test_main_window.cpp test_project.cpp)
+add_executable(catlas_ui_tests test_main.cpp test_main_window.cpp test_project.cpp test_state_tools.cpp)
 target_link_libraries(catlas_ui_tests PRIVATE catlas_ui Qt6::Test)
 target_compile_definitions(catlas_ui_tests PRIVATE
   CATLAS_FIXTURES_DIR="${CMAKE_SOURCE_DIR}/tests/fixtures"

@@ -7,6 +7,7 @@
 
 int runMainWindowTests(int argc, char** argv);
 int runProjectTests(int argc, char** argv);
+int runStateToolsTests(int argc, char** argv);
 
 int main(int argc, char** argv) {
   QTemporaryDir settingsDir, dataDir;
@@ -17,6 +18,6 @@ int main(int argc, char** argv) {
   QApplication app(argc, argv);
   catlas::ui::initApplication();
   int failed = 0;
-  for (auto run : {runMainWindowTests, runProjectTests}) failed += run(argc, argv);
+  for (auto run : {runMainWindowTests, runProjectTests, runStateToolsTests}) failed += run(argc, argv);
   return failed;
 }
