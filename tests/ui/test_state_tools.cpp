@@ -10,6 +10,7 @@
 #include <cmath>
 #include <memory>
 
+#include "gui_session.h"
 #include "main_window.h"
 #include "state_view_3d.h"
 #include "step_size_dock.h"
@@ -85,6 +86,9 @@ void StateToolsTests::stepSizeDockMeasuresAndAppliesUndoably() {
   QVERIFY(dock->table()->item(5, 2)->text().startsWith(QStringLiteral("180.00")));  // spins freely: the bound, pi
   QVERIFY2(dock->proposalText().contains(QStringLiteral("Proposed steps")), qPrintable(dock->proposalText()));
   QVERIFY(dock->applyButton()->isEnabled());
+  // For looking at the dock: CATLAS_UI_SCREENSHOT_DIR=/tmp/shots writes the window there.
+  if (const QString shots = qEnvironmentVariable("CATLAS_UI_SCREENSHOT_DIR"); !shots.isEmpty())
+    QVERIFY(saveWindowScreenshot(*window_, shots + QStringLiteral("/step_size_dock.png")));
 
   // A proposal below the current steps (as a narrow concave region gives) applied, then undone.
   const GenerationParameters before = window_->generationParameters();
