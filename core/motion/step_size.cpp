@@ -54,7 +54,7 @@ Walk walk(const ContactModel& m, const ContactFormation& cf, const Pose& start, 
   Pose pose = start;
   Analysis here = startAnalysis;
   double step = largest / 4;
-  while (w.travelled < bound - 1e-12) {
+  while (w.travelled < bound - finest) {  // within the resolution of the bound: reached it
     const double s = std::min(step, bound - w.travelled);
     Twist t;
     if (angular) {
