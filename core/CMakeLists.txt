@@ -5,7 +5,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
 pkg_check_modules(FCL REQUIRED IMPORTED_TARGET fcl)
-find_package(assimp REQUIRED)  # mesh import (io/mesh_reader.cpp)
+find_package(assimp REQUIRED)  # io/mesh_reader.cpp (mesh import), io/scene_export.cpp (glTF / OBJ export)
 
 file(GLOB_RECURSE CATLAS_CORE_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)

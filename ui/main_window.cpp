@@ -3,6 +3,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QDateTime>
 #include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -17,6 +18,7 @@
 #include <QStatusBar>
 #include <QToolBar>
 #include <QUndoStack>
+#include <cmath>
 #include <iostream>
 
 #include "cf_labels.h"
@@ -29,9 +31,12 @@
 #include "motion_dock.h"
 #include "plan_dock.h"
 #include "project_bundle.h"
+#include "project_settings.h"
 #include "scene_dock.h"
 #include "seeds_dock.h"
 #include "state_view_3d.h"
+#include "step_size_dock.h"
+#include "io/scene_export.h"
 #include "undo_commands.h"
 #include "window_capture.h"
 
@@ -41,6 +46,7 @@ namespace {
 constexpr int kMaxRecentFiles = 8;
 constexpr int kLiveGraphIntervalMs = 400;
 const QString kRecentKey = QStringLiteral("recentFiles");
+const QString kLastSaveKey = QStringLiteral("autosave/lastExplicitSave");
 
 // A above B (boxes apart), for a scene whose seeds could not be realised: a view placement only.
 Pose abovePose(const SceneDocument& doc) {
@@ -77,12 +83,112 @@ MainWindow::MainWindow(QWidget* parent)
   createStatusBar();
   connectViews();
   restoreSettings();
+  createAutosave();
   updateTitle();
+}
+
+void MainWindow::createAutosave() {
+  autosave_ = new Autosave(Autosave::defaultDirectory(), [this](const QString& path, QString* error) {
+    if (!doc_) {
+      *error = tr("no project open");
+      return false;
+    }
+    return writeProject(projectSnapshot(), path, error);
+  }, this);
+  const QSettings settings;
+  autosave_->setIntervals(settings.value(QStringLiteral("autosave/intervalSeconds"), 120).toInt() * 1000,
+                          settings.value(QStringLiteral("autosave/debounceMs"), 2000).toInt());
+  if (!autosave_->claim())
+    statusBar()->showMessage(tr("Another Contact Atlas owns the autosave: this window is not autosaved"));
+  connect(autosave_, &Autosave::failed, this,
+          [this](const QString& m) { statusBar()->showMessage(tr("Autosave failed: %1").arg(m)); });
+  // Every authoring edit is an undo command: the stack's index moving is "the project changed".
+  connect(undoStack_, &QUndoStack::indexChanged, this, [this] {
+    if (doc_) autosave_->markDirty();
+  });
+}
+
+ProjectSnapshot MainWindow::projectSnapshot() const {
+  return {&doc_->scene(), &seeds_, parameters_, graph_.get(), &review_};
+}
+
+bool MainWindow::offerRecovery(RecoveryChoice choice) {
+  const std::optional<QString> file = autosave_->recoverable(QSettings().value(kLastSaveKey).toDateTime());
+  if (!file || choice == RecoveryChoice::Keep) return false;
+  if (choice == RecoveryChoice::Ask) {
+    QMessageBox box(QMessageBox::Question, tr("Recover project"),
+                    tr("Contact Atlas did not close cleanly. A project was autosaved at %1.\nRecover it?")
+                        .arg(QFileInfo(*file).lastModified().toString(Qt::TextDate)),
+                    QMessageBox::NoButton, this);
+    QPushButton* recover = box.addButton(tr("Recover"), QMessageBox::AcceptRole);
+    QPushButton* discard = box.addButton(tr("Discard"), QMessageBox::DestructiveRole);
+    box.addButton(tr("Later"), QMessageBox::RejectRole);  // keeps the file for the next start
+    box.exec();
+    if (box.clickedButton() == discard) choice = RecoveryChoice::Discard;
+    else if (box.clickedButton() == recover) choice = RecoveryChoice::Recover;
+    else return false;
+  }
+  if (choice == RecoveryChoice::Discard) {
+    autosave_->removeFile();
+    return false;
+  }
+  recovering_ = true;
+  const bool ok = openBundle(*file);
+  recovering_ = false;
+  if (!ok) return false;
+  recovered_ = true;
+  autosave_->adopt();
+  autosave_->markDirty();  // unsaved work: it stays recoverable until it is saved
+  updateTitle();
+  statusBar()->showMessage(tr("Recovered the autosaved project: save it (Ctrl+S) to keep it"));
+  return true;
+}
+
+void MainWindow::setGenerationParameters(const GenerationParameters& p, const QString& what) {
+  if (!doc_) return;
+  undoStack_->push(new GenerationSettingsCommand(what, parameters_, p, [this] { stepSizeDock_->setCurrentSettings(parameters_); }));
+}
+
+bool MainWindow::measureStepSizes() {
+  if (!doc_) return false;
+  const Analysis& a = stateView_->currentAnalysis();
+  if (a.penetration || a.cf.empty()) {
+    reportError(tr("Cannot measure step sizes"), tr("the shown pose is not a contact state (no contact, or penetration)"));
+    return false;
+  }
+  stepSizeDock_->show();
+  stepSizeDock_->raise();
+  stepSizeDock_->measure(doc_->model(), a.cf, stateView_->currentPose(),
+                         stateDock_->shownTitle() + QStringLiteral(" ") + canonicalCfText(a.cf, doc_->a(), doc_->b()));
+  return true;
+}
+
+void MainWindow::applyMeasuredSteps(double angularStep, double parametricStep) {
+  GenerationParameters p = parameters_;
+  p.angularStep = angularStep;
+  p.parametricStep = parametricStep;
+  setGenerationParameters(p, tr("Apply measured steps (angular %1\u00b0, parametric %2)")
+                                 .arg(angularStep * 180 / M_PI, 0, 'f', 3).arg(parametricStep, 0, 'g', 4));
+}
+
+bool MainWindow::exportStateScene(const QString& path) {
+  const auto format = sceneExportFormatForPath(path.toStdString());
+  std::string error;
+  if (!doc_) error = "open a scene first";
+  else if (!format) error = path.toStdString() + ": the name must end in .gltf, .glb or .obj";
+  else catlas::exportStateScene(doc_->mesh(true), stateView_->currentPose(), doc_->mesh(false), path.toStdString(), *format, &error);
+  if (!error.empty()) {
+    reportError(tr("Cannot export"), QString::fromStdString(error));
+    return false;
+  }
+  statusBar()->showMessage(tr("Exported the shown state's scene to %1").arg(path), 5000);
+  return true;
 }
 
 MainWindow::~MainWindow() {
   runner_->cancel();
   runner_->waitForFinished();
+  stepSizeDock_->clear();  // a running measurement uses doc_'s model: wait before doc_ goes
 }
 
 void MainWindow::createActions() {
@@ -127,6 +233,12 @@ void MainWindow::createMenus() {
   exportMenu->addAction(tr("Graph as &JSON\u2026"), this, [this] { exportDialog(false, tr("Graph JSON (*.json)")); });
   exportMenu->addAction(tr("Graph as Graph&ML\u2026"), this, [this] { exportDialog(false, tr("GraphML (*.graphml)")); });
   exportMenu->addAction(tr("Graph as &DOT\u2026"), this, [this] { exportDialog(false, tr("Graphviz DOT (*.dot *.gv)")); });
+  exportMenu->addSeparator();
+  exportMenu->addAction(tr("State as gl&TF / OBJ\u2026"), this, [this] {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export state"), QString(),
+                                                      tr("glTF 2 (*.gltf);;Binary glTF (*.glb);;Wavefront OBJ (*.obj)"));
+    if (!path.isEmpty()) exportStateScene(path);
+  });
   file->addAction(screenshotAction_);
   file->addSeparator();
   file->addAction(quitAction_);
@@ -167,13 +279,18 @@ void MainWindow::createDocks() {
   stateDock_ = new StateDock(this);
   motionDock_ = new MotionDock(this);
   planDock_ = new PlanDock(this);
+  stepSizeDock_ = new StepSizeDock(this);
   addDockWidget(Qt::LeftDockWidgetArea, sceneDock_);
   addDockWidget(Qt::LeftDockWidgetArea, seedsDock_);
   addDockWidget(Qt::RightDockWidgetArea, stateDock_);
   addDockWidget(Qt::RightDockWidgetArea, motionDock_);
   addDockWidget(Qt::LeftDockWidgetArea, planDock_);
+  addDockWidget(Qt::RightDockWidgetArea, stepSizeDock_);
+  tabifyDockWidget(motionDock_, stepSizeDock_);
+  motionDock_->raise();
   for (QDockWidget* d : {static_cast<QDockWidget*>(sceneDock_), static_cast<QDockWidget*>(seedsDock_),
-                         static_cast<QDockWidget*>(stateDock_), static_cast<QDockWidget*>(motionDock_), static_cast<QDockWidget*>(planDock_)})
+                         static_cast<QDockWidget*>(stateDock_), static_cast<QDockWidget*>(motionDock_), static_cast<QDockWidget*>(planDock_),
+                         static_cast<QDockWidget*>(stepSizeDock_)})
     viewMenu_->addAction(d->toggleViewAction());
   resizeDocks({sceneDock_, stateDock_}, {300, 320}, Qt::Horizontal);
 }
@@ -214,6 +331,8 @@ void MainWindow::connectViews() {
   connect(seedsDock_, &SeedsDock::addShownStateRequested, this, &MainWindow::addShownStateAsSeed);
   connect(seedsDock_, &SeedsDock::addTypedCfRequested, this, &MainWindow::addTypedSeed);
   connect(seedsDock_, &SeedsDock::removeRequested, this, &MainWindow::removeSeed);
+  connect(stepSizeDock_, &StepSizeDock::measureRequested, this, &MainWindow::measureStepSizes);
+  connect(stepSizeDock_, &StepSizeDock::applyRequested, this, &MainWindow::applyMeasuredSteps);
   connect(runner_, &GenerationRunner::progressed, this, &MainWindow::onGenerationProgress);
   connect(runner_, &GenerationRunner::finished, this, &MainWindow::onGenerationFinished);
   connect(runner_, &GenerationRunner::failed, this, &MainWindow::onGenerationFailed);
@@ -232,6 +351,7 @@ void MainWindow::restoreSettings() {
 
 void MainWindow::closeEvent(QCloseEvent* e) {
   runner_->cancel();
+  autosave_->discard();  // a clean exit: nothing to recover
   QSettings settings;
   settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
   settings.setValue(QStringLiteral("window/state"), saveState());
@@ -322,9 +442,34 @@ bool MainWindow::openBundle(const QString& path) {
   if (!openScene(QDir(dir->path()).filePath(contents.sceneEntry))) return false;
   bundleDir_ = std::move(dir);  // after openScene: the scene now lives in this folder
   if (!contents.graphEntry.isEmpty() && !openGraph(QDir(bundleDir_->path()).filePath(contents.graphEntry))) return false;
-  addRecentFile(QFileInfo(path).absoluteFilePath());
+  applyProjectSettings(contents, path);
+  if (!recovering_) {
+    addRecentFile(QFileInfo(path).absoluteFilePath());
+    autosave_->markClean();  // just opened: the bundle itself is the saved state
+  }
+  updateTitle();
   statusBar()->showMessage(tr("Opened project %1").arg(path), 5000);
   return true;
+}
+
+// The bundle's seeds and generation settings replace the scene file's (a bundle without settings.json,
+// written before they were kept, keeps the scene's). A bad settings.json is reported and the scene's
+// seeds and steps stay: the project still opens.
+void MainWindow::applyProjectSettings(const BundleContents& contents, const QString& bundle) {
+  if (contents.settingsEntry.isEmpty()) return;
+  ProjectSettings settings;
+  QString error;
+  if (!projectSettingsFromJson(contents.files.at(contents.settingsEntry), bundle + QLatin1Char(':') + contents.settingsEntry,
+                               doc_->a(), doc_->b(), doc_->generationParameters(), settings, &error)) {
+    reportError(tr("Cannot read project settings"), error);
+    return;
+  }
+  parameters_ = settings.parameters;
+  stepSizeDock_->setCurrentSettings(parameters_);
+  seeds_.clear();
+  for (const SeedState& s : settings.seeds) seeds_.push_back(realiseSeed(*doc_, s));
+  refreshSeeds();
+  if (!graph_) showInitialState();
 }
 
 void MainWindow::saveBundleDialog() {
@@ -338,19 +483,15 @@ void MainWindow::saveBundleDialog() {
 
 bool MainWindow::saveBundle(const QString& path) {
   if (!doc_) return false;
-  QByteArray graphJson, reviewJson;
-  if (graph_) {
-    graphJson = QByteArray::fromStdString(graphToJson(*graph_, doc_->scene().name, doc_->a(), doc_->b()).dump(2));
-    if (!review_.empty()) reviewJson = review_.toJson(QStringLiteral("graph.json"));
-  }
-  BundleContents contents;
   QString error;
-  const QStringList objects{QString::fromStdString(doc_->a().sourceFile), QString::fromStdString(doc_->b().sourceFile)};
-  if (!collectBundle(QString::fromStdString(doc_->scene().file), objects, graphJson, reviewJson, contents, &error) ||
-      !writeBundle(path, contents, &error)) {
+  if (!writeProject(projectSnapshot(), path, &error)) {
     reportError(tr("Cannot save project"), error);
     return false;
   }
+  QSettings().setValue(kLastSaveKey, QDateTime::currentDateTime());
+  autosave_->markClean();  // the saved bundle is newer than anything the autosave holds
+  recovered_ = false;
+  updateTitle();
   statusBar()->showMessage(tr("Saved project %1").arg(path), 5000);
   return true;
 }
@@ -358,8 +499,12 @@ bool MainWindow::saveBundle(const QString& path) {
 void MainWindow::setDocument(std::shared_ptr<SceneDocument> doc, std::vector<SeedEntry> seeds) {
   runner_->cancel();
   runner_->waitForFinished();
+  stepSizeDock_->clear();  // waits for a measurement on the old document's model
   doc_ = std::move(doc);
   seeds_ = std::move(seeds);
+  parameters_ = doc_->generationParameters();
+  stepSizeDock_->setCurrentSettings(parameters_);
+  recovered_ = false;
   graph_.reset();
   graphPath_.clear();
   motionDock_->clear();
@@ -375,6 +520,7 @@ void MainWindow::setDocument(std::shared_ptr<SceneDocument> doc, std::vector<See
   showInitialState();
   stateView_->fitView();
   updateTitle();
+  if (!recovering_) autosave_->markClean();  // a freshly opened scene has nothing to recover
 }
 
 void MainWindow::showInitialState() {
@@ -468,6 +614,7 @@ void MainWindow::updateTitle() {
   QString title = tr("Contact Atlas");
   if (doc_) title += QStringLiteral(" \u2014 ") + QString::fromStdString(doc_->scene().name);
   if (graph_) title += graph_->partial ? tr(" \u2014 partial graph") : tr(" \u2014 %1 states").arg(graph_->states.size());
+  if (recovered_) title += tr(" (recovered, not saved)");
   setWindowTitle(title);
 }
 
@@ -668,7 +815,7 @@ bool MainWindow::startGeneration() {
     reportError(tr("Cannot generate"), tr("the scene has no seed states: add one in the Seeds dock"));
     return false;
   }
-  if (!runner_->start(doc_, generatorSeeds(seeds_), doc_->generationParameters())) return false;
+  if (!runner_->start(doc_, generatorSeeds(seeds_), parameters_)) return false;
   graph_.reset();
   graphPath_.clear();
   motionDock_->clear();
@@ -731,6 +878,7 @@ void MainWindow::onGenerationFinished(const GraphSnapshot& snapshot) {
   setGenerating(false);
   pendingSnapshot_ = {};
   showGraph(snapshot.graph);
+  autosave_->markDirty();  // a generated graph is work worth recovering
   updateProgressLabel(snapshot.progress);
   const QString how = graph_->partial ? tr("cancelled: partial graph") : tr("done");
   progressLabel_->setText(progressLabel_->text() + QStringLiteral(" \u2014 ") + how);
