@@ -39,12 +39,6 @@ Feature Feature::edgePiece(const Object& o, int edge, int piece, const Pose& pos
   return f;
 }
 
-Feature Feature::of(const Object& o, const ElementRef& e, int feature, const Pose& pose) {
-  if (e.kind == ElementKind::Face) return face(o, feature, pose);
-  if (e.kind == ElementKind::Edge) return edgePiece(o, e.index, feature, pose);
-  return vertex(o, e.index, pose);
-}
-
 Feature Feature::vertex(const Object& o, int vertex, const Pose& pose) {
   Feature f;
   f.object_ = &o;

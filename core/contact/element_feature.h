@@ -20,8 +20,6 @@ class Feature {
   static Feature face(const Object& o, int patch, const Pose& pose);
   static Feature edgePiece(const Object& o, int edge, int piece, const Pose& pose);
   static Feature vertex(const Object& o, int vertex, const Pose& pose);
-  // The feature of element e: feature is its patch (faces) or piece (edges), ignored for vertices.
-  static Feature of(const Object& o, const ElementRef& e, int feature, const Pose& pose);
 
   int dim() const { return dim_; }
   ElementRef element() const { return element_; }

@@ -11,6 +11,12 @@ namespace {
 
 int dimOf(const ElementRef& e) { return e.kind == ElementKind::Face ? 2 : e.kind == ElementKind::Edge ? 1 : 0; }
 
+Feature makeFeature(const Object& o, const ElementRef& e, int feature, const Pose& pose) {
+  if (e.kind == ElementKind::Face) return Feature::face(o, feature, pose);
+  if (e.kind == ElementKind::Edge) return Feature::edgePiece(o, e.index, feature, pose);
+  return Feature::vertex(o, e.index, pose);
+}
+
 struct ElementSample {
   int feature;
   std::array<double, 2> x;
@@ -131,7 +137,7 @@ PCCondition lineCondition(const ContactModel& m, const PrincipalContact& pc, con
   const bool aEdge = pc.a.kind == ElementKind::Edge, bEdge = pc.b.kind == ElementKind::Edge;
   const bool aPlanar = pc.a.kind == ElementKind::Face && A.faces[pc.a.index].planar;
   const bool lineOnA = aEdge || (!bEdge && !aPlanar);
-  const Feature fa = Feature::of(A, pc.a, np.a.feature, pose), fb = Feature::of(B, pc.b, np.b.feature, Pose::Identity());
+  const Feature fa = makeFeature(A, pc.a, np.a.feature, pose), fb = makeFeature(B, pc.b, np.b.feature, Pose::Identity());
   const Feature& line = lineOnA ? fa : fb;
   const ElementRef lineEl = lineOnA ? pc.a : pc.b;
   const int ruling = lineEl.kind == ElementKind::Face ? m.rulings(lineOnA)[line.patch()] : 0;
@@ -193,7 +199,7 @@ PCCondition planeCondition(const ContactModel& m, const PrincipalContact& pc, co
   }
   // A planar curved edge on a planar face: three of its points.
   const bool edgeOnA = pc.a.kind == ElementKind::Edge;
-  const Feature fe = edgeOnA ? Feature::of(A, pc.a, np.a.feature, pose) : Feature::of(m.b(), pc.b, np.b.feature, Pose::Identity());
+  const Feature fe = edgeOnA ? makeFeature(A, pc.a, np.a.feature, pose) : makeFeature(m.b(), pc.b, np.b.feature, Pose::Identity());
   const std::vector<double> ts = spreadAlong(fe, 0, edgeOnA ? np.a.x : np.b.x, m, edgeOnA ? pc.b : pc.a, edgeOnA, {0.1, 0.5, 0.9});
   for (double t : ts) {
     PointPair pp;
@@ -229,7 +235,7 @@ std::vector<PCCondition> buildConditions(const ContactModel& m, const ContactFor
         np.b.feature = r.featureB, np.b.x = r.xb;
         // B's side from A's contact point where A is now (the hint may be from a nearby pose).
         if (pc.b.kind != ElementKind::Vertex && pc.a.kind != ElementKind::Vertex) {
-          const Vec3 q = Feature::of(m.a(), pc.a, np.a.feature, pose).point(np.a.x.data());
+          const Vec3 q = makeFeature(m.a(), pc.a, np.a.feature, pose).point(np.a.x.data());
           projectParams(m, pc.b, q, np.b.feature, np.b.x);
         }
       }
@@ -248,7 +254,7 @@ std::vector<PCCondition> buildConditions(const ContactModel& m, const ContactFor
       } else {
         PointPair pp;
         pp.featureA = np.a.feature, pp.featureB = np.b.feature, pp.xa = np.a.x, pp.xb = np.b.x;
-        const Feature fa = Feature::of(m.a(), pc.a, np.a.feature, pose), fb = Feature::of(m.b(), pc.b, np.b.feature, Pose::Identity());
+        const Feature fa = makeFeature(m.a(), pc.a, np.a.feature, pose), fb = makeFeature(m.b(), pc.b, np.b.feature, Pose::Identity());
         pp.tangency = pointTangency(pc, fa, fb, np);
         out.push_back({pc, {pp}});
       }
@@ -263,7 +269,7 @@ void conditionResiduals(const ContactModel& m, const std::vector<PCCondition>& c
   for (const PCCondition& c : conds) {
     for (size_t k = 0; k < c.pairs.size(); ++k) {
       const PointPair& pp = c.pairs[k];
-      const Feature fa = Feature::of(m.a(), c.pc.a, pp.featureA, pose), fb = Feature::of(m.b(), c.pc.b, pp.featureB, Pose::Identity());
+      const Feature fa = makeFeature(m.a(), c.pc.a, pp.featureA, pose), fb = makeFeature(m.b(), c.pc.b, pp.featureB, Pose::Identity());
       const FeatureEval ea = fa.eval(pp.xa.data()), eb = fb.eval(pp.xb.data());
       const Vec3 r = (ea.p - eb.p) / L;
       out.insert(out.end(), {r.x(), r.y(), r.z()});
@@ -321,8 +327,8 @@ void setFreeParameters(std::vector<PCCondition>& conds, const std::vector<double
 void clampParameters(const ContactModel& m, std::vector<PCCondition>& conds) {
   for (PCCondition& c : conds)
     for (PointPair& pp : c.pairs) {
-      Feature::of(m.a(), c.pc.a, pp.featureA, Pose::Identity()).clamp(pp.xa.data());
-      Feature::of(m.b(), c.pc.b, pp.featureB, Pose::Identity()).clamp(pp.xb.data());
+      makeFeature(m.a(), c.pc.a, pp.featureA, Pose::Identity()).clamp(pp.xa.data());
+      makeFeature(m.b(), c.pc.b, pp.featureB, Pose::Identity()).clamp(pp.xb.data());
     }
 }
 

@@ -5,7 +5,6 @@
 #include <random>
 #include <sstream>
 
-#include "contact/normal_cone.h"
 #include "contact/pc_conditions.h"
 
 namespace catlas {
@@ -109,37 +108,6 @@ Pose perturbed(const Pose& p, std::mt19937& rng, double transScale) {
   return poseFrom(p, z, 1.0);
 }
 
-// Turns A about the contact point of each P contact between an edge or vertex and a face so that the
-// middle of the edge's or vertex's normal cone opposes the face's normal there. The point conditions of
-// such a PC hold while A's solid cuts into B just beside the contact (the normal-cone condition is an
-// inequality the solve cannot see): a vertex of Example 2's quarter ellipsoid on the cylinder, solved
-// from a pose where its curved face touched, comes out tipped into the cylinder. The turn keeps the
-// contact point; the caller solves again to restore the other PCs. False when there is nothing to turn.
-bool seatAtCones(const ContactModel& m, const std::vector<PCCondition>& conds, Pose& pose) {
-  bool turned = false;
-  for (const PCCondition& c : conds) {
-    if (c.pc.type != ContactType::Point || c.pairs.empty()) continue;
-    const bool aPointed = c.pc.a.kind != ElementKind::Face && c.pc.b.kind == ElementKind::Face;
-    const bool bPointed = c.pc.a.kind == ElementKind::Face && c.pc.b.kind != ElementKind::Face;
-    if (!aPointed && !bPointed) continue;
-    const PointPair& pp = c.pairs.front();
-    const Feature fa = Feature::of(m.a(), c.pc.a, pp.featureA, pose);
-    const Feature fb = Feature::of(m.b(), c.pc.b, pp.featureB, Pose::Identity());
-    // Outward directions of A and of B at the contact (B frame); seated when they are opposite.
-    const Vec3 outA = coneAt(fa, pp.xa.data(), m.stars(true)).mean();
-    const Vec3 outB = coneAt(fb, pp.xb.data(), m.stars(false)).mean();
-    if (outA.norm() < 1e-12 || outB.norm() < 1e-12) continue;
-    const Eigen::Matrix3d R = Eigen::Quaterniond::FromTwoVectors(outA.normalized(), -outB.normalized()).toRotationMatrix();
-    const Vec3 at = fa.point(pp.xa.data());
-    Pose turn = Pose::Identity();
-    turn.linear() = R;
-    turn.translation() = at - R * at;
-    pose = turn * pose;
-    turned = true;
-  }
-  return turned;
-}
-
 }  // namespace
 
 double solveConditions(const ContactModel& m, std::vector<PCCondition>& conds, Pose& pose, int iterations,
@@ -170,18 +138,6 @@ RealiseResult realise(const ContactModel& m, const ContactFormation& cf, const P
     if (!an.penetration && an.cf == cf) {
       best.ok = true, best.pose = pose, best.residual = res, best.analysis = an;
       return best;
-    }
-    if (an.penetration) {  // the conditions hold with A cutting into B: seat it and solve again
-      Pose seated = pose;
-      if (seatAtCones(m, solve.conds, seated)) {
-        Solve again{m, buildConditions(m, cf, seated), seated};
-        const double res2 = again.run(seated, opt.iterations);
-        const Analysis an2 = analyse(m, seated);
-        if (res2 * m.lengthScale() <= 0.05 * m.epsilon() && !an2.penetration && an2.cf == cf) {
-          best.ok = true, best.pose = seated, best.residual = res2, best.analysis = an2;
-          return best;
-        }
-      }
     }
     if (res < best.residual) best.residual = res, best.pose = pose, best.analysis = an;
   }

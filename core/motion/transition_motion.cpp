@@ -139,8 +139,8 @@ Vec3 edgeTangentAt(const ContactModel& m, bool ofA, const ElementRef& e, const P
   // The tangent from two nearby feet (edges may be curved).
   const double h = 1e-3 * o.size();
   Vec3 t = Vec3::Zero();
-  for (int axis = 0; axis < 3; ++axis) {
-    const Vec3 b = projectToEdge(o, e.index, a + h * Vec3::Unit(axis)).foot;
+  for (const Vec3& d : {Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()}) {
+    const Vec3 b = projectToEdge(o, e.index, a + h * d).foot;
     if ((b - a).norm() > t.norm()) t = b - a;
   }
   return t.norm() > 0 ? Vec3(frame.linear() * t.normalized()) : Vec3::Zero();
@@ -263,30 +263,6 @@ std::optional<Pose> keepMotionGoal(const ContactModel& m, const GraphState& from
   return std::nullopt;
 }
 
-// For a change from A's face onto one of its edges: the point of the edge reached by walking across the
-// face in its parameters from the contact (the nearest point of the edge's sides on the contact's patch,
-// in parameters scaled to the patch's ranges), in A's frame. The Euclidean nearest point can lie across
-// the face: on Example 2's quarter ellipsoid, from a contact near the x = 0 side the nearest point of
-// the y = 0 meridian is next to the pole, and rolling towards it ends at the vertex, not the edge.
-std::optional<Vec3> edgeTargetAcrossFace(const Object& a, const ContactRegion& reg, const ElementRef& edge) {
-  if (reg.pc.a.kind != ElementKind::Face || edge.kind != ElementKind::Edge || reg.featureA < 0) return std::nullopt;
-  const Patch& patch = a.patches[reg.featureA];
-  const Vec2 uv(reg.xa[0], reg.xa[1]);
-  const Vec2 scale(1 / patch.u().length(), 1 / patch.v().length());
-  std::optional<Vec2> best;
-  double bestDistance = 0;
-  for (const EdgePiece& piece : a.edges[edge.index].pieces) {
-    if (piece.span.patch != reg.featureA) continue;
-    const Side side = piece.span.side;
-    const double running = (side == Side::V0 || side == Side::V1) ? uv.x() : uv.y();
-    const Vec2 q = patch.sidePoint(side, piece.span.t.clamp(running));
-    const double d = (q - uv).cwiseProduct(scale).norm();
-    if (!best || d < bestDistance) best = q, bestDistance = d;
-  }
-  if (!best) return std::nullopt;
-  return patch.point(*best);
-}
-
 // One guided step of the keep motion for the change f -> t: the contact of f moves towards t's new
 // element. On B's side A slides (a translation along B's tangent plane, slidingA); on A's side A turns
 // about the contact point so that A's surface towards the new element comes down onto B (the contact
@@ -324,7 +300,6 @@ std::optional<Twist> guidedStep(const ContactModel& m, const TracePoint& p, cons
     const Vec3 local = inv * c;
     Vec3 target;
     if (t.a.kind == ElementKind::Vertex) target = m.a().vertices[t.a.index].position;
-    else if (const std::optional<Vec3> across = edgeTargetAcrossFace(m.a(), *reg, t.a)) target = *across;
     else if (t.a.kind == ElementKind::Edge) target = projectToEdge(m.a(), t.a.index, local).foot;
     else target = projectToFace(m.a(), t.a.index, local).foot;
     Vec3 d = p.pose * target - c;
@@ -343,19 +318,6 @@ std::optional<Twist> guidedStep(const ContactModel& m, const TracePoint& p, cons
 
 namespace {
 
-// Where a keep motion stops just short of the change (the contact at the pole next to a vertex, at
-// the side next to an edge), the change may need the rotation about the new element there (Sec. 4.4),
-// as from the start state.
-bool changeOrPivotHere(const ContactModel& m, const TraceProblem& pb, const Hypothesis& h, TracePoint& p,
-                       std::vector<Pose>& path) {
-  if (changeHere(pb, p, path)) return true;
-  GraphState here;
-  here.cf = p.analysis.cf;
-  here.pose = p.pose;
-  here.regions = p.analysis.regions;
-  return pivotChange(m, pb, here, h, p, path);
-}
-
 bool guidedKeepMotionTurned(const ContactModel& m, const TraceProblem& pb, const Hypothesis& h, TracePoint& p,
                             std::vector<Pose>& path, double turn) {
   const PrincipalContact& f = h.changedFrom.front();
@@ -364,7 +326,7 @@ bool guidedKeepMotionTurned(const ContactModel& m, const TraceProblem& pb, const
   int escapes = 0;
   for (int k = 0; k < maxSteps; ++k) {
     const std::optional<Twist> tw = guidedStep(m, p, f, t, pb.step, turn);
-    if (!tw) return changeOrPivotHere(m, pb, h, p, path);
+    if (!tw) return changeHere(pb, p, path);
     const StepOutcome o = tryPossibleStepMotions(pb, p, applyTwist(p.pose, *tw));
     if (std::getenv("CATLAS_DEBUG_MOTION"))
       std::cerr << "guided step " << k << " ok " << o.ok << " reached " << o.reached << " obstacle "
@@ -377,9 +339,7 @@ bool guidedKeepMotionTurned(const ContactModel& m, const TraceProblem& pb, const
       return true;
     }
     if (!o.ok) {
-      // The rotation about the new element only where CF_i's region ends here (no other contact in
-      // the way): at an obstacle it cannot help, and its 42 trial poses would be spent at every one.
-      if (o.obstacle.index < 0 ? changeOrPivotHere(m, pb, h, p, path) : changeHere(pb, p, path)) return true;
+      if (changeHere(pb, p, path)) return true;
       // Blocked by another contact: as FindNewStart does, slide one step back or sideways (slidingA
       // along the contact plane) and aim again from there.
       if (o.obstacle.index < 0 || escapes >= 24) return false;

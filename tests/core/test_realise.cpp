@@ -82,27 +82,6 @@ TEST(Realise, ReportsWhyNotWhenImpossible) {
   EXPECT_NE(r.message.find("not realisable from here"), std::string::npos) << r.message;
 }
 
-// Example 2's quarter ellipsoid with a vertex or an edge on the cylinder or the lower dish: solving the
-// point conditions from a pose where its curved face touched leaves A tipped into B (nothing in the
-// equalities says on which side A's solid lies); realise seats the vertex or edge in its normal cone.
-TEST(Realise, VertexAndEdgeContactsOnCurvedFacesAreSeated) {
-  const Scene s = test::loadSample("example2");
-  const ContactModel model(s.a, s.b, s.tolerance);
-  const Pose curvedFaceOnCylinder = parsePose("-2.486436 -4.505606 5.272772 -0.922524 -2.126703 -0.886880");
-  ASSERT_EQ(analyse(model, curvedFaceOnCylinder).cf.text(s.a, s.b), "{(fA0-P-fB1,1)}");
-  for (const char* cf : {"{(vA1-P-fB1,1)}", "{(vA2-P-fB1,1)}", "{(eA0-P-fB1,1)}", "{(eA1-P-fB1,1)}"}) {
-    const RealiseResult r = realise(model, parseContactFormation(cf, s.a, s.b), curvedFaceOnCylinder);
-    EXPECT_TRUE(r.ok) << cf << ": " << r.message;
-    if (r.ok) {
-      EXPECT_EQ(analyse(model, r.pose).cf.text(s.a, s.b), cf);
-    }
-  }
-  for (const char* cf : {"{(vA1-P-fB2,1)}", "{(eA0-P-fB2,1)}", "{(vA1-P-fB0,1)}"}) {
-    const RealiseResult r = realiseAnywhere(model, parseContactFormation(cf, s.a, s.b), RealiseOptions{});
-    EXPECT_TRUE(r.ok) << cf << ": " << r.message;
-  }
-}
-
 // A random orientation, pushed along a random direction until it first touches B.
 Pose firstContact(const ContactModel& m, std::mt19937& rng) {
   std::normal_distribution<double> n(0, 1);
