@@ -88,9 +88,10 @@ for t in $FUZZ_TARGETS; do
   echo "[fuzz] $t for ${SECONDS_PER_TARGET}s"
   rc=0
   started=$SECONDS
-  # -timeout: one input may take at most 20 s (a huge valid object); -rss_limit_mb bounds memory.
+  # -timeout: one input may take at most 60 s (under ASan a valid object or bundle can take 20 s on a
+  # loaded machine); -rss_limit_mb bounds memory.
   "$bin" "$corpus" "$SEEDS/$t" "$ROOT/tests/fuzz/regressions/$t" $(dict_of "$t") \
-    -max_total_time="$SECONDS_PER_TARGET" -max_len=8192 -timeout=20 -rss_limit_mb=2048 \
+    -max_total_time="$SECONDS_PER_TARGET" -max_len=8192 -timeout=60 -rss_limit_mb=2048 \
     -artifact_prefix="$BUILD/findings/$t-" -print_final_stats=1 > "$log" 2>&1 || rc=$?
   ran=$((SECONDS - started))
   execs="$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)"
