@@ -139,8 +139,8 @@ Vec3 edgeTangentAt(const ContactModel& m, bool ofA, const ElementRef& e, const P
   // The tangent from two nearby feet (edges may be curved).
   const double h = 1e-3 * o.size();
   Vec3 t = Vec3::Zero();
-  for (const Vec3& d : {Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()}) {
-    const Vec3 b = projectToEdge(o, e.index, a + h * d).foot;
+  for (int axis = 0; axis < 3; ++axis) {
+    const Vec3 b = projectToEdge(o, e.index, a + h * Vec3::Unit(axis)).foot;
     if ((b - a).norm() > t.norm()) t = b - a;
   }
   return t.norm() > 0 ? Vec3(frame.linear() * t.normalized()) : Vec3::Zero();
