@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
   }
   catlas::ui::BundleContents contents;
   QString error;
-  if (!catlas::ui::collectBundle(scene, objects, graph, QByteArray(), contents, &error) ||
+  if (!catlas::ui::collectBundle(scene, objects, graph, QByteArray(), QByteArray(), contents, &error) ||
       !catlas::ui::writeBundle(out, contents, &error)) {
     std::fprintf(stderr, "make_bundle_seed: %s\n", error.toUtf8().constData());
     return 1;
