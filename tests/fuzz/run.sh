@@ -79,6 +79,7 @@ STATS="$BUILD/fuzz-stats.tsv"
 failed=0
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:symbolize=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+export LSAN_OPTIONS="suppressions=$ROOT/tests/fuzz/lsan.supp:print_suppressions=0"  # third-party leaks
 for t in $FUZZ_TARGETS; do
   bin="$BUILD/tests/fuzz/fuzz_$t"
   if [ ! -x "$bin" ]; then echo "[fuzz] $t: not built, skipped"; continue; fi
