@@ -76,8 +76,15 @@ void preScan(const std::string& path, const std::string& ext, std::size_t limit)
       if (corners >= 3 && (count += corners - 2) > limit) tooBig(path, limit, true, limit);
     }
   } else if (ext == ".ply") {
-    // "element vertex N" and "element face N" in the header (the same in ASCII and binary PLY).
-    for (std::string line; std::getline(in, line) && line.rfind("end_header", 0) != 0;) {
+    // "element vertex N" and "element face N" in the header (the same in ASCII and binary PLY). A header
+    // must end with "end_header": assimp 5.2's PLY reader runs for minutes on one that does not (found
+    // by fuzz_mesh: a 210-byte file), so such a file is refused here.
+    bool ended = false;
+    for (std::string line; std::getline(in, line);) {
+      if (line.rfind("end_header", 0) == 0) {
+        ended = true;
+        break;
+      }
       std::istringstream ls(line);
       std::string a, b;
       long long n = -1;
@@ -85,6 +92,7 @@ void preScan(const std::string& path, const std::string& ext, std::size_t limit)
       if (b == "face" && std::size_t(n) > limit) tooBig(path, std::size_t(n), false, limit);
       if (b == "vertex" && std::size_t(n) > maxVertices) tooManyVertices(path, std::size_t(n), false, limit);
     }
+    if (!ended) throw InputError({path, 0, "", ""}, "not a PLY mesh: its header has no 'end_header' line");
   } else if (ext == ".off") {
     // "nv nf ne" on the first line with numbers (after "OFF", possibly on the same line; # comments).
     for (std::string line; std::getline(in, line);) {
