@@ -17,6 +17,13 @@ option(CATLAS_SANITIZE "Compile everything with AddressSanitizer + UBSan (CMakeP
 option(CATLAS_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; implies the sanitizers)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# assimp's CMake target lists the system minizip among its link libraries, although a program calls
+# assimp, not minizip. QuaZip carries its own, incompatible copy of minizip's unz*/zip* functions. When
+# libminizip.so becomes a direct dependency that the loader sees before libquazip (clang on Debian
+# does not pass --as-needed; gcc does), minizip's unzGoToFirstFile replaces QuaZip's own and every bundle
+# open crashes inside QuaZip::open (found by fuzz_bundle on a valid bundle). --as-needed drops the unused
+# direct dependency for every compiler; test_hostile_bundles.cpp checks which copy a binary calls.
+add_link_options(LINKER:--as-needed)
 if(CATLAS_SANITIZE OR CATLAS_FUZZ)
   # One flag set for the whole tree, so that a bad read anywhere in core/ is caught where it happens.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)

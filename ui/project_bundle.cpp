@@ -10,6 +10,7 @@
 #include <quazip/quazipfile.h>
 
 #include "review_marks.h"
+#include "zip_structure.h"
 
 namespace catlas::ui {
 namespace {
@@ -118,6 +119,10 @@ bool writeBundle(const QString& path, const BundleContents& contents, QString* e
 
 bool readBundle(const QString& path, BundleContents& out, QString* error) {
   out = {};
+  if (const QString why = zipFileStructureProblem(path); !why.isEmpty()) {  // before QuaZip trusts any offset
+    *error = QStringLiteral("%1: not a zip archive, or a damaged one: %2").arg(path, why);
+    return false;
+  }
   QuaZip zip(path);
   if (!zip.open(QuaZip::mdUnzip)) {
     *error = QStringLiteral("%1: not a zip archive, or truncated (error %2)").arg(path).arg(zip.getZipError());

@@ -23,7 +23,7 @@ set_tests_properties(catlas_ui_tests PROPERTIES TIMEOUT 120)
 # Hostile bundles: no window needed (readBundle only), so a plain gtest without a display. QuaZip::QuaZip
 # is global once ui/ has found it (its config sets IMPORTED_GLOBAL; finding it again here would fail).
 find_package(GTest REQUIRED)
-add_executable(catlas_hostile_bundle_tests test_hostile_bundles.cpp)
+add_executable(catlas_hostile_bundle_tests test_hostile_bundles.cpp test_zip_structure.cpp)
 target_link_libraries(catlas_hostile_bundle_tests PRIVATE catlas_ui QuaZip::QuaZip GTest::gtest GTest::gtest_main)
 gtest_discover_tests(catlas_hostile_bundle_tests DISCOVERY_TIMEOUT 60)
 

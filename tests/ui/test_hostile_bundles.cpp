@@ -7,11 +7,14 @@
 #include <quazip/quazip.h>
 #include <quazip/quazipfile.h>
 #include <quazip/quazipnewinfo.h>
+#include <dlfcn.h>
 #include <sys/resource.h>
 
 #include <QByteArray>
 #include <QFile>
 #include <QTemporaryDir>
+
+#include <string>
 
 #include "project_bundle.h"
 
@@ -64,6 +67,19 @@ TEST_F(HostileBundles, AValidBundleIsAccepted) {  // the control: the crafted ar
   QString error;
   EXPECT_TRUE(readBundle(bundle, contents, &error)) << error.toStdString();
   EXPECT_EQ(contents.sceneEntry, QStringLiteral("scene.yaml"));
+}
+
+// QuaZip's functions call its own copy of minizip's unzGoToFirstFile by name; if the system libminizip
+// (a dependency of assimp) comes first in the loader's search order, that one is called with QuaZip's
+// differently laid-out state and every bundle open crashes. The top CMakeLists.txt links --as-needed so
+// it cannot; this checks the binary the tests run is linked that way.
+TEST(QuaZipLinking, UnzipFunctionsResolveToQuaZipsOwnCopy) {
+  void* symbol = dlsym(RTLD_DEFAULT, "unzGoToFirstFile");
+  ASSERT_NE(symbol, nullptr);
+  Dl_info info{};
+  ASSERT_NE(dladdr(symbol, &info), 0);
+  EXPECT_NE(std::string(info.dli_fname).find("quazip"), std::string::npos)
+      << "unzGoToFirstFile comes from " << info.dli_fname << ", not from libquazip";
 }
 
 TEST_F(HostileBundles, SymbolicLinkEntryIsRefused) {
