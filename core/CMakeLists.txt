@@ -16,3 +16,7 @@ target_link_libraries(catlas_core
   PUBLIC nlohmann_json::nlohmann_json
   PRIVATE PkgConfig::MUPARSER PkgConfig::FCL yaml-cpp assimp::assimp)
 target_compile_definitions(catlas_core PUBLIC CATLAS_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
+# io/assimp_assert.cpp replaces assimp's aborting assertion handler. Nothing calls it by name from our
+# code, so the linker would leave that member of the static library out; --undefined pulls it into every
+# program that links catlas_core, ahead of libassimp's own definition.
+target_link_options(catlas_core INTERFACE "LINKER:--undefined=_ZN6Assimp17aiAssertViolationEPKcS1_i")

@@ -136,7 +136,7 @@ TriangleMesh readMeshFile(const std::string& path, const MeshReadOptions& option
   try {
     scene = importer.ReadFile(path, aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
                                         aiProcess_SortByPType | aiProcess_PreTransformVertices);
-  } catch (const std::exception& e) {
+  } catch (const std::exception& e) {  // also AssimpAssertion (assimp_assert.h): an assertion inside assimp
     throw InputError(where, std::string("cannot read the mesh: ") + e.what());
   }
   if (!scene) throw InputError(where, std::string("cannot read the mesh: ") + importer.GetErrorString());

@@ -105,7 +105,14 @@ bool exportStateScene(const ObjectTessellation& a, const Pose& poseA, const Obje
     scene.mRootNode->mChildren[i] = node;
   }
   Assimp::Exporter exporter;
-  if (exporter.Export(&scene, formatId(format), path) != aiReturn_SUCCESS) {
+  aiReturn written = aiReturn_FAILURE;
+  try {
+    written = exporter.Export(&scene, formatId(format), path);
+  } catch (const std::exception& e) {  // AssimpAssertion (assimp_assert.h) or assimp's own exceptions
+    *error = path + ": cannot export: " + e.what();
+    return false;
+  }
+  if (written != aiReturn_SUCCESS) {
     *error = path + ": cannot export: " + exporter.GetErrorString();
     return false;
   }

@@ -6,8 +6,11 @@
 
 #include <chrono>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 
 #include "contact/analyse.h"
+#include "io/assimp_assert.h"
 #include "io/mesh_import.h"
 #include "mesh_fixtures.h"
 #include "test_helpers.h"
@@ -309,6 +312,19 @@ TEST(MeshImport, CorruptIndicesAndLyingHeadersAreInputErrors) {
                 "4000000000 vertices");
 }
 
+
+// fuzz_mesh found this PLY (its first byte picks the format): a face list that makes assimp's
+// TriangulateProcess fail its own assertion, which in Debian's assimp calls abort(). io/assimp_assert.cpp
+// turns the assertion into an exception, so the file is refused like any other malformed mesh.
+TEST(MeshImport, AnAssertionInsideAssimpIsAnInputErrorNotAnAbort) {
+  ASSERT_TRUE(assimpAssertionsAreExceptions()) << "this program calls libassimp's aborting aiAssertViolation";
+  std::ifstream in(std::string(CATLAS_SAMPLES_DIR) + "/../tests/fuzz/regressions/mesh/ply-triangulate-assert-abort",
+                   std::ios::binary);
+  ASSERT_TRUE(in) << "the regression input is missing";
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_EQ(bytes[0], '\x02');  // .ply
+  expectRefused(test::writeText("triangulate_assert.ply", bytes.substr(1)), "assimp's internal check failed");
+}
 
 TEST(MeshImport, SceneWithAMeshCubeOnASlabGivesOnePlaneContact) {
   const Scene s = test::loadSample("mesh_cube_on_slab");
