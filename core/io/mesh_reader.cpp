@@ -18,6 +18,9 @@
 namespace catlas {
 namespace {
 
+// The largest coordinate a mesh vertex may have, after scaling (see readMeshFile).
+constexpr double kMaxCoordinate = 1e9;
+
 std::string lowerExtension(const std::string& path) {
   std::string e = std::filesystem::path(path).extension().string();
   std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
@@ -152,6 +155,11 @@ TriangleMesh readMeshFile(const std::string& path, const MeshReadOptions& option
       const aiVector3D& v = mesh->mVertices[i];
       const Vec3 p = options.scale * Vec3(v.x, v.y, v.z);
       if (!p.allFinite()) throw InputError(where, "vertex " + std::to_string(i) + " has a coordinate that is not a finite number");
+      // Far beyond any object this tool can reason about (ε is relative to the object's size; a model
+      // in metres or millimetres is well inside), and where squared distances would overflow.
+      if (p.lpNorm<Eigen::Infinity>() > kMaxCoordinate)
+        throw InputError(where, "vertex " + std::to_string(i) + " lies " + std::to_string(p.lpNorm<Eigen::Infinity>()) +
+                                    " from the origin: more than the " + std::to_string(kMaxCoordinate) + " a mesh may span");
       points.push_back(p);
     }
     for (unsigned f = 0; f < mesh->mNumFaces; ++f) {

@@ -1,5 +1,6 @@
 #include "mesh/triangle_mesh.h"
 
+#include <algorithm>
 #include <cmath>
 #include <deque>
 #include <sstream>
@@ -19,7 +20,8 @@ std::string fmt(const Vec3& p) {
 
 struct CellHash {
   size_t operator()(const std::array<long long, 3>& c) const {
-    return size_t(c[0] * 73856093LL) ^ size_t(c[1] * 19349663LL) ^ size_t(c[2] * 83492791LL);
+    // Unsigned arithmetic: it wraps where the signed products of far cells would overflow.
+    return size_t(c[0]) * 73856093u ^ size_t(c[1]) * 19349663u ^ size_t(c[2]) * 83492791u;
   }
 };
 
@@ -28,6 +30,13 @@ struct EdgeUse {
   int triangle;
   bool forward;
 };
+
+// The grid cell of one coordinate. Clamped so that an absurd coordinate (a fuzzer found 3e300) cannot
+// overflow the integer; clamped points share the edge cell, where the distance test still decides.
+long long gridCell(double x, double cell) {
+  constexpr double kLimit = 4.0e18;  // below 2^63, with room for the neighbour offsets
+  return (long long)std::clamp(std::floor(x / cell), -kLimit, kLimit);
+}
 
 }  // namespace
 
@@ -58,8 +67,7 @@ TriangleMesh weldVertices(const std::vector<Vec3>& points, const std::vector<std
   const double cell = std::max(tolerance, 1e-300);
   for (size_t i = 0; i < points.size(); ++i) {
     const Vec3& p = points[i];
-    const std::array<long long, 3> c{(long long)std::floor(p.x() / cell), (long long)std::floor(p.y() / cell),
-                                     (long long)std::floor(p.z() / cell)};
+    const std::array<long long, 3> c{gridCell(p.x(), cell), gridCell(p.y(), cell), gridCell(p.z(), cell)};
     int found = -1;
     // A point within tolerance lies in this cell or one of its 26 neighbours.
     for (int dx = -1; dx <= 1 && found < 0; ++dx)

@@ -12,6 +12,7 @@
 #include "contact/analyse.h"
 #include "io/assimp_assert.h"
 #include "io/mesh_import.h"
+#include "mesh/triangle_mesh.h"
 #include "mesh_fixtures.h"
 #include "test_helpers.h"
 
@@ -324,6 +325,17 @@ TEST(MeshImport, AnAssertionInsideAssimpIsAnInputErrorNotAnAbort) {
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   ASSERT_EQ(bytes[0], '\x02');  // .ply
   expectRefused(test::writeText("triangulate_assert.ply", bytes.substr(1)), "assimp's internal check failed");
+}
+
+// fuzz_mesh found a PLY with a coordinate of 3e300: finite, but its weld-grid cell overflowed a long
+// long. Such a mesh is refused by size; the weld grid itself clamps (a mesh of merely large numbers, far
+// apart in cells, still welds).
+TEST(MeshImport, AbsurdCoordinatesAreRefusedAndHugeOnesStillWeld) {
+  MeshData m = test::tetrahedronMesh();
+  m.points[3] = {0, 0, 3e30};  // a float in the PLY; 3e300 would read as infinity
+  expectRefused(test::writeText("absurd.ply", test::ply(m)), "more than the");
+  const std::vector<Vec3> points{{0, 0, 0}, {1e300, 0, 0}, {0, 1, 0}, {1e300, 0, 0}};
+  EXPECT_EQ(weldVertices(points, {{0, 1, 2}, {0, 3, 2}}, 1e-9).vertices.size(), 3u);
 }
 
 TEST(MeshImport, SceneWithAMeshCubeOnASlabGivesOnePlaneContact) {
