@@ -104,7 +104,9 @@ void MainWindow::createAutosave() {
           [this](const QString& m) { statusBar()->showMessage(tr("Autosave failed: %1").arg(m)); });
   // Every authoring edit is an undo command: the stack's index moving is "the project changed".
   connect(undoStack_, &QUndoStack::indexChanged, this, [this] {
-    if (doc_) autosave_->markDirty();
+    if (!doc_) return;
+    autosave_->markDirty();
+    setModified(true);
   });
 }
 
@@ -139,6 +141,7 @@ bool MainWindow::offerRecovery(RecoveryChoice choice) {
   recovered_ = true;
   autosave_->adopt();
   autosave_->markDirty();  // unsaved work: it stays recoverable until it is saved
+  setModified(true);
   updateTitle();
   statusBar()->showMessage(tr("Recovered the autosaved project: save it (Ctrl+S) to keep it"));
   return true;
@@ -212,7 +215,7 @@ void MainWindow::createActions() {
   fitGraphAction_->setShortcut(QKeySequence(Qt::SHIFT | Qt::Key_F));
   connect(fitGraphAction_, &QAction::triggered, graphView_, &GraphView::fitGraph);
   screenshotAction_ = new QAction(tr("Save &screenshot\u2026"), this);
-  screenshotAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
+  screenshotAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_P));  // Ctrl+Shift+S is Save as
   connect(screenshotAction_, &QAction::triggered, this, &MainWindow::saveScreenshotDialog);
   quitAction_ = new QAction(tr("&Quit"), this);
   quitAction_->setShortcut(QKeySequence::Quit);
@@ -223,7 +226,8 @@ void MainWindow::createMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   file->addAction(openAction_);
   file->addAction(openGraphAction_);
-  file->addAction(tr("Save &project bundle\u2026"), QKeySequence::Save, this, &MainWindow::saveBundleDialog);
+  file->addAction(tr("&Save project"), QKeySequence::Save, this, &MainWindow::saveBundleInPlace);
+  file->addAction(tr("Save project &as\u2026"), QKeySequence::SaveAs, this, &MainWindow::saveBundleDialog);
   recentMenu_ = file->addMenu(tr("Open &recent"));
   file->addSeparator();
   QMenu* exportMenu = file->addMenu(tr("&Export"));
@@ -350,6 +354,10 @@ void MainWindow::restoreSettings() {
 }
 
 void MainWindow::closeEvent(QCloseEvent* e) {
+  if (!confirmUnsavedChanges(tr("quitting"))) {
+    e->ignore();
+    return;
+  }
   runner_->cancel();
   autosave_->discard();  // a clean exit: nothing to recover
   QSettings settings;
@@ -369,6 +377,7 @@ void MainWindow::reportError(const QString& title, const QString& message) {
 // ---- scenes -------------------------------------------------------------------------------------
 
 void MainWindow::openSceneDialog() {
+  if (!confirmUnsavedChanges(tr("opening another scene"))) return;
   const QString dir = QFileInfo(QSettings().value(kRecentKey).toStringList().value(0)).absolutePath();
   const QString path = QFileDialog::getOpenFileName(this, tr("Open scene or project"), dir,
                                                     tr("Scenes and projects (*.yaml *.yml *.catlas)"));
@@ -446,6 +455,8 @@ bool MainWindow::openBundle(const QString& path) {
   if (!recovering_) {
     addRecentFile(QFileInfo(path).absoluteFilePath());
     autosave_->markClean();  // just opened: the bundle itself is the saved state
+    bundlePath_ = QFileInfo(path).absoluteFilePath();
+    setModified(false);
   }
   updateTitle();
   statusBar()->showMessage(tr("Opened project %1").arg(path), 5000);
@@ -491,6 +502,8 @@ bool MainWindow::saveBundle(const QString& path) {
   QSettings().setValue(kLastSaveKey, QDateTime::currentDateTime());
   autosave_->markClean();  // the saved bundle is newer than anything the autosave holds
   recovered_ = false;
+  bundlePath_ = QFileInfo(path).absoluteFilePath();
+  setModified(false);
   updateTitle();
   statusBar()->showMessage(tr("Saved project %1").arg(path), 5000);
   return true;
@@ -505,6 +518,7 @@ void MainWindow::setDocument(std::shared_ptr<SceneDocument> doc, std::vector<See
   parameters_ = doc_->generationParameters();
   stepSizeDock_->setCurrentSettings(parameters_);
   recovered_ = false;
+  bundlePath_.clear();  // openBundle sets it again once the bundle's scene is open
   graph_.reset();
   graphPath_.clear();
   motionDock_->clear();
@@ -519,6 +533,7 @@ void MainWindow::setDocument(std::shared_ptr<SceneDocument> doc, std::vector<See
   refreshSeeds();
   showInitialState();
   stateView_->fitView();
+  setModified(false);
   updateTitle();
   if (!recovering_) autosave_->markClean();  // a freshly opened scene has nothing to recover
 }
@@ -552,7 +567,9 @@ void MainWindow::rebuildRecentMenu() {
   const QStringList files = QSettings().value(kRecentKey).toStringList();
   for (const QString& f : files)
     recentMenu_->addAction(QFileInfo(f).dir().dirName() + QLatin1Char('/') + QFileInfo(f).fileName(), this,
-                           [this, f] { openScene(f); });
+                           [this, f] {
+                             if (confirmUnsavedChanges(tr("opening another scene"))) openScene(f);
+                           });
   recentMenu_->setEnabled(!files.isEmpty());
 }
 
@@ -615,7 +632,32 @@ void MainWindow::updateTitle() {
   if (doc_) title += QStringLiteral(" \u2014 ") + QString::fromStdString(doc_->scene().name);
   if (graph_) title += graph_->partial ? tr(" \u2014 partial graph") : tr(" \u2014 %1 states").arg(graph_->states.size());
   if (recovered_) title += tr(" (recovered, not saved)");
-  setWindowTitle(title);
+  setWindowTitle(title + QStringLiteral("[*]"));  // Qt shows the "*" while the window is modified
+}
+
+void MainWindow::setModified(bool modified) {
+  modified_ = modified;
+  setWindowModified(modified);
+}
+
+bool MainWindow::confirmUnsavedChanges(const QString& beforeWhat) {
+  if (!doc_ || !modified_) return true;
+  const auto answer = QMessageBox::question(
+      this, tr("Unsaved changes"),
+      tr("The project has changes not saved in a bundle (seeds, settings, review marks or a generated graph).\n"
+         "Save them before %1?").arg(beforeWhat),
+      QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+  if (answer == QMessageBox::Discard) return true;
+  if (answer != QMessageBox::Save) return false;
+  QString path = bundlePath_;
+  if (path.isEmpty())
+    path = QFileDialog::getSaveFileName(this, tr("Save project bundle"), QString(), tr("Contact Atlas projects (*.catlas)"));
+  return !path.isEmpty() && saveBundle(path);  // a failed save is reported and keeps the work open
+}
+
+void MainWindow::saveBundleInPlace() {
+  if (bundlePath_.isEmpty()) saveBundleDialog();
+  else saveBundle(bundlePath_);
 }
 
 QString MainWindow::liveCfText() const { return cfLabel_->text(); }
@@ -879,6 +921,7 @@ void MainWindow::onGenerationFinished(const GraphSnapshot& snapshot) {
   pendingSnapshot_ = {};
   showGraph(snapshot.graph);
   autosave_->markDirty();  // a generated graph is work worth recovering
+  setModified(true);
   updateProgressLabel(snapshot.progress);
   const QString how = graph_->partial ? tr("cancelled: partial graph") : tr("done");
   progressLabel_->setText(progressLabel_->text() + QStringLiteral(" \u2014 ") + how);

@@ -92,6 +92,15 @@ class MainWindow : public QMainWindow {
   // Puts measured steps into the generation settings (undoable).
   void applyMeasuredSteps(double angularStep, double parametricStep);
   StepSizeDock* stepSizeDock() const { return stepSizeDock_; }
+  // Unsaved work: any authoring edit, a recovered project or a finished generation since the project
+  // was opened or saved as a bundle. The title then carries "*".
+  bool hasUnsavedChanges() const { return modified_; }
+  // Before work is thrown away (quitting, opening another scene): nothing to do when there are no
+  // unsaved changes; otherwise asks Save / Discard / Cancel. Save writes the open bundle (or asks where).
+  // True when the caller may go on.
+  bool confirmUnsavedChanges(const QString& beforeWhat);
+  // The bundle the project was opened from or last saved to (Save writes there); empty for a scene.
+  QString bundlePath() const { return bundlePath_; }
   void setErrorReporting(ErrorReporting mode) { errorReporting_ = mode; }
   QString lastError() const { return lastError_; }
 
@@ -159,6 +168,8 @@ class MainWindow : public QMainWindow {
   void setGenerating(bool running);
   void updateProgressLabel(const GenerationProgress& p);
   void updateTitle();
+  void setModified(bool modified);
+  void saveBundleInPlace();
   ProjectSnapshot projectSnapshot() const;
   void createAutosave();
   void applyProjectSettings(const BundleContents& contents, const QString& bundle);
@@ -178,6 +189,8 @@ class MainWindow : public QMainWindow {
   Autosave* autosave_ = nullptr;
   bool recovering_ = false;  // opening the autosave: it must not be deleted as "another project opened"
   bool recovered_ = false;   // the shown project came from the autosave and is not saved yet
+  bool modified_ = false;    // see hasUnsavedChanges()
+  QString bundlePath_;
   ErrorReporting errorReporting_ = ErrorReporting::Dialog;
   QString lastError_;
 

@@ -61,6 +61,7 @@ class ProjectTests : public QObject {
   void autosaveFollowsEditsAndRecoversAfterCrash();
   void explicitSaveSupersedesAutosave();
   void cleanCloseDeletesAutosave();
+  void unsavedChangesAreOfferedBeforeQuitting();
   void askDialogLaterKeepsAutosave();
   void recoveryChoiceFromCommandLineAndEnvironment();
   void screenshotRunRecoversWithOption();
@@ -237,8 +238,56 @@ void ProjectTests::cleanCloseDeletesAutosave() {
   addEdgeSeed();
   QVERIFY(window_->autosave()->saveNow());
   QVERIFY(QFileInfo::exists(window_->autosave()->path()));
+  MessageBoxCatcher catcher;  // "Save changes?": Discard
+  catcher.answer = QMessageBox::Discard;
+  catcher.arm();
   QVERIFY(window_->close());
+  QVERIFY(catcher.seen);
   QVERIFY(!QFileInfo::exists(window_->autosave()->path()));
+}
+
+// Quitting with edits not in a bundle asks Save / Discard / Cancel; Cancel keeps the window, Save writes
+// the open bundle first; a project without edits closes without asking.
+void ProjectTests::unsavedChangesAreOfferedBeforeQuitting() {
+  QVERIFY(window_->openScene(samplePath(QStringLiteral("sphere_on_slab"))));
+  QVERIFY(!window_->hasUnsavedChanges());
+  addEdgeSeed();
+  QVERIFY(window_->hasUnsavedChanges());
+  QVERIFY(window_->isWindowModified());
+  QVERIFY(window_->windowTitle().contains(QStringLiteral("[*]")));  // Qt's placeholder for the "*"
+
+  MessageBoxCatcher cancel;
+  cancel.answer = QMessageBox::Cancel;
+  cancel.arm();
+  QVERIFY(!window_->close());
+  QVERIFY(cancel.seen);
+  QVERIFY2(cancel.text.contains(QStringLiteral("not saved")), qPrintable(cancel.text));
+  QVERIFY(window_->isVisible());
+  QVERIFY(window_->hasUnsavedChanges());
+
+  QTemporaryDir dir;
+  const QString bundle = dir.filePath(QStringLiteral("p.catlas"));
+  QVERIFY(window_->saveBundle(bundle));
+  QVERIFY(!window_->hasUnsavedChanges());
+  QCOMPARE(window_->bundlePath(), QFileInfo(bundle).absoluteFilePath());
+  const size_t seedsSaved = window_->seeds().size();
+  window_->undoStack()->undo();  // removes the edge seed again: an edit the bundle does not hold
+  QCOMPARE(window_->seeds().size(), seedsSaved - 1);
+  QVERIFY(window_->hasUnsavedChanges());
+  MessageBoxCatcher save;
+  save.answer = QMessageBox::Save;
+  save.arm();
+  QVERIFY(window_->close());
+  QVERIFY(save.seen);
+
+  newWindow();
+  QVERIFY(window_->openBundle(bundle));
+  QCOMPARE(window_->seeds().size(), seedsSaved - 1);  // what the window held when it closed
+  QVERIFY(!window_->hasUnsavedChanges());  // just opened
+  MessageBoxCatcher none;
+  none.arm();
+  QVERIFY(window_->close());
+  QVERIFY(!none.seen);
 }
 
 void ProjectTests::askDialogLaterKeepsAutosave() {

@@ -3,6 +3,7 @@
 // catcher that closes the next message box (so a test can assert on a dialog without blocking).
 #include <QApplication>
 #include <QFile>
+#include <QAbstractButton>
 #include <QMessageBox>
 #include <QPushButton>
 #include <QTemporaryDir>
@@ -40,21 +41,25 @@ inline QPushButton* buttonNamed(QWidget* parent, const QString& text) {
   return nullptr;
 }
 
-// Closes the next message box that appears and records its text.
+// Closes the next message box that appears and records its text. Polling stops when the catcher goes
+// out of scope (its timers belong to `guard`), so a catcher that saw no box cannot take a later one.
 struct MessageBoxCatcher {
   QString text;
   bool seen = false;
+  QMessageBox::StandardButton answer = QMessageBox::NoButton;  // the button to press; none: just close the box
+  QObject guard;
   void arm() {
-    QTimer::singleShot(50, [this] { poll(); });
+    QTimer::singleShot(50, &guard, [this] { poll(); });
   }
   void poll() {
     if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget())) {
       text = box->text();
       seen = true;
-      box->done(QMessageBox::Ok);
+      if (QAbstractButton* button = box->button(answer)) button->click();
+      else box->done(QMessageBox::Ok);
       return;
     }
-    QTimer::singleShot(50, [this] { poll(); });
+    QTimer::singleShot(50, &guard, [this] { poll(); });
   }
 };
 
