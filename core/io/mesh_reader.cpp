@@ -81,10 +81,14 @@ void preScan(const std::string& path, const std::string& ext, std::size_t limit)
   } else if (ext == ".ply") {
     // "element vertex N" and "element face N" in the header (the same in ASCII and binary PLY). A header
     // must end with "end_header": assimp 5.2's PLY reader runs for minutes on one that does not (found
-    // by fuzz_mesh: a 210-byte file), so such a file is refused here.
-    bool ended = false;
+    // by fuzz_mesh: a 210-byte file), and on one whose "end_header" runs into the data ("end_header0 0",
+    // a 193-byte file), so the line must be exactly that; a header without vertex and face elements is
+    // no mesh either.
+    bool ended = false, hasVertices = false, hasFaces = false;
     for (std::string line; std::getline(in, line);) {
       if (line.rfind("end_header", 0) == 0) {
+        if (line.find_first_not_of(" \t\r", 10) != std::string::npos)
+          throw InputError({path, 0, "", ""}, "not a PLY mesh: text after 'end_header' on its line");
         ended = true;
         break;
       }
@@ -92,10 +96,14 @@ void preScan(const std::string& path, const std::string& ext, std::size_t limit)
       std::string a, b;
       long long n = -1;
       if (!(ls >> a >> b >> n) || a != "element" || n < 0) continue;
+      hasFaces |= b == "face";
+      hasVertices |= b == "vertex";
       if (b == "face" && std::size_t(n) > limit) tooBig(path, std::size_t(n), false, limit);
       if (b == "vertex" && std::size_t(n) > maxVertices) tooManyVertices(path, std::size_t(n), false, limit);
     }
     if (!ended) throw InputError({path, 0, "", ""}, "not a PLY mesh: its header has no 'end_header' line");
+    if (!hasVertices || !hasFaces)
+      throw InputError({path, 0, "", ""}, "not a PLY mesh: its header declares no 'element vertex' or no 'element face'");
   } else if (ext == ".off") {
     // "nv nf ne" on the first line with numbers (after "OFF", possibly on the same line; # comments).
     for (std::string line; std::getline(in, line);) {

@@ -308,6 +308,14 @@ TEST(MeshImport, CorruptIndicesAndLyingHeadersAreInputErrors) {
   EXPECT_EQ(loadMeshObject(test::writeText("bad_index.off", test::off(m)), "A").faces.size(), 4u);
   // Headers promising far more than the file holds are refused from the header, before assimp reserves.
   expectRefused(test::writeText("liar.off", "OFF\n4000000000 4 0\n0 0 0\n"), "4000000000 vertices");
+  // fuzz_mesh: assimp's PLY reader hangs when "end_header" runs into the data; and no vertex element.
+  expectRefused(test::writeText("header_runs_on.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                                                      "element face 1\nproperty list uchar int vertex_indices\n"
+                                                      "end_header0 0\n0 1 0\n"),
+                "text after 'end_header'");
+  expectRefused(test::writeText("no_vertices.ply", "ply\nformat ascii 1.0\nelement face 1\n"
+                                                   "property list uchar int vertex_indices\nend_header\n3 0 1 2\n"),
+                "no 'element vertex'");
   expectRefused(test::writeText("liar.ply", "ply\nformat ascii 1.0\nelement vertex 4000000000\nproperty float x\n"
                                             "element face 4\nproperty list uchar int vertex_indices\nend_header\n"),
                 "4000000000 vertices");
