@@ -1,5 +1,8 @@
 #include "main_window.h"
 
+#include "contact/appendix_a.h"
+#include "contact/realise.h"
+
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
@@ -22,6 +25,7 @@
 #include <iostream>
 
 #include "cf_labels.h"
+#include "contact/appendix_a.h"
 #include "contact/realise.h"
 #include "graph_export.h"
 #include "graph_path.h"
@@ -253,6 +257,13 @@ void MainWindow::createMenus() {
   redo->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)});
   edit->addAction(undo);
   edit->addAction(redo);
+  edit->addSeparator();
+  // Seed picking by hand (the 3D view: Ctrl+drag moves A, Ctrl+Shift+drag turns it, Ctrl+wheel pushes it).
+  keepContactsAction_ = edit->addAction(tr("&Keep contacts while moving A"));
+  keepContactsAction_->setCheckable(true);
+  keepContactsAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_K));
+  edit->addAction(tr("&Snap picked elements into contact"), QKeySequence(Qt::CTRL | Qt::Key_J), this,
+                  &MainWindow::snapPickedIntoContact);
   QMenu* graph = menuBar()->addMenu(tr("&Graph"));
   graph->addAction(generateAction_);
   graph->addAction(cancelAction_);
@@ -332,6 +343,7 @@ void MainWindow::connectViews() {
   });
   connect(sceneDock_, &SceneDock::elementActivated, this, [this](const QString& d) { statusBar()->showMessage(d); });
   connect(seedsDock_, &SeedsDock::seedActivated, this, &MainWindow::showSeed);
+  connect(stateView_, &StateView3D::poseDragRequested, this, &MainWindow::moveAByHand);
   connect(seedsDock_, &SeedsDock::addShownStateRequested, this, &MainWindow::addShownStateAsSeed);
   connect(seedsDock_, &SeedsDock::addTypedCfRequested, this, &MainWindow::addTypedSeed);
   connect(seedsDock_, &SeedsDock::removeRequested, this, &MainWindow::removeSeed);
@@ -810,6 +822,65 @@ bool MainWindow::showSeed(int index) {
 // ---- seeds ---------------------------------------------------------------------------------------
 
 void MainWindow::refreshSeeds() { seedsDock_->setSeeds(seeds_, doc_.get()); }
+
+// ---- moving A by hand (seed picking) ---------------------------------------------------------------
+
+void MainWindow::setKeepContactsWhileMoving(bool keep) { keepContactsAction_->setChecked(keep); }
+
+bool MainWindow::moveAByHand(const Pose& proposed) {
+  if (!doc_ || !proposed.matrix().allFinite()) return false;
+  motionDock_->pause();  // a playing motion would take the view back
+  const Analysis& shown = stateView_->currentAnalysis();
+  ShownState state{tr("moved by hand"), -1, std::nullopt, -1, proposed, {}};
+  if (keepContactsAction_->isChecked() && !shown.cf.empty() && !shown.penetration) {
+    RealiseOptions once;  // a projection onto the shown CF's configurations, from the proposed pose
+    once.starts = 1;
+    once.iterations = 40;
+    const RealiseResult kept = realise(doc_->model(), shown.cf, proposed, once);
+    if (!kept.ok) {
+      statusBar()->showMessage(tr("A cannot move there and keep %1").arg(canonicalCfText(shown.cf, doc_->a(), doc_->b())), 3000);
+      return false;
+    }
+    state.title = tr("moved by hand, contacts kept");
+    state.recordedCf = shown.cf;
+    state.pose = kept.pose;
+    state.analysis = kept.analysis;
+  } else {
+    state.analysis = doc_->analyseAt(proposed);
+  }
+  showShownState(state);
+  return true;
+}
+
+bool MainWindow::snapPickedIntoContact() {
+  if (!doc_) return false;
+  const std::optional<ElementRef> ea = stateView_->pickedOnA(), eb = stateView_->pickedOnB();
+  if (!ea || !eb) {
+    reportError(tr("Cannot snap"), tr("pick an element of A and an element of B first (click them in the 3D view)"));
+    return false;
+  }
+  const Analysis& shown = stateView_->currentAnalysis();
+  ContactFormation base = shown.penetration ? ContactFormation() : shown.cf;
+  const std::string pair = doc_->a().elementName(*ea) + " and " + doc_->b().elementName(*eb);
+  const std::vector<ContactType> types = possibleTypes(doc_->a(), *ea, doc_->b(), *eb);
+  if (types.empty()) {
+    reportError(tr("Cannot snap"), tr("App. A allows no contact between %1").arg(QString::fromStdString(pair)));
+    return false;
+  }
+  for (const ContactType type : types) {  // App. A's order: the most general contact first
+    ContactFormation cf = base;
+    cf.add(PrincipalContact{*ea, *eb, type});
+    RealiseResult r = realise(doc_->model(), cf, stateView_->currentPose());
+    // Nothing else to keep: A may go wherever that contact is possible (e.g. round to a side face).
+    if (!r.ok && base.empty()) r = realiseAnywhere(doc_->model(), cf);
+    if (!r.ok) continue;
+    showShownState({tr("snapped"), -1, cf, -1, r.pose, r.analysis});
+    return true;
+  }
+  reportError(tr("Cannot snap"), tr("no pose near the shown one puts %1 into contact while keeping %2")
+                                     .arg(QString::fromStdString(pair), canonicalCfText(base, doc_->a(), doc_->b())));
+  return false;
+}
 
 void MainWindow::addShownStateAsSeed() {
   if (!doc_) return;

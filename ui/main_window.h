@@ -71,6 +71,14 @@ class MainWindow : public QMainWindow {
   // Shows a graph of this scene (a finished generation's, or one read from a file).
   void showGraph(std::shared_ptr<const ContactGraph> graph);
   bool showSeed(int index);
+  // Seed picking by hand. moveAByHand shows A at the proposed pose (the 3D view's Ctrl+drag) with its
+  // live CF; with "keep contacts" on, the pose is first pulled back onto the shown CF (realise from the
+  // proposed pose), and a move that cannot keep it is refused (false). snapPickedIntoContact adds a PC
+  // between the elements last picked on A and on B to the shown contacts (the first type App. A allows
+  // that realises from the shown pose) and shows the pose found; false, with the reason, otherwise.
+  bool moveAByHand(const Pose& proposed);
+  void setKeepContactsWhileMoving(bool keep);
+  bool snapPickedIntoContact();
   // Plays the arc's recorded transition motion in the 3D view (the Motion dock's play / pause / scrub).
   bool playArc(int arcIndex);
   // Shortest path (fewest arcs, arcs usable both ways) from start to goal: highlighted in the graph
@@ -211,6 +219,7 @@ class MainWindow : public QMainWindow {
   QMenu* recentMenu_ = nullptr;
   QMenu* viewMenu_ = nullptr;
   QAction* openAction_ = nullptr;
+  QAction* keepContactsAction_ = nullptr;
   QAction* openGraphAction_ = nullptr;
   QAction* generateAction_ = nullptr;
   QAction* cancelAction_ = nullptr;

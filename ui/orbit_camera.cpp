@@ -27,6 +27,15 @@ void OrbitCamera::pan(float dxPixels, float dyPixels, const QSize& viewport) {
   target_ += (-dxPixels * right + dyPixels * up) * unitsPerPixel;
 }
 
+void OrbitCamera::dragAxes(const QSize& viewport, QVector3D& right, QVector3D& up, QVector3D& forward,
+                           float& unitsPerPixel) const {
+  const QMatrix4x4 v = view();
+  right = QVector3D(v(0, 0), v(0, 1), v(0, 2));
+  up = QVector3D(v(1, 0), v(1, 1), v(1, 2));
+  forward = -QVector3D(v(2, 0), v(2, 1), v(2, 2));  // the view looks down its -z
+  unitsPerPixel = viewHeightAtTarget() / float(std::max(viewport.height(), 1));
+}
+
 void OrbitCamera::zoom(float wheelSteps) {
   distance_ = std::clamp(distance_ * std::pow(0.85f, wheelSteps), radius_ * 0.05f, radius_ * 200.f);
 }

@@ -19,6 +19,8 @@ class OrbitCamera {
   QMatrix4x4 projection(float aspect) const;
   QVector3D eye() const;
   QMatrix4x4 rotationOnly() const;  // the view's rotation, for the axes frame
+  // The view's right, up and forward axes and the length of one pixel at the target (moving A by hand).
+  void dragAxes(const QSize& viewport, QVector3D& right, QVector3D& up, QVector3D& forward, float& unitsPerPixel) const;
 
  private:
   float viewHeightAtTarget() const;

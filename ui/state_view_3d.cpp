@@ -94,6 +94,8 @@ void StateView3D::setDocument(std::shared_ptr<const SceneDocument> doc) {
   analysis_ = {};
   pose_ = Pose::Identity();
   picked_.reset();
+  pickedA_.reset();
+  pickedB_.reset();
   lastPick_.clear();
   objectsDirty_ = contactsDirty_ = pickedDirty_ = true;
   fitView();
@@ -260,6 +262,7 @@ std::optional<PickHit> StateView3D::pickAt(const QPointF& widgetPosition) {
     picked_ = PickedElement{hit->ofA, hit->ref, {}};
     if (hit->ref.kind == ElementKind::Vertex) picked_->vertexPosition = toQt(o.vertices[size_t(hit->ref.index)].position);
     lastPick_ = QString::fromStdString(describeElement(o, hit->ref));
+    (hit->ofA ? pickedA_ : pickedB_) = hit->ref;
   }
   pickedDirty_ = true;
   update();
@@ -276,6 +279,13 @@ void StateView3D::mouseMoveEvent(QMouseEvent* e) {
   const QPointF delta = e->position() - lastMousePosition_;
   lastMousePosition_ = e->position();
   if ((e->position() - pressPosition_).manhattanLength() > 3) dragged_ = true;
+  if (doc_ && (e->buttons() & Qt::LeftButton) && (e->modifiers() & Qt::ControlModifier)) {  // move A by hand
+    const Pose proposed = (e->modifiers() & Qt::ShiftModifier)
+                              ? rotatedByDrag(pose_, centreOfA(), dragFrame(), delta.x(), delta.y())
+                              : translatedByDrag(pose_, dragFrame(), delta.x(), delta.y());
+    Q_EMIT poseDragRequested(proposed);
+    return;
+  }
   const bool panning = (e->buttons() & Qt::MiddleButton) ||
                        ((e->buttons() & Qt::LeftButton) && (e->modifiers() & Qt::ShiftModifier));
   if (panning) camera_.pan(float(delta.x()), float(delta.y()), size());
@@ -290,10 +300,25 @@ void StateView3D::mouseReleaseEvent(QMouseEvent* e) {
 }
 
 void StateView3D::wheelEvent(QWheelEvent* e) {
+  if (doc_ && (e->modifiers() & Qt::ControlModifier)) {  // move A along the view, 1/50 of its size a notch
+    const double step = (doc_->a().boxMax - doc_->a().boxMin).norm() / 50;
+    Q_EMIT poseDragRequested(pushedAlongView(pose_, dragFrame(), -e->angleDelta().y() / 120.0, step));
+    return;
+  }
   camera_.zoom(float(e->angleDelta().y()) / 120.f);
   cameraFitted_ = false;
   update();
 }
+
+DragFrame StateView3D::dragFrame() const {
+  QVector3D right, up, forward;
+  float unitsPerPixel = 0;
+  camera_.dragAxes(size(), right, up, forward, unitsPerPixel);
+  const auto vec = [](const QVector3D& q) { return Vec3(q.x(), q.y(), q.z()); };
+  return {vec(right), vec(up), vec(forward), double(unitsPerPixel)};
+}
+
+Vec3 StateView3D::centreOfA() const { return pose_ * Vec3((doc_->a().boxMin + doc_->a().boxMax) / 2); }
 
 void StateView3D::keyPressEvent(QKeyEvent* e) {
   if (e->key() == Qt::Key_F) fitView();

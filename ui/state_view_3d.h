@@ -2,6 +2,9 @@
 // The 3D state view: both objects (core's tessellation) shaded and semi-transparent with solid edges,
 // the contacts of the shown state highlighted and labelled with their PCs, orbit (left drag), pan
 // (middle or shift+left drag), zoom (wheel), fit (F), an axes frame, and click-picking of elements.
+// Moving A by hand (seed picking): Ctrl+left drag moves A in the view plane, Ctrl+Shift+left drag turns
+// it about its centre, Ctrl+wheel moves it along the view; the view proposes the pose (poseDragRequested)
+// and the window decides where A goes.
 #include <QOpenGLFunctions_3_3_Core>
 #include <QOpenGLWidget>
 #include <memory>
@@ -11,6 +14,7 @@
 #include "element_picker.h"
 #include "gl_scene_renderer.h"
 #include "orbit_camera.h"
+#include "pose_drag.h"
 #include "scene_document.h"
 
 namespace catlas::ui {
@@ -32,12 +36,16 @@ class StateView3D : public QOpenGLWidget, protected QOpenGLFunctions_3_3_Core {
   QString graphicsError() const { return glError_; }
   // Picks the element under a widget position (as a click does) and reports it.
   std::optional<PickHit> pickAt(const QPointF& widgetPosition);
+  // The last element picked on A and on B (each click on an object replaces that object's pick).
+  std::optional<ElementRef> pickedOnA() const { return pickedA_; }
+  std::optional<ElementRef> pickedOnB() const { return pickedB_; }
 
  public Q_SLOTS:
   void fitView();
 
  Q_SIGNALS:
   void elementPicked(const QString& description);
+  void poseDragRequested(const Pose& proposed);
 
  protected:
   void initializeGL() override;
@@ -59,6 +67,8 @@ class StateView3D : public QOpenGLWidget, protected QOpenGLFunctions_3_3_Core {
   void paintAxesFrame(QPainter& painter);
   void paintTitle(QPainter& painter);
   void releaseGl();
+  DragFrame dragFrame() const;
+  Vec3 centreOfA() const;  // of A's bounding box, in B's frame at the shown pose
 
   std::shared_ptr<const SceneDocument> doc_;
   Pose pose_ = Pose::Identity();
@@ -70,6 +80,7 @@ class StateView3D : public QOpenGLWidget, protected QOpenGLFunctions_3_3_Core {
   bool glReady_ = false, objectsDirty_ = false, contactsDirty_ = false, pickedDirty_ = false;
   QPointF pressPosition_, lastMousePosition_;
   bool dragged_ = false;
+  std::optional<ElementRef> pickedA_, pickedB_;
   bool cameraFitted_ = true;  // refit on resize until the user moves the camera
 };
 

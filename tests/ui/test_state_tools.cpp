@@ -1,5 +1,7 @@
 // GUI tests of the tools that work on the shown state: File > Export > State as glTF / OBJ, and the
-// Step size dock (Sec. 4.6: measure, table, proposal, Apply as an undoable settings edit).
+// Step size dock (Sec. 4.6: measure, table, proposal, Apply as an undoable settings edit), and seed
+// picking by hand: moving A with Ctrl+drag (free, or keeping the shown contacts) and snapping picked
+// elements into contact.
 #include <QFileInfo>
 #include <QLabel>
 #include <QPushButton>
@@ -10,7 +12,9 @@
 #include <cmath>
 #include <memory>
 
+#include "contact/contact_formation.h"
 #include "gui_session.h"
+#include "pose_drag.h"
 #include "main_window.h"
 #include "state_view_3d.h"
 #include "step_size_dock.h"
@@ -30,6 +34,9 @@ class StateToolsTests : public QObject {
   void badExportNameIsReported();
   void stepSizeDockMeasuresAndAppliesUndoably();
   void stepSizeNeedsAContactState();
+  void dragMathFollowsTheCamera();
+  void ctrlDragMovesAFreelyOrKeepingContacts();
+  void snapPutsPickedElementsIntoContact();
 
  private:
   std::unique_ptr<MainWindow> window_;
@@ -114,6 +121,93 @@ void StateToolsTests::stepSizeNeedsAContactState() {
   catcher.arm();
   QVERIFY(!window_->measureStepSizes());
   QVERIFY(catcher.seen && catcher.text.contains(QStringLiteral("not a contact state")));
+}
+
+void StateToolsTests::dragMathFollowsTheCamera() {
+  const DragFrame frame{Vec3::UnitX(), Vec3::UnitZ(), Vec3::UnitY(), 0.01};
+  const Pose start = poseFromVector({1, 2, 3, 0, 0, 0});
+  const Pose moved = translatedByDrag(start, frame, 10, 20);  // right 10 px, down 20 px
+  QVERIFY((moved.translation() - Vec3(1.1, 2, 2.8)).norm() < 1e-12);
+  QVERIFY((pushedAlongView(start, frame, 2, 0.5).translation() - Vec3(1, 3, 3)).norm() < 1e-12);
+  const Vec3 pivot(1, 2, 4);
+  const Pose turned = rotatedByDrag(start, pivot, frame, 180, 0);  // 90 degrees about the view's up (z)
+  QVERIFY(std::abs((turned.translation() - pivot).norm() - (start.translation() - pivot).norm()) < 1e-12);
+  QVERIFY((turned.linear() * Vec3::UnitX() - Vec3::UnitY()).norm() < 1e-9);
+}
+
+namespace {
+// A Ctrl+left drag in the 3D view, as the mouse makes it.
+void ctrlDrag(QWidget* view, QPoint from, QPoint to, Qt::KeyboardModifiers extra = {}) {
+  const Qt::KeyboardModifiers mods = Qt::ControlModifier | extra;
+  QTest::mousePress(view, Qt::LeftButton, mods, from);
+  for (int k = 1; k <= 4; ++k) {
+    const QPointF at = QPointF(from) + (QPointF(to - from) * k) / 4.0;
+    QMouseEvent move(QEvent::MouseMove, at, view->mapToGlobal(at), Qt::NoButton, Qt::LeftButton, mods);
+    QApplication::sendEvent(view, &move);
+  }
+  QTest::mouseRelease(view, Qt::LeftButton, mods, to);
+}
+}  // namespace
+
+void StateToolsTests::ctrlDragMovesAFreelyOrKeepingContacts() {
+  QVERIFY(window_->openScene(samplePath(QStringLiteral("sphere_on_slab"))));
+  QVERIFY(window_->showSeed(0));  // the sphere resting on the slab: {(fA0-P-fB0,1)}
+  StateView3D* view = window_->stateView();
+  const ContactFormation resting = view->currentAnalysis().cf;
+  QCOMPARE(view->currentCfText(), QStringLiteral("{(fA0-P-fB0,1)}"));
+  const Pose before = view->currentPose();
+  const QPoint c = view->rect().center();
+
+  window_->setKeepContactsWhileMoving(false);
+  ctrlDrag(view, c, c + QPoint(0, -60));  // up the screen: the sphere lifts off the slab
+  QVERIFY((view->currentPose().translation() - before.translation()).norm() > 1e-3);
+  QVERIFY(view->currentPose().translation().z() > before.translation().z());
+  QCOMPARE(view->currentCfText(), QStringLiteral("{}"));
+  QVERIFY(window_->liveCfText().contains(QStringLiteral("{}")));
+
+  QVERIFY(window_->showSeed(0));
+  window_->setKeepContactsWhileMoving(true);
+  ctrlDrag(view, c, c + QPoint(70, -60));  // the same lift, with contacts kept: the sphere slides instead
+  const Pose slid = view->currentPose();
+  QVERIFY((slid.translation() - before.translation()).norm() > 1e-3);
+  QVERIFY(std::abs(slid.translation().z() - before.translation().z()) < 1e-3);
+  QVERIFY(view->currentAnalysis().cf == resting);
+  QVERIFY(!view->currentAnalysis().penetration);
+  QVERIFY(window_->liveCfText().contains(QStringLiteral("fA0-P-fB0")));
+  ctrlDrag(view, c, c + QPoint(40, 0), Qt::ShiftModifier);  // Ctrl+Shift: turn it, still resting
+  QVERIFY((view->currentPose().linear() - slid.linear()).norm() > 1e-3);
+  QVERIFY(view->currentAnalysis().cf == resting);
+  window_->setKeepContactsWhileMoving(false);
+}
+
+void StateToolsTests::snapPutsPickedElementsIntoContact() {
+  QVERIFY(window_->openScene(samplePath(QStringLiteral("sphere_on_slab"))));
+  QVERIFY(window_->showSeed(0));
+  StateView3D* view = window_->stateView();
+  QVERIFY(window_->moveAByHand(poseFromVector({0.5, 0.3, 2.5, 0, 0, 0})));  // floating well above the slab
+  QCOMPARE(view->currentCfText(), QStringLiteral("{}"));
+  MessageBoxCatcher nothingPicked;
+  nothingPicked.arm();
+  QVERIFY(!window_->snapPickedIntoContact());
+  QVERIFY(nothingPicked.seen && nothingPicked.text.contains(QStringLiteral("pick an element")));
+  // Click over the view until the sphere and the slab have each been picked, as a user would.
+  view->fitView();  // both objects in view
+  // The slab's top face (fB0) for B: snapping to one of its bottom edges from above has no answer
+  // near the shown pose, and the window then says so in a dialog.
+  const Object& slab = window_->document()->b();
+  const auto bothPicked = [&] { return view->pickedOnA() && view->pickedOnB() && slab.elementName(*view->pickedOnB()) == "fB0"; };
+  for (int y = 10; y < view->height() && !bothPicked(); y += 20)
+    for (int x = 10; x < view->width() && !bothPicked(); x += 20) view->pickAt(QPointF(x, y));
+  QVERIFY(bothPicked());
+  MessageBoxCatcher failure;  // a failed snap reports in a dialog: never wait on it
+  failure.arm();
+  QVERIFY2(window_->snapPickedIntoContact(), qPrintable(failure.text));
+  const Analysis& snapped = view->currentAnalysis();
+  QVERIFY(!snapped.penetration);
+  QCOMPARE(snapped.cf.card(), 1);
+  const PrincipalContact& pc = snapped.cf.entries().front().first;
+  QVERIFY(pc.a == *view->pickedOnA());
+  QVERIFY(pc.b == *view->pickedOnB());
 }
 
 int runStateToolsTests(int argc, char** argv) {
