@@ -11,6 +11,11 @@
 #include <stdexcept>
 #include <string>
 
+namespace Assimp {
+// assimp's name and signature (its ai_assert.h declares it only in debug builds of assimp).
+void aiAssertViolation(const char* failedExpression, const char* file, int line);
+}  // namespace Assimp
+
 namespace catlas {
 
 class AssimpAssertion : public std::runtime_error {

@@ -124,6 +124,24 @@ void preScan(const std::string& path, const std::string& ext, std::size_t limit)
   }
 }
 
+// Every face of the file as read, before assimp's post-processing touches it: at least one index, each
+// naming a vertex of its mesh.
+void checkRawFaces(const aiScene& scene, const InputLocation& where) {
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+    const aiMesh* mesh = scene.mMeshes[m];
+    if (!mesh || (mesh->mNumFaces > 0 && !mesh->mFaces)) throw InputError(where, "mesh " + std::to_string(m) + " is empty or corrupt");
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+      const aiFace& face = mesh->mFaces[f];
+      if (face.mNumIndices == 0 || !face.mIndices)
+        throw InputError(where, "face " + std::to_string(f) + " has no vertex indices");
+      for (unsigned k = 0; k < face.mNumIndices; ++k)
+        if (face.mIndices[k] >= mesh->mNumVertices)
+          throw InputError(where, "face " + std::to_string(f) + " names vertex " + std::to_string(face.mIndices[k]) +
+                                      " of " + std::to_string(mesh->mNumVertices));
+    }
+  }
+}
+
 }  // namespace
 
 bool isMeshPath(const std::string& path) {
@@ -143,10 +161,19 @@ TriangleMesh readMeshFile(const std::string& path, const MeshReadOptions& option
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   // ValidateDataStructure checks every index against its mesh's vertex count (a corrupt file must not
   // make us read outside the arrays); allocation failures inside assimp are reported the same way.
+  // The file is read raw first and its faces checked here: assimp 5.2's post-processing steps crash
+  // (SIGBUS) on a face with no indices, which its PLY reader makes of a malformed face line and which
+  // ValidateDataStructure lets through (found by fuzz_mesh).
   const aiScene* scene = nullptr;
   try {
-    scene = importer.ReadFile(path, aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                                        aiProcess_SortByPType | aiProcess_PreTransformVertices);
+    scene = importer.ReadFile(path, 0);
+    if (scene) checkRawFaces(*scene, where);
+    if (scene)
+      scene = importer.ApplyPostProcessing(aiProcess_ValidateDataStructure | aiProcess_Triangulate |
+                                           aiProcess_JoinIdenticalVertices | aiProcess_SortByPType |
+                                           aiProcess_PreTransformVertices);
+  } catch (const InputError&) {
+    throw;
   } catch (const std::exception& e) {  // also AssimpAssertion (assimp_assert.h): an assertion inside assimp
     throw InputError(where, std::string("cannot read the mesh: ") + e.what());
   }

@@ -316,23 +316,32 @@ TEST(MeshImport, CorruptIndicesAndLyingHeadersAreInputErrors) {
   expectRefused(test::writeText("no_vertices.ply", "ply\nformat ascii 1.0\nelement face 1\n"
                                                    "property list uchar int vertex_indices\nend_header\n3 0 1 2\n"),
                 "no 'element vertex'");
+  // fuzz_mesh: a face line "8 0 3 2" that ends early leaves assimp's PLY reader with a face of no
+  // indices, on which its post-processing crashed (SIGBUS): refused from the raw faces.
+  expectRefused(test::writeText("empty_face.ply", "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\n"
+                                                  "property float y\nproperty float z\nelement face 3\n"
+                                                  "property list uchar int vertex_indices\nend_header\n"
+                                                  "0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n8 0 3 2\n\xd1\xdf?1 2 3\n"),
+                "has no vertex indices");
   expectRefused(test::writeText("liar.ply", "ply\nformat ascii 1.0\nelement vertex 4000000000\nproperty float x\n"
                                             "element face 4\nproperty list uchar int vertex_indices\nend_header\n"),
                 "4000000000 vertices");
 }
 
 
-// fuzz_mesh found this PLY (its first byte picks the format): a face list that makes assimp's
-// TriangulateProcess fail its own assertion, which in Debian's assimp calls abort(). io/assimp_assert.cpp
-// turns the assertion into an exception, so the file is refused like any other malformed mesh.
+// fuzz_mesh found this PLY (its first byte picks the format): a face list that made assimp's
+// TriangulateProcess fail its own assertion, which in Debian's assimp calls abort(). The raw-face check
+// now refuses it before post-processing; io/assimp_assert.cpp stays as the net for any other assertion:
+// the symbol assimp calls (through the dynamic symbol table) is ours, and it throws.
 TEST(MeshImport, AnAssertionInsideAssimpIsAnInputErrorNotAnAbort) {
   ASSERT_TRUE(assimpAssertionsAreExceptions()) << "this program calls libassimp's aborting aiAssertViolation";
+  EXPECT_THROW(Assimp::aiAssertViolation("numOut != pMesh->mNumFaces", "TriangulateProcess.cpp", 238), AssimpAssertion);
   std::ifstream in(std::string(CATLAS_SAMPLES_DIR) + "/../tests/fuzz/regressions/mesh/ply-triangulate-assert-abort",
                    std::ios::binary);
   ASSERT_TRUE(in) << "the regression input is missing";
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   ASSERT_EQ(bytes[0], '\x02');  // .ply
-  expectRefused(test::writeText("triangulate_assert.ply", bytes.substr(1)), "assimp's internal check failed");
+  expectRefused(test::writeText("triangulate_assert.ply", bytes.substr(1)), "has no vertex indices");
 }
 
 // fuzz_mesh found a PLY with a coordinate of 3e300: finite, but its weld-grid cell overflowed a long
