@@ -1,9 +1,5 @@
 #include "io/mesh_reader.h"
 
-#include <assimp/Importer.hpp>
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
-
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -13,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "io/assimp_isolated.h"
 #include "io/input_error.h"
 
 namespace catlas {
@@ -124,24 +121,6 @@ void preScan(const std::string& path, const std::string& ext, std::size_t limit)
   }
 }
 
-// Every face of the file as read, before assimp's post-processing touches it: at least one index, each
-// naming a vertex of its mesh.
-void checkRawFaces(const aiScene& scene, const InputLocation& where) {
-  for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
-    const aiMesh* mesh = scene.mMeshes[m];
-    if (!mesh || (mesh->mNumFaces > 0 && !mesh->mFaces)) throw InputError(where, "mesh " + std::to_string(m) + " is empty or corrupt");
-    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
-      const aiFace& face = mesh->mFaces[f];
-      if (face.mNumIndices == 0 || !face.mIndices)
-        throw InputError(where, "face " + std::to_string(f) + " has no vertex indices");
-      for (unsigned k = 0; k < face.mNumIndices; ++k)
-        if (face.mIndices[k] >= mesh->mNumVertices)
-          throw InputError(where, "face " + std::to_string(f) + " names vertex " + std::to_string(face.mIndices[k]) +
-                                      " of " + std::to_string(mesh->mNumVertices));
-    }
-  }
-}
-
 }  // namespace
 
 bool isMeshPath(const std::string& path) {
@@ -155,57 +134,31 @@ TriangleMesh readMeshFile(const std::string& path, const MeshReadOptions& option
     throw InputError(where, "not a mesh file name (expected .stl, .obj, .ply, .off, .gltf or .glb)");
   if (!(options.scale > 0) || !std::isfinite(options.scale)) throw InputError(where, "scale must be a positive number");
   preScan(path, lowerExtension(path), options.maxTriangles);
-  Assimp::Importer importer;
-  // Only triangles are wanted: points and lines are dropped, polygons triangulated, the node hierarchy
-  // (glTF, OBJ groups) flattened into world coordinates.
-  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-  // ValidateDataStructure checks every index against its mesh's vertex count (a corrupt file must not
-  // make us read outside the arrays); allocation failures inside assimp are reported the same way.
-  // The file is read raw first and its faces checked here: assimp 5.2's post-processing steps crash
-  // (SIGBUS) on a face with no indices, which its PLY reader makes of a malformed face line and which
-  // ValidateDataStructure lets through (found by fuzz_mesh).
-  const aiScene* scene = nullptr;
-  try {
-    scene = importer.ReadFile(path, 0);
-    if (scene) checkRawFaces(*scene, where);
-    if (scene)
-      scene = importer.ApplyPostProcessing(aiProcess_ValidateDataStructure | aiProcess_Triangulate |
-                                           aiProcess_JoinIdenticalVertices | aiProcess_SortByPType |
-                                           aiProcess_PreTransformVertices);
-  } catch (const InputError&) {
-    throw;
-  } catch (const std::exception& e) {  // also AssimpAssertion (assimp_assert.h): an assertion inside assimp
-    throw InputError(where, std::string("cannot read the mesh: ") + e.what());
-  }
-  if (!scene) throw InputError(where, std::string("cannot read the mesh: ") + importer.GetErrorString());
-  std::size_t total = 0;
-  for (unsigned m = 0; m < scene->mNumMeshes; ++m) total += scene->mMeshes[m]->mNumFaces;
-  if (total > options.maxTriangles) tooBig(path, total, false, options.maxTriangles);
+  // assimp runs in a child process (assimp_isolated.h): a crash or hang inside it is an InputError here.
+  const AssimpTriangles read = readTrianglesWithAssimp(path, options.maxTriangles);
+  if (read.triangles.size() > options.maxTriangles) tooBig(path, read.triangles.size(), false, options.maxTriangles);
   std::vector<Vec3> points;
+  points.reserve(read.vertices.size());
+  for (std::size_t i = 0; i < read.vertices.size(); ++i) {
+    const auto& v = read.vertices[i];
+    const Vec3 p = options.scale * Vec3(v[0], v[1], v[2]);
+    if (!p.allFinite()) throw InputError(where, "vertex " + std::to_string(i) + " has a coordinate that is not a finite number");
+    // Far beyond any object this tool can reason about (ε is relative to the object's size; a model
+    // in metres or millimetres is well inside), and where squared distances would overflow.
+    if (p.lpNorm<Eigen::Infinity>() > kMaxCoordinate)
+      throw InputError(where, "vertex " + std::to_string(i) + " lies " + std::to_string(p.lpNorm<Eigen::Infinity>()) +
+                                  " from the origin: more than the " + std::to_string(kMaxCoordinate) + " a mesh may span");
+    points.push_back(p);
+  }
   std::vector<std::array<int, 3>> triangles;
-  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
-    const aiMesh* mesh = scene->mMeshes[m];
-    const int base = int(points.size());
-    for (unsigned i = 0; i < mesh->mNumVertices; ++i) {
-      const aiVector3D& v = mesh->mVertices[i];
-      const Vec3 p = options.scale * Vec3(v.x, v.y, v.z);
-      if (!p.allFinite()) throw InputError(where, "vertex " + std::to_string(i) + " has a coordinate that is not a finite number");
-      // Far beyond any object this tool can reason about (ε is relative to the object's size; a model
-      // in metres or millimetres is well inside), and where squared distances would overflow.
-      if (p.lpNorm<Eigen::Infinity>() > kMaxCoordinate)
-        throw InputError(where, "vertex " + std::to_string(i) + " lies " + std::to_string(p.lpNorm<Eigen::Infinity>()) +
-                                    " from the origin: more than the " + std::to_string(kMaxCoordinate) + " a mesh may span");
-      points.push_back(p);
-    }
-    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
-      const aiFace& face = mesh->mFaces[f];
-      if (face.mNumIndices != 3) continue;
-      for (unsigned k = 0; k < 3; ++k)
-        if (face.mIndices[k] >= mesh->mNumVertices)
-          throw InputError(where, "face " + std::to_string(f) + " uses vertex " + std::to_string(face.mIndices[k]) +
-                                      ", but the mesh has only " + std::to_string(mesh->mNumVertices));
-      triangles.push_back({base + int(face.mIndices[0]), base + int(face.mIndices[1]), base + int(face.mIndices[2])});
-    }
+  triangles.reserve(read.triangles.size());
+  for (std::size_t f = 0; f < read.triangles.size(); ++f) {
+    const auto& t = read.triangles[f];
+    for (const uint32_t k : t)
+      if (k >= points.size())
+        throw InputError(where, "triangle " + std::to_string(f) + " uses vertex " + std::to_string(k) + ", but the mesh has only " +
+                                    std::to_string(points.size()));
+    triangles.push_back({int(t[0]), int(t[1]), int(t[2])});
   }
   if (triangles.empty()) throw InputError(where, "the file holds no triangles (is it a mesh?)");
   Vec3 lo = points.front(), hi = points.front();

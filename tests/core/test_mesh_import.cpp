@@ -2,6 +2,7 @@
 // (coplanar triangles merged), straight edges and vertices derived by the B-rep builder; bad meshes are
 // refused with a message naming the file, and over-limit meshes before anything big is allocated.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 
 #include <chrono>
@@ -11,6 +12,7 @@
 
 #include "contact/analyse.h"
 #include "io/assimp_assert.h"
+#include "io/assimp_isolated.h"
 #include "io/mesh_import.h"
 #include "mesh/triangle_mesh.h"
 #include "mesh_fixtures.h"
@@ -342,6 +344,29 @@ TEST(MeshImport, AnAssertionInsideAssimpIsAnInputErrorNotAnAbort) {
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   ASSERT_EQ(bytes[0], '\x02');  // .ply
   expectRefused(test::writeText("triangulate_assert.ply", bytes.substr(1)), "has no vertex indices");
+}
+
+// fuzz_mesh found an OFF file that crashes assimp's OFF reader itself (SIGSEGV, Release too). assimp
+// runs in a child process (io/assimp_isolated.h): the crash is an InputError naming the file and the
+// signal, and this process goes on. A reader that never returns (here: a FIFO nobody writes, which
+// blocks the open) is killed at the timeout.
+TEST(MeshImport, ACrashOrHangInsideAssimpIsAnInputError) {
+  std::ifstream in(std::string(CATLAS_SAMPLES_DIR) + "/../tests/fuzz/regressions/mesh/off-reader-segv", std::ios::binary);
+  ASSERT_TRUE(in) << "the regression input is missing";
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_EQ(bytes[0], '\x03');  // .off
+  expectRefused(test::writeText("segv.off", bytes.substr(1)), "assimp crashed reading it (signal 11");
+  const std::string fifo = test::meshDir() + "/blocked.off";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    readTrianglesWithAssimp(fifo, 100, std::chrono::milliseconds(300));
+    FAIL() << "a FIFO was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("did not finish reading it"), std::string::npos) << e.what();
+  }
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(10));
+  EXPECT_EQ(loadMeshObject(test::writeText("after.stl", test::asciiStl(test::cubeMesh())), "A").faces.size(), 6u);
 }
 
 // fuzz_mesh found a PLY with a coordinate of 3e300: finite, but its weld-grid cell overflowed a long
