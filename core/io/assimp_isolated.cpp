@@ -125,6 +125,7 @@ AssimpTriangles decode(const std::string& bytes, const InputLocation& where) {
   if (bytes.empty()) throw bad();
   std::size_t at = 1;
   const auto take = [&](void* out, std::size_t n) {
+    if (n == 0) return;  // an empty array's data() may be null, which memcpy must not see
     if (bytes.size() - at < n) throw bad();
     std::memcpy(out, bytes.data() + at, n);
     at += n;
