@@ -11,6 +11,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QIcon>
+#include <QInputDialog>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -32,6 +33,7 @@
 #include "graph_view.h"
 #include "io/graph_json.h"
 #include "io/input_error.h"
+#include "io/mesh_import.h"
 #include "motion_dock.h"
 #include "plan_dock.h"
 #include "project_bundle.h"
@@ -230,6 +232,7 @@ void MainWindow::createMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   file->addAction(openAction_);
   file->addAction(openGraphAction_);
+  file->addAction(tr("&Import mesh as object\u2026"), this, &MainWindow::importMeshDialog);
   file->addAction(tr("&Save project"), QKeySequence::Save, this, &MainWindow::saveBundleInPlace);
   file->addAction(tr("Save project &as\u2026"), QKeySequence::SaveAs, this, &MainWindow::saveBundleDialog);
   recentMenu_ = file->addMenu(tr("Open &recent"));
@@ -394,6 +397,35 @@ void MainWindow::openSceneDialog() {
   const QString path = QFileDialog::getOpenFileName(this, tr("Open scene or project"), dir,
                                                     tr("Scenes and projects (*.yaml *.yml *.catlas)"));
   if (!path.isEmpty()) openScene(path);
+}
+
+void MainWindow::importMeshDialog() {
+  const QString mesh = QFileDialog::getOpenFileName(this, tr("Import mesh as object"), QString(),
+                                                    tr("Meshes (*.stl *.obj *.ply *.off *.gltf *.glb)"));
+  if (mesh.isEmpty()) return;
+  bool chosen = false;
+  const QString role = QInputDialog::getItem(this, tr("Import mesh as object"), tr("Object role (element names fA\u2026 or fB\u2026):"),
+                                             {QStringLiteral("A"), QStringLiteral("B")}, 0, false, &chosen);
+  if (!chosen) return;
+  const QFileInfo info(mesh);
+  const QString out = QFileDialog::getSaveFileName(this, tr("Write object file"), info.dir().filePath(info.completeBaseName() + QStringLiteral(".yaml")),
+                                                   tr("Object files (*.yaml)"));
+  if (!out.isEmpty()) importMeshAsObject(mesh, out, role);
+}
+
+bool MainWindow::importMeshAsObject(const QString& meshPath, const QString& objectPath, const QString& role) {
+  try {
+    std::string summary;
+    const std::string yaml = meshObjectYaml(meshPath.toStdString(), role.toStdString(), {}, &summary);
+    writeFileAtomically(objectPath.toStdString(), yaml);
+    statusBar()->showMessage(tr("%1: %2; wrote %3").arg(meshPath, QString::fromStdString(summary), objectPath), 8000);
+    return true;
+  } catch (const InputError& e) {
+    reportError(tr("Cannot import mesh"), QString::fromStdString(e.what()));
+  } catch (const std::exception& e) {  // e.g. the object file cannot be written
+    reportError(tr("Cannot import mesh"), QStringLiteral("%1: %2").arg(objectPath, QString::fromStdString(e.what())));
+  }
+  return false;
 }
 
 void MainWindow::openGraphDialog() {

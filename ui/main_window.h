@@ -51,6 +51,10 @@ class MainWindow : public QMainWindow {
   // extracts into a private temporary folder; saving writes the bundle atomically.
   // Seeds and generation settings are kept in the bundle too (settings.json, project_settings.h).
   bool openBundle(const QString& path);
+  // File > Import mesh as object: a closed mesh (STL, OBJ, PLY, OFF, glTF) written as an object file
+  // (core's mesh import, as `catlas import-mesh`) that scene files can name; role "A" or "B" picks the
+  // element names (fA0 / fB0 ...). Errors are reported naming the file; false then.
+  bool importMeshAsObject(const QString& meshPath, const QString& objectPath, const QString& role);
   bool saveBundle(const QString& path);
   // Crash recovery (autosave.h): what to do with the autosave a dead session left. Ask shows a dialog
   // (Recover / Discard / Later); the others never block (tests, --screenshot, --recover / --no-recover).
@@ -146,6 +150,7 @@ class MainWindow : public QMainWindow {
 
   void openSceneDialog();
   void openGraphDialog();
+  void importMeshDialog();
   void saveBundleDialog();
   void addRecentFile(const QString& path);
   void rebuildRecentMenu();

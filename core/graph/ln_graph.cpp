@@ -149,7 +149,10 @@ struct Generation {
     settings.M = params.M;
     settings.N = params.N;
     settings.cancel = control ? &control->cancel : nullptr;
-    for (size_t k = 0; k < seeds.size() && !cancelled(); ++k) {
+    // The first seed is always added, however early a cancel comes: a partial graph holds at least the
+    // state it was asked to grow from (the cancel-anywhere test found a run cancelled before the loop
+    // began, under ASan's timing, that returned no state at all).
+    for (size_t k = 0; k < seeds.size() && (k == 0 || !cancelled()); ++k) {
       addSeed(seeds[k], int(k));
       while (head < queue.size() && !cancelled()) {
         const int i = queue[head++];

@@ -53,6 +53,22 @@ void expectConsistentPartialGraph(const Scene& s, const ContactModel& model, con
   EXPECT_EQ(back.arcs.size(), g.arcs.size());
 }
 
+// A cancel that comes before generation starts (found under ASan, where the random delay of 0 ms
+// landed first): the partial graph still holds the seed.
+TEST(CancelAnywhere, CancelledBeforeTheStartStillHoldsTheSeed) {
+  const Scene s = test::loadSample("sphere_on_slab");
+  const ContactModel model(s.a, s.b, s.tolerance);
+  GenerationControl control;
+  control.cancel = true;
+  const std::vector<SeedState> seeds{{parseContactFormation(s.seeds[0].cf, s.a, s.b), poseFromVector(*s.seeds[0].pose)}};
+  const ContactGraph g = generateGraph(model, seeds, GenerationParameters{}, &control);
+  EXPECT_TRUE(g.partial);
+  ASSERT_EQ(g.states.size(), 1u);
+  EXPECT_TRUE(g.states[0].seed);
+  EXPECT_TRUE(g.arcs.empty());
+  EXPECT_TRUE(verifyGraph(model, g).failures.empty());
+}
+
 // Delays spread over the first 1.2 s of a run: the sphere's seed expansion (8 hypotheses) and the
 // cube's (tipping about edges and vertices) both lie inside it, so cancels land in every phase.
 TEST(CancelAnywhere, HundredRandomCancelsLeaveVerifiablePartialGraphs) {

@@ -37,6 +37,7 @@ class StateToolsTests : public QObject {
   void dragMathFollowsTheCamera();
   void ctrlDragMovesAFreelyOrKeepingContacts();
   void snapPutsPickedElementsIntoContact();
+  void importsAMeshAsAnObjectFile();
 
  private:
   std::unique_ptr<MainWindow> window_;
@@ -208,6 +209,27 @@ void StateToolsTests::snapPutsPickedElementsIntoContact() {
   const PrincipalContact& pc = snapped.cf.entries().front().first;
   QVERIFY(pc.a == *view->pickedOnA());
   QVERIFY(pc.b == *view->pickedOnB());
+}
+
+// File > Import mesh as object: the sample cube mesh becomes an object file a scene can name; a file
+// that is no mesh gives the dialog naming it, and writes nothing.
+void StateToolsTests::importsAMeshAsAnObjectFile() {
+  QTemporaryDir dir;
+  const QString out = dir.filePath(QStringLiteral("cube.yaml"));
+  QVERIFY2(window_->importMeshAsObject(QStringLiteral(CATLAS_SAMPLES_DIR "/mesh_cube_on_slab/cube.stl"),
+                                       out, QStringLiteral("B")),
+           qPrintable(window_->lastError()));
+  const QByteArray yaml = readFile(out);
+  QVERIFY(yaml.contains("fB0"));
+  QVERIFY(yaml.contains("fB5"));
+  const QString bad = dir.filePath(QStringLiteral("bad.stl"));
+  writeFile(bad, "solid nothing\nendsolid\n");
+  MessageBoxCatcher catcher;
+  catcher.arm();
+  QVERIFY(!window_->importMeshAsObject(bad, dir.filePath(QStringLiteral("bad.yaml")), QStringLiteral("A")));
+  QVERIFY(catcher.seen);
+  QVERIFY2(catcher.text.contains(bad), qPrintable(catcher.text));
+  QVERIFY(!QFileInfo::exists(dir.filePath(QStringLiteral("bad.yaml"))));
 }
 
 int runStateToolsTests(int argc, char** argv) {
