@@ -79,7 +79,13 @@ StateView3D::StateView3D(QWidget* parent) : QOpenGLWidget(parent) {
   setMinimumSize(240, 200);
 }
 
-StateView3D::~StateView3D() { releaseGl(); }
+StateView3D::~StateView3D() {
+  // QOpenGLWidget's own destructor destroys the context, whose aboutToBeDestroyed would then call
+  // releaseGl on a StateView3D that no longer exists (UBSan in the sanitizer suite): release here, and
+  // cut the connection first.
+  if (QOpenGLContext* c = context()) disconnect(c, &QOpenGLContext::aboutToBeDestroyed, this, &StateView3D::releaseGl);
+  releaseGl();
+}
 
 void StateView3D::releaseGl() {
   if (!renderer_) return;

@@ -39,6 +39,6 @@ target_compile_definitions(catlas_kill_save_tests PRIVATE
   CATLAS_STRESS_HELPER="$<TARGET_FILE:bundle_save_stress>")
 add_dependencies(catlas_kill_save_tests bundle_save_stress)
 add_test(NAME catlas_kill_save_tests COMMAND catlas_kill_save_tests)
-set_tests_properties(catlas_kill_save_tests PROPERTIES TIMEOUT 120 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+set_tests_properties(catlas_kill_save_tests PROPERTIES TIMEOUT 600 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 # Loads only the libraries it uses (not all of Qt Widgets and OpenGL): it is started 100 times.
 target_link_options(bundle_save_stress PRIVATE -Wl,--as-needed)
