@@ -195,6 +195,10 @@ bool MainWindow::exportStateScene(const QString& path) {
 }
 
 MainWindow::~MainWindow() {
+  // The undo stack is a child: QWidget's destructor deletes it after this body, and ~QUndoStack clears
+  // itself, emitting indexChanged into a lambda that reads this window's members, gone by then (UBSan
+  // in the sanitizer suite). Nothing of this window may hear it.
+  undoStack_->disconnect(this);
   runner_->cancel();
   runner_->waitForFinished();
   stepSizeDock_->clear();  // a running measurement uses doc_'s model: wait before doc_ goes
