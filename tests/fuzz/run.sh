@@ -95,7 +95,7 @@ for t in $FUZZ_TARGETS; do
     -max_total_time="$SECONDS_PER_TARGET" -max_len=8192 -timeout=60 -rss_limit_mb=2048 \
     -artifact_prefix="$BUILD/findings/$t-" -print_final_stats=1 > "$log" 2>&1 || rc=$?
   ran=$((SECONDS - started))
-  execs="$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)"
+  execs="$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | tail -1 | grep -o '[0-9]*$' || echo 0)"
   cov="$(grep -oE 'cov: [0-9]+' "$log" | tail -1 | grep -oE '[0-9]+' || echo 0)"
   size="$(find "$corpus" -type f | wc -l)"
   result=ok
