@@ -6,8 +6,8 @@
 // assert "numOut != pMesh->mNumFaces" and kill the whole program (the GUI, with the user's unsaved work).
 // Assimp 5.2 has no hook to change that (setAiAssertHandler came in 5.3), but assimp calls its
 // `Assimp::aiAssertViolation` through the dynamic symbol table, so a definition in our program takes its
-// place (assimp_assert.cpp). Ours throws AssimpAssertion, which readMeshFile and exportState catch and
-// report as an error naming the file.
+// place (assimp_assert.cpp). Ours throws AssimpAssertion, which the mesh reader's child process
+// (assimp_isolated.cpp) and exportState catch and report as an error naming the file.
 #include <stdexcept>
 #include <string>
 

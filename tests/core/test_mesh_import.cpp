@@ -331,6 +331,13 @@ TEST(MeshImport, CorruptIndicesAndLyingHeadersAreInputErrors) {
 }
 
 
+// A fuzz_mesh regression input (tests/fuzz/regressions/mesh/), whole: its first byte picks the format
+// (fuzz_mesh.cpp). Empty when the file is missing.
+std::string meshRegressionInput(const std::string& name) {
+  std::ifstream in(std::string(CATLAS_SAMPLES_DIR) + "/../tests/fuzz/regressions/mesh/" + name, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
 // fuzz_mesh found this PLY (its first byte picks the format): a face list that made assimp's
 // TriangulateProcess fail its own assertion, which in Debian's assimp calls abort(). The raw-face check
 // now refuses it before post-processing; io/assimp_assert.cpp stays as the net for any other assertion:
@@ -338,10 +345,8 @@ TEST(MeshImport, CorruptIndicesAndLyingHeadersAreInputErrors) {
 TEST(MeshImport, AnAssertionInsideAssimpIsAnInputErrorNotAnAbort) {
   ASSERT_TRUE(assimpAssertionsAreExceptions()) << "this program calls libassimp's aborting aiAssertViolation";
   EXPECT_THROW(Assimp::aiAssertViolation("numOut != pMesh->mNumFaces", "TriangulateProcess.cpp", 238), AssimpAssertion);
-  std::ifstream in(std::string(CATLAS_SAMPLES_DIR) + "/../tests/fuzz/regressions/mesh/ply-triangulate-assert-abort",
-                   std::ios::binary);
-  ASSERT_TRUE(in) << "the regression input is missing";
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string bytes = meshRegressionInput("ply-triangulate-assert-abort");
+  ASSERT_FALSE(bytes.empty()) << "the regression input is missing";
   ASSERT_EQ(bytes[0], '\x02');  // .ply
   expectRefused(test::writeText("triangulate_assert.ply", bytes.substr(1)), "has no vertex indices");
 }
@@ -351,9 +356,8 @@ TEST(MeshImport, AnAssertionInsideAssimpIsAnInputErrorNotAnAbort) {
 // signal, and this process goes on. A reader that never returns (here: a FIFO nobody writes, which
 // blocks the open) is killed at the timeout.
 TEST(MeshImport, ACrashOrHangInsideAssimpIsAnInputError) {
-  std::ifstream in(std::string(CATLAS_SAMPLES_DIR) + "/../tests/fuzz/regressions/mesh/off-reader-segv", std::ios::binary);
-  ASSERT_TRUE(in) << "the regression input is missing";
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string bytes = meshRegressionInput("off-reader-segv");
+  ASSERT_FALSE(bytes.empty()) << "the regression input is missing";
   ASSERT_EQ(bytes[0], '\x03');  // .off
   expectRefused(test::writeText("segv.off", bytes.substr(1)), "assimp crashed reading it (signal 11");
   const std::string fifo = test::meshDir() + "/blocked.off";
