@@ -4,6 +4,10 @@ set(CMAKE_AUTOMOC ON)
 find_package(Qt6 REQUIRED COMPONENTS Test)
 add_executable(catlas_ui_tests test_main.cpp test_main_window.cpp test_project.cpp test_state_tools.cpp)
 target_link_libraries(catlas_ui_tests PRIVATE catlas_ui Qt6::Test)
+if(CATLAS_SANITIZE)
+  target_sources(catlas_ui_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/sanitize/keep_modules_loaded.cpp)
+  target_link_options(catlas_ui_tests PRIVATE LINKER:--export-dynamic-symbol=dlclose)
+endif()
 target_compile_definitions(catlas_ui_tests PRIVATE
   CATLAS_FIXTURES_DIR="${CMAKE_SOURCE_DIR}/tests/fixtures"
   CATLAS_UI_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
@@ -18,7 +22,8 @@ else()
   set_tests_properties(catlas_ui_tests PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
                        SKIP_REGULAR_EXPRESSION "SKIP   : MainWindowTests::initTestCase")
 endif()
-set_tests_properties(catlas_ui_tests PROPERTIES TIMEOUT 120)
+math(EXPR ui_timeout "120 * ${CATLAS_TEST_TIMEOUT_SCALE}")
+set_tests_properties(catlas_ui_tests PROPERTIES TIMEOUT ${ui_timeout})
 
 # Hostile bundles: no window needed (readBundle only), so a plain gtest without a display. QuaZip::QuaZip
 # is global once ui/ has found it (its config sets IMPORTED_GLOBAL; finding it again here would fail).
@@ -39,6 +44,10 @@ target_compile_definitions(catlas_kill_save_tests PRIVATE
   CATLAS_STRESS_HELPER="$<TARGET_FILE:bundle_save_stress>")
 add_dependencies(catlas_kill_save_tests bundle_save_stress)
 add_test(NAME catlas_kill_save_tests COMMAND catlas_kill_save_tests)
-set_tests_properties(catlas_kill_save_tests PROPERTIES TIMEOUT 600 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+math(EXPR kill_save_timeout "600 * ${CATLAS_TEST_TIMEOUT_SCALE}")
+# Qt Test ends any test function after QTEST_FUNCTION_TIMEOUT ms (default 300 s); ctest's limit is the one meant.
+math(EXPR kill_save_function_ms "${kill_save_timeout} * 1000")
+set_tests_properties(catlas_kill_save_tests PROPERTIES TIMEOUT ${kill_save_timeout}
+                     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QTEST_FUNCTION_TIMEOUT=${kill_save_function_ms}")
 # Loads only the libraries it uses (not all of Qt Widgets and OpenGL): it is started 100 times.
 target_link_options(bundle_save_stress PRIVATE -Wl,--as-needed)
