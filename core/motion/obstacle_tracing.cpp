@@ -35,6 +35,33 @@ Pose sideways(const Pose& p, const Pose& goal, const Analysis& an, int sense, co
 
 bool sameElement(const ElementRef& a, const ElementRef& b) { return a.kind == b.kind && a.index == b.index; }
 
+// The pose a fraction t of the way from a to b (translation linear, rotation by slerp).
+Pose between(const Pose& a, const Pose& b, double t) {
+  Pose p = Pose::Identity();
+  p.linear() = Eigen::Quaterniond(a.linear()).slerp(t, Eigen::Quaterniond(b.linear())).toRotationMatrix();
+  p.translation() = (1 - t) * a.translation() + t * b.translation();
+  return p;
+}
+
+// A step from `from` (compliant) to `to` ended inside B: the element of B that A ran into, found by
+// bisecting the step for the first pose with a contact outside keep. None when the overlap is with a
+// kept element only (the step left the CF's region: an edge of f_B, not an obstacle).
+ElementRef obstacleAlong(const ContactModel& m, const ContactFormation& keep, const Pose& from, const Pose& to) {
+  double lo = 0, hi = 1;
+  for (int it = 0; it < 16; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    const Analysis an = analyse(m, between(from, to, mid));
+    if (an.penetration) {
+      hi = mid;
+      continue;
+    }
+    const ElementRef hit = obstacleOf(an, keep);
+    if (hit.index >= 0) return hit;
+    lo = mid;
+  }
+  return {};
+}
+
 }  // namespace
 
 StepOutcome tryPossibleStepMotions(const TraceProblem& pb, const TracePoint& p, const Pose& to) {
@@ -57,7 +84,11 @@ StepOutcome tryPossibleStepMotions(const TraceProblem& pb, const TracePoint& p, 
     if (!q) q = projectOntoCF(m, pb.keep, target, &p.analysis, false);
     if (!q) continue;
     const Analysis an = analyse(m, *q);
-    if (an.penetration) continue;
+    if (an.penetration) {
+      // Ran into something: name it (once; the turned variants run into the same element).
+      if (out.obstacle.index < 0 && variant == 0) out.obstacle = obstacleAlong(m, pb.keep, p.pose, *q);
+      continue;
+    }
     if (an.cf == pb.target && !pb.connecting()) {
       out.reached = true;
       out.next = {*q, an};
@@ -175,18 +206,25 @@ TraceResult traceFrom(const TraceProblem& pb, const TracePoint& start) {
   TracePoint p = start;
   // Steps: N at most, and a few times the straight way's length (a trace that long has looped).
   int budget = std::min(pb.N, 20 + 4 * int(std::ceil(stepDistance(start.pose, pb.goal, pb.step))));
-  for (int round = 0; round < pb.M && budget > 0; ++round) {
+  // The loop bounds hold over the whole trace: m counts re-encounters of the first obstacle (after
+  // others), n collisions with it. Going round an obstacle of several faces is one trace, however
+  // many times FollowPath resumes in between.
+  ElementRef first;
+  int m = 1, n = 1;
+  for (int round = 0; budget > 0 && m < pb.M && n < pb.N; ++round) {
     StepOutcome s = followPath(pb, p, r.path, budget);
     if (s.reached) {
       r.reached = true;
       break;
     }
+    const int sense = round % 2 ? -1 : 1;
     if (s.obstacle.index < 0 && !s.ok) {
       // Blocked with no other contact: the edge of the CF_i region.
-      s = followEdge(pb, p, r.path, round % 2 ? -1 : 1, budget);
+      s = followEdge(pb, p, r.path, sense, budget);
     } else {
-      int m = 1, n = 1;
-      s = obstacleTrace(pb, p, r.path, s.obstacle, round % 2 ? -1 : 1, m, n, budget);
+      if (first.index < 0) first = s.obstacle;
+      else if (sameElement(s.obstacle, first)) ++m;
+      s = obstacleTrace(pb, p, r.path, first, sense, m, n, budget);
     }
     if (s.reached) {
       r.reached = true;

@@ -1,0 +1,199 @@
+// Obstacle tracing (Sec. 4.5, Alg. 2 and 3) on a hand-made obstacle: the unit sphere rolling on a
+// 10 x 10 slab (top face at z = 0) with a 1 x 1 x 2 post standing on its centre. A sphere touching
+// only the floor at (x, y) has its centre at (x, y, 1); it touches the post's west face (x = -0.5)
+// as well exactly at x = -1.5, |y| < 0.5. The straight way from (-2.5, 0) to (2.5, 0) is blocked by
+// the post, so every function of the tracer has a closed-form situation to be checked against.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "contact/analyse.h"
+#include "motion/obstacle_tracing.h"
+#include "test_helpers.h"
+
+namespace catlas {
+namespace {
+
+Pose sphereAt(double x, double y) {
+  Pose p = Pose::Identity();
+  p.translation() = Vec3(x, y, 1);
+  return p;
+}
+
+class ObstacleTracing : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    scene_ = new Scene(loadSceneFile(CATLAS_FIXTURES_DIR "/sphere_by_post.scene.yaml"));
+    model_ = new ContactModel(scene_->a, scene_->b, scene_->tolerance);
+  }
+  static void TearDownTestSuite() {
+    delete model_;
+    delete scene_;
+  }
+
+  TracePoint at(double x, double y) const { return {sphereAt(x, y), analyse(*model_, sphereAt(x, y))}; }
+  // The element of B the sphere touches at (x, y) besides the floor.
+  ElementRef touched(double x, double y) const {
+    const ElementRef floor = analyse(*model_, sphereAt(-2.5, 0)).regions.front().pc.b;
+    for (const ContactRegion& r : analyse(*model_, sphereAt(x, y)).regions)
+      if (!(r.pc.b == floor)) return r.pc.b;
+    return {};
+  }
+
+  // keep: the floor contact alone; goal: a pose with `target`.
+  TraceProblem problem(const ContactFormation& target, const Pose& goal) const {
+    TraceProblem pb;
+    pb.model = model_;
+    pb.keep = floorOnly();
+    pb.target = target;
+    pb.goal = goal;
+    pb.step.length = 0.2;  // coarser than the paper's steps: the situations here are metres wide
+    pb.step.angular = 3.14159265358979323846 / 24;
+    return pb;
+  }
+  ContactFormation floorOnly() const { return analyse(*model_, sphereAt(-2.5, 0)).cf; }
+
+  // Every pose of a path keeps the floor contact (alone, or with the target's contact at its end)
+  // and never penetrates.
+  void expectCompliant(const std::vector<Pose>& path, const ContactFormation& target) const {
+    for (size_t k = 0; k < path.size(); ++k) {
+      const Analysis an = analyse(*model_, path[k]);
+      EXPECT_FALSE(an.penetration) << "pose " << k;
+      EXPECT_TRUE(an.cf == floorOnly() || an.cf == target) << "pose " << k << ": " << an.cf.text(scene_->a, scene_->b);
+    }
+  }
+
+  static Scene* scene_;
+  static ContactModel* model_;
+};
+Scene* ObstacleTracing::scene_ = nullptr;
+ContactModel* ObstacleTracing::model_ = nullptr;
+
+TEST_F(ObstacleTracing, TheSceneIsAsDescribed) {
+  EXPECT_EQ(floorOnly().card(), 1);
+  EXPECT_EQ(analyse(*model_, sphereAt(-1.5, 0)).cf.card(), 2);  // floor and the post's west face
+  EXPECT_EQ(analyse(*model_, sphereAt(1.5, 0)).cf.card(), 2);   // floor and the east face
+  EXPECT_FALSE(touched(-1.5, 0) == touched(1.5, 0));
+  EXPECT_TRUE(analyse(*model_, sphereAt(-1.4, 0)).penetration);
+}
+
+TEST_F(ObstacleTracing, AFreeStepKeepsTheFloorContact) {
+  const TraceProblem pb = problem(floorOnly(), sphereAt(2.5, 0));
+  const StepOutcome s = tryPossibleStepMotions(pb, at(-2.5, 0), sphereAt(-2.3, 0));
+  ASSERT_TRUE(s.ok);
+  EXPECT_TRUE(s.next.analysis.cf == floorOnly());
+  EXPECT_NEAR(s.next.pose.translation().x(), -2.3, 1e-6);
+  EXPECT_NEAR(s.next.pose.translation().z(), 1.0, 1e-6);
+}
+
+TEST_F(ObstacleTracing, AStepIntoThePostNamesItAsTheObstacle) {
+  const TraceProblem pb = problem(floorOnly(), sphereAt(2.5, 0));
+  // From x = -1.6 a step of 0.2 would push 0.1 into the post: no variant keeps the floor alone.
+  const StepOutcome s = tryPossibleStepMotions(pb, at(-1.6, 0), sphereAt(-1.4, 0));
+  EXPECT_FALSE(s.ok);
+  EXPECT_FALSE(s.reached);
+  EXPECT_TRUE(s.obstacle == touched(-1.5, 0));
+}
+
+TEST_F(ObstacleTracing, AStepOntoTheTargetContactIsReached) {
+  const Analysis two = analyse(*model_, sphereAt(-1.5, 0));
+  const TraceProblem pb = problem(two.cf, sphereAt(-1.5, 0));
+  const StepOutcome s = tryPossibleStepMotions(pb, at(-1.7, 0), sphereAt(-1.5, 0));
+  ASSERT_TRUE(s.reached);
+  EXPECT_TRUE(s.next.analysis.cf == two.cf);
+}
+
+TEST_F(ObstacleTracing, FollowPathStopsAtThePost) {
+  const TraceProblem pb = problem(floorOnly(), sphereAt(2.5, 0));
+  TracePoint p = at(-2.5, 0);
+  std::vector<Pose> path;
+  int budget = 100;
+  const StepOutcome s = followPath(pb, p, path, budget);
+  EXPECT_FALSE(s.ok);
+  EXPECT_FALSE(s.reached);
+  EXPECT_TRUE(s.obstacle == touched(-1.5, 0));
+  ASSERT_FALSE(path.empty());
+  EXPECT_LT(p.pose.translation().x(), -1.5);       // stopped before the post
+  EXPECT_GT(p.pose.translation().x(), -1.5 - 0.2 - 1e-9);  // within a step of it
+  expectCompliant(path, floorOnly());
+}
+
+TEST_F(ObstacleTracing, FollowPathReachesAFreeGoal) {
+  // A CF-connectivity test (target == keep) on open floor ends within a step of the goal.
+  const TraceProblem pb = problem(floorOnly(), sphereAt(-2.5, 3));
+  TracePoint p = at(-2.5, 0);
+  std::vector<Pose> path;
+  int budget = 100;
+  const StepOutcome s = followPath(pb, p, path, budget);
+  EXPECT_TRUE(s.reached);
+  EXPECT_LE((p.pose.translation() - Vec3(-2.5, 3, 1)).norm(), 0.2 + 1e-6);
+  expectCompliant(path, floorOnly());
+}
+
+TEST_F(ObstacleTracing, ObstacleTraceStepsSidewaysAroundThePost) {
+  const TraceProblem pb = problem(floorOnly(), sphereAt(2.5, 0));
+  TracePoint p = at(-2.5, 0);
+  std::vector<Pose> path;
+  int budget = 100;
+  const StepOutcome blocked = followPath(pb, p, path, budget);
+  ASSERT_FALSE(blocked.ok);
+  int m = 1, n = 1;
+  const double y0 = p.pose.translation().y();
+  const StepOutcome s = obstacleTrace(pb, p, path, blocked.obstacle, +1, m, n, budget);
+  EXPECT_TRUE(s.ok);  // clear of the post: back to FollowPath
+  EXPECT_GT(std::abs(p.pose.translation().y() - y0), 0.2 - 1e-9);  // at least one sideways step
+  expectCompliant(path, floorOnly());
+}
+
+TEST_F(ObstacleTracing, TraceGoesAroundThePostToTheFarSide) {
+  // CF-connectivity from (-2.5, 0) to (2.5, 0): the floor-only region is connected around the post.
+  const TraceProblem pb = problem(floorOnly(), sphereAt(2.5, 0));
+  const TraceResult r = traceFrom(pb, at(-2.5, 0));
+  ASSERT_TRUE(r.reached);
+  EXPECT_LE((r.path.back().translation() - Vec3(2.5, 0, 1)).norm(), 0.2 + 1e-6);
+  // It went round: some pose is beside the post (|y| >= 1.5 where |x| < 0.5).
+  bool beside = false;
+  for (const Pose& q : r.path) beside |= std::abs(q.translation().x()) < 0.5 && std::abs(q.translation().y()) >= 1.5 - 1e-6;
+  EXPECT_TRUE(beside);
+  expectCompliant(r.path, floorOnly());
+}
+
+TEST_F(ObstacleTracing, TraceReachesTheFarFaceOfThePost) {
+  // The change to {floor, east face} (x = +0.5) from the west: blocked by the west face first.
+  const Analysis east = analyse(*model_, sphereAt(1.5, 0));
+  const TraceProblem pb = problem(east.cf, sphereAt(1.5, 0));
+  const TraceResult r = obstacleTracing(pb, at(-2.5, 0));
+  ASSERT_TRUE(r.reached);
+  EXPECT_TRUE(r.last.cf == east.cf);
+  EXPECT_GT(r.path.back().translation().x(), 0.5);
+  expectCompliant(r.path, east.cf);
+}
+
+TEST_F(ObstacleTracing, LoopBoundsEndATraceThatCannotArrive) {
+  // A goal inside the post cannot be reached: the budget and the bounds M, N end the trace.
+  TraceProblem pb = problem(floorOnly(), sphereAt(0, 0));
+  pb.M = 2;
+  pb.N = 40;
+  const TraceResult r = traceFrom(pb, at(-2.5, 0));
+  EXPECT_FALSE(r.reached);
+  EXPECT_LE(r.steps, 40);
+  expectCompliant(r.path, floorOnly());
+}
+
+TEST_F(ObstacleTracing, NewStartsTurnTheSphereAboutTheContactNormal) {
+  const TraceProblem pb = problem(floorOnly(), sphereAt(2.5, 0));
+  const TracePoint start = at(-2.5, 0);
+  const std::vector<TracePoint> starts = findNewStarts(pb, start, 2);
+  ASSERT_EQ(starts.size(), 2u);
+  for (const TracePoint& s : starts) {
+    EXPECT_TRUE(s.analysis.cf == floorOnly());
+    // Same place, turned about the vertical by two angular steps (one way or the other).
+    EXPECT_NEAR((s.pose.translation() - start.pose.translation()).norm(), 0, 1e-6);
+    const Eigen::AngleAxisd turn(s.pose.linear());
+    EXPECT_NEAR(turn.angle(), 2 * pb.step.angular, 1e-6);
+    EXPECT_NEAR(std::abs(turn.axis().z()), 1, 1e-6);
+  }
+}
+
+}  // namespace
+}  // namespace catlas
