@@ -109,7 +109,20 @@ bool changeHere(const TraceProblem& pb, TracePoint& p, std::vector<Pose>& path) 
   RealiseOptions opt;
   opt.starts = 1;
   opt.iterations = 60;
-  const RealiseResult r = realise(*pb.model, pb.target, p.pose, opt);
+  RealiseResult r = realise(*pb.model, pb.target, p.pose, opt);
+  // Where CF_i's element bounds CF_h's (a sphere rolled on an edge until it faces the side face), the
+  // conditions of CF_h already hold here, but on the boundary, where the contact is the bounding
+  // element's (Def. 3.1): realise stays put and analyse finds CF_i again. Start half a step away
+  // along the contact plane, each way, so that the contact can land inside the new element.
+  if (!r.ok && r.analysis.cf == pb.keep && !p.analysis.regions.empty()) {
+    const Vec3 n = p.analysis.regions.front().normal, u = n.unitOrthogonal(), v = n.cross(u);
+    for (const Vec3& d : {u, v, Vec3(-u), Vec3(-v)}) {
+      Pose start = p.pose;
+      start.translation() += 0.5 * pb.step.length * d;
+      r = realise(*pb.model, pb.target, start, opt);
+      if (r.ok) break;
+    }
+  }
   if (!r.ok || stepDistance(p.pose, r.pose, pb.step) > 2.0) return false;
   p = {r.pose, r.analysis};
   path.push_back(r.pose);
