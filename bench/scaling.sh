@@ -71,6 +71,8 @@ set ylabel "wall seconds / hypotheses"
 set logscale xy
 set key bottom right
 set grid
+set fit quiet
+set fit logfile "/dev/null"
 f(x) = a * x
 a = 1
 fit f(x) "$out" using 4:8 via a
