@@ -53,6 +53,20 @@ class ObstacleTracing : public ::testing::Test {
   }
   ContactFormation floorOnly() const { return analyse(*model_, sphereAt(-2.5, 0)).cf; }
 
+  // FollowPath from (-2.5, 0) on the floor alone towards the sphere at `goal`, with a budget of 100.
+  struct Followed {
+    TraceProblem pb;
+    TracePoint p;
+    std::vector<Pose> path;
+    int budget = 100;
+    StepOutcome outcome;
+  };
+  Followed followFromTheWest(const Pose& goal) const {
+    Followed f{problem(floorOnly(), goal), at(-2.5, 0), {}, 100, {}};
+    f.outcome = followPath(f.pb, f.p, f.path, f.budget);
+    return f;
+  }
+
   // Every pose of a path keeps the floor contact (alone, or with the target's contact at its end)
   // and never penetrates.
   void expectCompliant(const std::vector<Pose>& path, const ContactFormation& target) const {
@@ -104,45 +118,33 @@ TEST_F(ObstacleTracing, AStepOntoTheTargetContactIsReached) {
 }
 
 TEST_F(ObstacleTracing, FollowPathStopsAtThePost) {
-  const TraceProblem pb = problem(floorOnly(), sphereAt(2.5, 0));
-  TracePoint p = at(-2.5, 0);
-  std::vector<Pose> path;
-  int budget = 100;
-  const StepOutcome s = followPath(pb, p, path, budget);
-  EXPECT_FALSE(s.ok);
-  EXPECT_FALSE(s.reached);
-  EXPECT_TRUE(s.obstacle == touched(-1.5, 0));
-  ASSERT_FALSE(path.empty());
-  EXPECT_LT(p.pose.translation().x(), -1.5);       // stopped before the post
-  EXPECT_GT(p.pose.translation().x(), -1.5 - 0.2 - 1e-9);  // within a step of it
-  expectCompliant(path, floorOnly());
+  const Followed f = followFromTheWest(sphereAt(2.5, 0));
+  EXPECT_FALSE(f.outcome.ok);
+  EXPECT_FALSE(f.outcome.reached);
+  EXPECT_TRUE(f.outcome.obstacle == touched(-1.5, 0));
+  ASSERT_FALSE(f.path.empty());
+  EXPECT_LT(f.p.pose.translation().x(), -1.5);               // stopped before the post
+  EXPECT_GT(f.p.pose.translation().x(), -1.5 - 0.2 - 1e-9);  // within a step of it
+  expectCompliant(f.path, floorOnly());
 }
 
 TEST_F(ObstacleTracing, FollowPathReachesAFreeGoal) {
   // A CF-connectivity test (target == keep) on open floor ends within a step of the goal.
-  const TraceProblem pb = problem(floorOnly(), sphereAt(-2.5, 3));
-  TracePoint p = at(-2.5, 0);
-  std::vector<Pose> path;
-  int budget = 100;
-  const StepOutcome s = followPath(pb, p, path, budget);
-  EXPECT_TRUE(s.reached);
-  EXPECT_LE((p.pose.translation() - Vec3(-2.5, 3, 1)).norm(), 0.2 + 1e-6);
-  expectCompliant(path, floorOnly());
+  const Followed f = followFromTheWest(sphereAt(-2.5, 3));
+  EXPECT_TRUE(f.outcome.reached);
+  EXPECT_LE((f.p.pose.translation() - Vec3(-2.5, 3, 1)).norm(), 0.2 + 1e-6);
+  expectCompliant(f.path, floorOnly());
 }
 
 TEST_F(ObstacleTracing, ObstacleTraceStepsSidewaysAroundThePost) {
-  const TraceProblem pb = problem(floorOnly(), sphereAt(2.5, 0));
-  TracePoint p = at(-2.5, 0);
-  std::vector<Pose> path;
-  int budget = 100;
-  const StepOutcome blocked = followPath(pb, p, path, budget);
-  ASSERT_FALSE(blocked.ok);
+  Followed f = followFromTheWest(sphereAt(2.5, 0));
+  ASSERT_FALSE(f.outcome.ok);
   int m = 1, n = 1;
-  const double y0 = p.pose.translation().y();
-  const StepOutcome s = obstacleTrace(pb, p, path, blocked.obstacle, +1, m, n, budget);
+  const double y0 = f.p.pose.translation().y();
+  const StepOutcome s = obstacleTrace(f.pb, f.p, f.path, f.outcome.obstacle, +1, m, n, f.budget);
   EXPECT_TRUE(s.ok);  // clear of the post: back to FollowPath
-  EXPECT_GT(std::abs(p.pose.translation().y() - y0), 0.2 - 1e-9);  // at least one sideways step
-  expectCompliant(path, floorOnly());
+  EXPECT_GT(std::abs(f.p.pose.translation().y() - y0), 0.2 - 1e-9);  // at least one sideways step
+  expectCompliant(f.path, floorOnly());
 }
 
 TEST_F(ObstacleTracing, TraceGoesAroundThePostToTheFarSide) {
