@@ -55,10 +55,10 @@ for k in "${ks[@]+"${ks[@]}"}"; do
   /usr/bin/time -f "%e %M" -o "$dir/time" "$catlas" generate "$dir/scene.yaml" --seed "$cf" --threads 2 \
     --out "$dir/graph.json" > "$dir/summary"
   read -r wall rss < "$dir/time"
-  stat() { grep -o "\"$1\": *[0-9.]*" "$dir/graph.json" | head -1 | sed -E 's/.*: *//'; }
+  graphStat() { grep -o "\"$1\": *[0-9.]*" "$dir/graph.json" | head -1 | sed -E 's/.*: *//'; }
   states=$(sed -nE 's/^states ([0-9]+),.*/\1/p' "$dir/summary")
-  printf "%d\t%d\t%d\t%d\t%d\t%s\t%s\t%s\t%.1f\n" "$k" "$na" "$nb" $((na * nb)) "$states" "$(stat hypothesized)" \
-    "$(stat analyse_calls)" "$wall" "$(awk -v r="$rss" 'BEGIN { print r / 1024 }')" >> "$out"
+  printf "%d\t%d\t%d\t%d\t%d\t%s\t%s\t%s\t%.1f\n" "$k" "$na" "$nb" $((na * nb)) "$states" "$(graphStat hypothesized)" \
+    "$(graphStat analyse_calls)" "$wall" "$(awk -v r="$rss" 'BEGIN { print r / 1024 }')" >> "$out"
   tail -1 "$out"
 done
 

@@ -52,19 +52,27 @@ double stepDistance(const Pose& a, const Pose& b, const StepSize& step) {
   return std::max(angle / step.angular, dist / step.length);
 }
 
+namespace {
+int stepsBetween(const Pose& a, const Pose& b, const StepSize& step) {
+  return std::max(1, int(std::ceil(stepDistance(a, b, step) - 1e-9)));
+}
+}  // namespace
+
+Pose poseBetween(const Pose& a, const Pose& b, double t) {
+  Pose p = Pose::Identity();
+  p.linear() = Eigen::Quaterniond(a.linear()).slerp(t, Eigen::Quaterniond(b.linear())).toRotationMatrix();
+  p.translation() = (1 - t) * a.translation() + t * b.translation();
+  return p;
+}
+
 std::vector<Pose> interpolate(const Pose& a, const Pose& b, const StepSize& step) {
-  const int n = std::max(1, int(std::ceil(stepDistance(a, b, step) - 1e-9)));
-  const Eigen::Quaterniond qa(a.linear()), qb(b.linear());
+  const int n = stepsBetween(a, b, step);
   std::vector<Pose> out;
-  for (int k = 1; k <= n; ++k) {
-    const double t = double(k) / n;
-    Pose p = Pose::Identity();
-    p.linear() = qa.slerp(t, qb).toRotationMatrix();
-    p.translation() = (1 - t) * a.translation() + t * b.translation();
-    out.push_back(p);
-  }
+  for (int k = 1; k <= n; ++k) out.push_back(poseBetween(a, b, double(k) / n));
   return out;
 }
+
+Pose stepToward(const Pose& a, const Pose& b, const StepSize& step) { return poseBetween(a, b, 1.0 / stepsBetween(a, b, step)); }
 
 StepResult compliantStep(const ContactModel& m, const ContactFormation& cf, const Pose& target, const Analysis* hint) {
   StepResult r;

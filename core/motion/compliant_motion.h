@@ -34,6 +34,10 @@ std::optional<Pose> projectOntoCF(const ContactModel& m, const ContactFormation&
 
 // Poses from a to b, b included, at most one step apart (screw-free: rotation and translation together).
 std::vector<Pose> interpolate(const Pose& a, const Pose& b, const StepSize& step);
+// The pose a fraction t of the way from a to b (translation linear, rotation by slerp).
+Pose poseBetween(const Pose& a, const Pose& b, double t);
+// The first pose of interpolate(a, b, step): one step from a towards b, or b itself when nearer.
+Pose stepToward(const Pose& a, const Pose& b, const StepSize& step);
 double stepDistance(const Pose& a, const Pose& b, const StepSize& step);  // in steps
 
 struct StepResult {

@@ -7,9 +7,6 @@
 namespace catlas {
 namespace {
 
-// The pose one step from p towards `to` (or `to` itself when nearer).
-Pose stepToward(const Pose& p, const Pose& to, const StepSize& step) { return interpolate(p, to, step).front(); }
-
 // A contact of `an` that is not in keep: the obstacle.
 ElementRef obstacleOf(const Analysis& an, const ContactFormation& keep) {
   for (const ContactRegion& r : an.regions)
@@ -35,14 +32,6 @@ Pose sideways(const Pose& p, const Pose& goal, const Analysis& an, int sense, co
 
 bool sameElement(const ElementRef& a, const ElementRef& b) { return a.kind == b.kind && a.index == b.index; }
 
-// The pose a fraction t of the way from a to b (translation linear, rotation by slerp).
-Pose between(const Pose& a, const Pose& b, double t) {
-  Pose p = Pose::Identity();
-  p.linear() = Eigen::Quaterniond(a.linear()).slerp(t, Eigen::Quaterniond(b.linear())).toRotationMatrix();
-  p.translation() = (1 - t) * a.translation() + t * b.translation();
-  return p;
-}
-
 // A step from `from` (compliant) to `to` ended inside B: the element of B that A ran into, found by
 // bisecting the step for the first pose with a contact outside keep. None when the overlap is with a
 // kept element only (the step left the CF's region: an edge of f_B, not an obstacle).
@@ -50,7 +39,7 @@ ElementRef obstacleAlong(const ContactModel& m, const ContactFormation& keep, co
   double lo = 0, hi = 1;
   for (int it = 0; it < 16; ++it) {
     const double mid = 0.5 * (lo + hi);
-    const Analysis an = analyse(m, between(from, to, mid));
+    const Analysis an = analyse(m, poseBetween(from, to, mid));
     if (an.penetration) {
       hi = mid;
       continue;

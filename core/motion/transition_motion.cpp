@@ -95,7 +95,7 @@ bool cfConnected(const ContactModel& m, const ContactFormation& cf, const Pose& 
       if (path) *path = steps;
       return true;
     }
-    const Pose to = interpolate(p.pose, b, pb.step).front();
+    const Pose to = stepToward(p.pose, b, pb.step);
     const std::optional<Pose> q = projectOntoCF(m, cf, to, &p.analysis);
     if (!q) break;
     const Analysis an = analyse(m, *q);
