@@ -197,5 +197,29 @@ TEST_F(ObstacleTracing, NewStartsTurnTheSphereAboutTheContactNormal) {
   }
 }
 
+TEST_F(ObstacleTracing, AChangeOntoTheFaceAnEdgeBoundsLandsInsideTheFace) {
+  // The sphere rolled over the slab's outer edge (y = -5, z = 0) until it faces the side face: its
+  // centre at (0, -6, 0) touches the edge, and is tangent to the side face exactly on the face's
+  // boundary, where Def. 3.1 gives the contact to the edge. The change onto the side face must still
+  // be found there (by starting realise off the boundary), landing with the side-face contact alone.
+  Pose onEdge = Pose::Identity();
+  onEdge.translation() = Vec3(0, -6, 0);
+  Pose onSide = onEdge;
+  onSide.translation().z() = -0.5;
+  TracePoint p{onEdge, analyse(*model_, onEdge)};
+  const ContactFormation side = analyse(*model_, onSide).cf;
+  ASSERT_EQ(p.analysis.cf.card(), 1);
+  ASSERT_EQ(p.analysis.regions.front().pc.b.kind, ElementKind::Edge);
+  ASSERT_EQ(side.card(), 1);
+  TraceProblem pb = problem(side, onSide);
+  pb.keep = p.analysis.cf;
+  std::vector<Pose> path;
+  ASSERT_TRUE(changeHere(pb, p, path));
+  EXPECT_TRUE(p.analysis.cf == side);
+  EXPECT_FALSE(analyse(*model_, p.pose).penetration);
+  ASSERT_EQ(path.size(), 1u);
+  EXPECT_LE(stepDistance(onEdge, path.back(), pb.step), 2.0);
+}
+
 }  // namespace
 }  // namespace catlas
