@@ -178,19 +178,34 @@ SinCos sinCos(double x) {
   return r;
 }
 
-double powTerm(double coefficient, double x, double e) { return coefficient == 0 ? 0.0 : coefficient * std::pow(x, e); }
+// x^e by multiplication when e is a small non-negative integer (v^2 is most of the paper's formulas, and
+// std::pow was a tenth of a whole generation's time); std::pow otherwise.
+double powSmall(double x, double e) {
+  if (e == 2) return x * x;
+  if (e == 1) return x;
+  if (e == 0) return 1;
+  if (e == 3) return x * x * x;
+  if (e == 4) { const double x2 = x * x; return x2 * x2; }
+  return std::pow(x, e);
+}
 
-Derivs unaryDerivs(Op op, double x, double c) {
+double powTerm(double coefficient, double x, double e) { return coefficient == 0 ? 0.0 : coefficient * powSmall(x, e); }
+
+// Order says how many of g, g', g'' the caller uses: the value-only and first-order evaluators skip the
+// rest (libm calls set errno, so the compiler cannot drop an unused pow or sinh by itself).
+template <int Order>
+Derivs unaryDerivsUpTo(Op op, double x, double c) {
+  constexpr bool d1 = Order >= 1, d2 = Order >= 2;
   switch (op) {
     case Op::Neg: return {-x, -1, 0};
     case Op::Sin: { const SinCos t = sinCos(x); return {t.s, t.c, -t.s}; }
     case Op::Cos: { const SinCos t = sinCos(x); return {t.c, -t.s, -t.c}; }
     case Op::Tan: { const double t = std::tan(x), d = 1 + t * t; return {t, d, 2 * t * d}; }
-    case Op::Asin: { const double w = 1 - x * x; return {std::asin(x), 1 / std::sqrt(w), x / (w * std::sqrt(w))}; }
-    case Op::Acos: { const double w = 1 - x * x; return {std::acos(x), -1 / std::sqrt(w), -x / (w * std::sqrt(w))}; }
+    case Op::Asin: { const double w = 1 - x * x; return {std::asin(x), d1 ? 1 / std::sqrt(w) : 0, d2 ? x / (w * std::sqrt(w)) : 0}; }
+    case Op::Acos: { const double w = 1 - x * x; return {std::acos(x), d1 ? -1 / std::sqrt(w) : 0, d2 ? -x / (w * std::sqrt(w)) : 0}; }
     case Op::Atan: { const double w = 1 + x * x; return {std::atan(x), 1 / w, -2 * x / (w * w)}; }
-    case Op::Sinh: return {std::sinh(x), std::cosh(x), std::sinh(x)};
-    case Op::Cosh: return {std::cosh(x), std::sinh(x), std::cosh(x)};
+    case Op::Sinh: { const double s = std::sinh(x); return {s, d1 ? std::cosh(x) : 0, s}; }
+    case Op::Cosh: { const double ch = std::cosh(x); return {ch, d1 ? std::sinh(x) : 0, ch}; }
     case Op::Tanh: { const double t = std::tanh(x), d = 1 - t * t; return {t, d, -2 * t * d}; }
     case Op::Exp: { const double e = std::exp(x); return {e, e, e}; }
     case Op::Log: return {std::log(x), 1 / x, -1 / (x * x)};
@@ -198,10 +213,13 @@ Derivs unaryDerivs(Op op, double x, double c) {
     case Op::Log10: return {std::log10(x), 1 / (x * std::numbers::ln10), -1 / (x * x * std::numbers::ln10)};
     case Op::Sqrt: { const double s = std::sqrt(x); return {s, 0.5 / s, -0.25 / (s * x)}; }
     case Op::Abs: return {std::abs(x), x > 0 ? 1.0 : (x < 0 ? -1.0 : 0.0), 0};
-    case Op::PowConst: return {std::pow(x, c), powTerm(c, x, c - 1), powTerm(c * (c - 1), x, c - 2)};
+    case Op::PowConst:
+      return {powSmall(x, c), d1 ? powTerm(c, x, c - 1) : 0, d2 ? powTerm(c * (c - 1), x, c - 2) : 0};
     default: return {x, 1, 0};
   }
 }
+
+Derivs unaryDerivs(Op op, double x, double c) { return unaryDerivsUpTo<2>(op, x, c); }
 
 Jet2 chain(const Jet2& a, const Derivs& d) {
   return {d.g0,
@@ -272,7 +290,7 @@ double runValue(const Code& code, double u, double v) {
           st[top - 1] = binaryValue(i.op, st[top - 1], st[top]);
           --top;
         } else {
-          st[top] = unaryDerivs(i.op, st[top], i.c).g0;
+          st[top] = unaryDerivsUpTo<0>(i.op, st[top], i.c).g0;
         }
     }
   }
@@ -295,7 +313,7 @@ Jet1 power1(const Jet1& a, const Jet1& b) {
     r.f = std::pow(a.f, b.f);
     return r;
   }
-  if (b.fu == 0 && b.fv == 0) return chain1(a, unaryDerivs(Op::PowConst, a.f, b.f));
+  if (b.fu == 0 && b.fv == 0) return chain1(a, unaryDerivsUpTo<1>(Op::PowConst, a.f, b.f));
   const double nan = std::numeric_limits<double>::quiet_NaN();
   return {std::pow(a.f, b.f), nan, nan};
 }
@@ -332,7 +350,7 @@ Jet2 JetProgram::jet(double u, double v) const {
   return st[0];
 }
 
-// The same program on first-order jets (g'' is computed and unused: the functions are few and cheap).
+// The same program on first-order jets.
 Jet1 JetProgram::jet1(double u, double v) const {
   std::array<Jet1, kMaxDepth + 1> st;
   int top = -1;
@@ -350,7 +368,7 @@ Jet1 JetProgram::jet1(double u, double v) const {
         break;
       }
       case Op::Pow: st[top - 1] = power1(st[top - 1], st[top]), --top; break;
-      default: st[top] = chain1(st[top], unaryDerivs(i.op, st[top].f, i.c));
+      default: st[top] = chain1(st[top], unaryDerivsUpTo<1>(i.op, st[top].f, i.c));
     }
   }
   return st[0];
