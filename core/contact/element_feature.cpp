@@ -90,6 +90,48 @@ FeatureEval Feature::eval(const double* x) const {
   return e;
 }
 
+bool Feature::jet(const double* x, FeatureJet& j) const {
+  for (auto& row : j.dd) row = {Vec3::Zero(), Vec3::Zero()};
+  j.dn = {Vec3::Zero(), Vec3::Zero()};
+  j.n = Vec3::Zero();
+  if (dim_ == 0) {
+    j.p = point(x);
+    j.d = {Vec3::Zero(), Vec3::Zero()};
+    return true;
+  }
+  int patch;
+  Vec2 uv;
+  surfaceLocation(x, patch, uv);
+  const Patch& p = object_->patches[patch];
+  const SurfaceJet s = p.jet(uv.x(), uv.y());
+  const Eigen::Matrix3d& R = pose_.linear();
+  j.p = pose_ * s.p;
+  if (dim_ == 1) {
+    const bool alongU = side_ == Side::V0 || side_ == Side::V1;
+    j.d = {R * (alongU ? s.su : s.sv), Vec3::Zero()};
+    j.dd[0][0] = R * (alongU ? s.suu : s.svv);
+    return true;
+  }
+  j.d = {R * s.su, R * s.sv};
+  j.dd[0][0] = R * s.suu;
+  j.dd[0][1] = j.dd[1][0] = R * s.suv;
+  j.dd[1][1] = R * s.svv;
+  // n = o c / |c| with c = s_u x s_v; dn = (I - n n^T) o dc / |c|. The same singularity test as
+  // Patch::normal: where it takes the limit instead, there is no derivative to give.
+  const Vec3 c = s.su.cross(s.sv);
+  const double scale = std::max({s.su.norm(), s.sv.norm(), 1e-300});
+  const double cn = c.norm();
+  if (!(cn > 1e-9 * scale * scale)) return false;
+  const Vec3 n = p.orientation() * c / cn;
+  j.n = R * n;
+  const Vec3 dc[2] = {s.suu.cross(s.sv) + s.su.cross(s.suv), s.suv.cross(s.sv) + s.su.cross(s.svv)};
+  for (int k = 0; k < 2; ++k) {
+    const Vec3 odc = p.orientation() * dc[k] / cn;
+    j.dn[k] = R * (odc - n.dot(odc) * n);
+  }
+  return true;
+}
+
 Vec3 Feature::faceNormal(const double* x) const {
   return pose_.linear() * object_->patches[patch_].normal(x[0], x[1]);
 }

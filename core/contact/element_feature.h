@@ -15,6 +15,13 @@ struct FeatureEval {
   Vec3 n = Vec3::Zero();  // faces only: the outward unit normal there (as faceNormal gives it)
 };
 
+// eval() and the first derivatives of its quantities: what an analytic Jacobian of the pair conditions
+// needs. dd[k][l] = d(d[k])/dx_l; dn[k] = dn/dx_k (faces only, zero elsewhere).
+struct FeatureJet : FeatureEval {
+  std::array<std::array<Vec3, 2>, 2> dd;
+  std::array<Vec3, 2> dn;
+};
+
 class Feature {
  public:
   static Feature face(const Object& o, int patch, const Pose& pose);
@@ -31,6 +38,9 @@ class Feature {
 
   Vec3 point(const double* x) const;
   FeatureEval eval(const double* x) const;  // point and derivatives (B frame)
+  // The same with second derivatives and the normal's derivatives; false where the normal has none of
+  // its own (at a pole, where s_u x s_v vanishes and the normal comes from a limit).
+  bool jet(const double* x, FeatureJet& j) const;
   Vec3 faceNormal(const double* x) const;   // outward normal of a face feature (B frame)
   // Patch and (u, v) of the feature point at x (for faces and edges); a vertex returns false.
   bool surfaceLocation(const double* x, int& patch, Vec2& uv) const;

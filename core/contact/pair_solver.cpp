@@ -64,6 +64,61 @@ struct Problem {
     return da + db;
   }
 
+  // The residual's Jacobian from the elements' second derivatives (one jet per element instead of two
+  // residuals per unknown); false where an element has no normal derivative (a pole), and the caller
+  // differences instead. Term by term the derivative of residual() above:
+  //   d(r - (r.n) n) = dr - (dr.n) n - (r.dn) n - (r.n) dn,   d(v.u) with u = d/|d|: dv.u + v.(I - uu^T) dd/|d|.
+  bool jacobian(const VecX& x, MatX& J) const {
+    double xa[2] = {0, 0}, xb[2] = {0, 0};
+    split(x, xa, xb);
+    FeatureJet ja, jb;
+    if (!a.jet(xa, ja) || !b.jet(xb, jb)) return false;
+    const int m = da + db;
+    J.setZero(rows(), m);
+    const Vec3 r = ja.p - jb.p;
+    auto dr = [&](int k) -> Vec3 { return k < da ? ja.d[k] : Vec3(-jb.d[k - da]); };
+    int row = 0;
+    auto put3 = [&](int k, const Vec3& v) { J(row, k) = v.x(), J(row + 1, k) = v.y(), J(row + 2, k) = v.z(); };
+    if (distanceOnly) {
+      for (int k = 0; k < m; ++k) put3(k, dr(k));
+      return true;
+    }
+    // d(v.u)/dx_k for u the unit tangent of a 1-parameter element whose parameter is column c.
+    auto alongDerivative = [&](const FeatureJet& e, int c, const Vec3& v, int k, const Vec3& dv) {
+      const double len = e.d[0].norm();
+      if (!(len > 1e-300)) return 0.0;
+      const Vec3 u = e.d[0] / len;
+      double g = dv.dot(u);
+      if (k == c) g += v.dot(e.dd[0][0] - u.dot(e.dd[0][0]) * u) / len;
+      return g;
+    };
+    if (db == 2 || da == 2) {
+      const bool onB = db == 2;  // the face whose normal the gap is measured along (B's when both)
+      const FeatureJet& face = onB ? jb : ja;
+      const int off = onB ? da : 0;
+      auto dnOf = [&](int k) { return k >= off && k < off + 2 ? face.dn[k - off] : Vec3::Zero(); };
+      const Vec3& n = face.n;
+      for (int k = 0; k < m; ++k) {
+        const Vec3 drk = dr(k), dnk = dnOf(k);
+        put3(k, drk - drk.dot(n) * n - r.dot(dnk) * n - r.dot(n) * dnk);
+      }
+      row = 3;
+      if (da == 2 && db == 2) {
+        for (int k = 0; k < m; ++k) put3(k, k < 2 ? ja.dn[k] : jb.dn[k - 2]);
+      } else if ((onB ? da : db) == 1) {
+        const FeatureJet& edge = onB ? ja : jb;
+        const int c = onB ? 0 : da;
+        for (int k = 0; k < m; ++k) J(row, k) = alongDerivative(edge, c, n, k, dnOf(k));
+      }
+      return true;
+    }
+    for (int i = 0; i < da; ++i, ++row)
+      for (int k = 0; k < m; ++k) J(row, k) = alongDerivative(ja, 0, r, k, dr(k));
+    for (int j = 0; j < db; ++j, ++row)
+      for (int k = 0; k < m; ++k) J(row, k) = alongDerivative(jb, da, r, k, dr(k));
+    return true;
+  }
+
   double rangeOf(int k) const { return k < da ? a.range(k).length() : b.range(k - da).length(); }
 
   void clamp(VecX& x) const {
@@ -87,12 +142,14 @@ double levenbergMarquardt(const Problem& P, VecX& x, int iterations, double tolF
   double cost = F.squaredNorm(), lambda = 1e-6;
   for (int it = 0; it < iterations && std::sqrt(cost) >= tolF; ++it) {
     MatX J(P.rows(), m);
-    for (int k = 0; k < m; ++k) {
-      const double h = 1e-7 * std::max(P.rangeOf(k), 1e-9);
-      VecX xp = x, xm = x;
-      xp[k] += h;
-      xm[k] -= h;
-      J.col(k) = (P.residual(xp) - P.residual(xm)) / (2 * h);
+    if (!P.jacobian(x, J)) {
+      for (int k = 0; k < m; ++k) {
+        const double h = 1e-7 * std::max(P.rangeOf(k), 1e-9);
+        VecX xp = x, xm = x;
+        xp[k] += h;
+        xm[k] -= h;
+        J.col(k) = (P.residual(xp) - P.residual(xm)) / (2 * h);
+      }
     }
     const MatX JtJ = J.transpose() * J;
     const VecX g = J.transpose() * F;
@@ -119,6 +176,26 @@ double levenbergMarquardt(const Problem& P, VecX& x, int iterations, double tolF
 }
 
 }  // namespace
+
+PairJacobians pairJacobians(const Feature& a, const Feature& b, const double* xa, const double* xb, bool distanceOnly) {
+  Problem P{a, b, a.dim(), b.dim(), distanceOnly};
+  const int m = P.da + P.db;
+  VecX x(m);
+  for (int i = 0; i < P.da; ++i) x[i] = xa[i];
+  for (int j = 0; j < P.db; ++j) x[P.da + j] = xb[j];
+  PairJacobians out;
+  MatX J(P.rows(), m);
+  if (P.jacobian(x, J)) out.analytic = J;
+  out.differenced.resize(P.rows(), m);
+  for (int k = 0; k < m; ++k) {
+    const double h = 1e-6 * std::max(P.rangeOf(k), 1e-9);
+    VecX xp = x, xm = x;
+    xp[k] += h;
+    xm[k] -= h;
+    out.differenced.col(k) = (P.residual(xp) - P.residual(xm)) / (2 * h);
+  }
+  return out;
+}
 
 PairSolution solvePair(const Feature& a, const Feature& b, const double* xa0, const double* xb0, const Vec3& refNormal,
                        double L) {

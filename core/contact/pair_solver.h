@@ -5,7 +5,9 @@
 //   B a face:      r = p_A - p_B parallel to n_B, and A's tangents normal to n_B;
 //   A a face:      r parallel to n_A, and B's tangents normal to n_A;
 //   neither:       r normal to both elements' tangents (closest points of curves and points).
-// Solved by Levenberg-Marquardt with finite-difference Jacobians inside the parameter boxes.
+// Solved by Levenberg-Marquardt inside the parameter boxes, with analytic Jacobians (from the elements'
+// second derivatives; finite differences at a pole, where a face's normal has no derivative).
+#include <Eigen/Core>
 #include <array>
 
 #include "contact/element_feature.h"
@@ -25,5 +27,12 @@ struct PairSolution {
 // refNormal: an outward direction of B's element, orienting the normal when neither element is a face.
 PairSolution solvePair(const Feature& a, const Feature& b, const double* xa0, const double* xb0, const Vec3& refNormal,
                        double lengthScale);
+
+// For tests: the pair conditions' Jacobian at (xa, xb), analytic (empty where there is none) and by
+// central differences; distanceOnly picks the closest-point residual (phase 1) instead of the gap's.
+struct PairJacobians {
+  Eigen::MatrixXd analytic, differenced;
+};
+PairJacobians pairJacobians(const Feature& a, const Feature& b, const double* xa, const double* xb, bool distanceOnly);
 
 }  // namespace catlas
