@@ -83,30 +83,33 @@ std::vector<Seed> findSeeds(const ContactModel& m, const Pose& pose, std::vector
       anyNear[pa] |= !apart;
     }
   }
-  // Nearest B sample per (A sample, B patch), within r; one pass over the neighbouring cells.
+  // Nearest B sample per (A sample, B patch), within r; one pass over the neighbouring cells. The
+  // inner loop only keeps each patch's nearest (ties to the lower sample index, so the result does not
+  // depend on the order cells are visited in); the patch filters apply afterwards.
   std::map<std::pair<int, int>, CellGroup> groups;  // (patchA, patchB) -> A grid cells with their nearest pair
-  std::vector<NearPair> bestPerPatch(GB.size());
+  std::vector<NearPair> bestPerPatch(GB.size());   // dist holds the squared distance while searching
   std::vector<int> touched;
   const double r2 = r * r;
   for (int i = 0; i < int(SA.size()); ++i) {
     if (!anyNear[SA[i].patch]) continue;
     const Vec3 q = pose * SA[i].p;
     const std::vector<char>& nearB = near[SA[i].patch];
+    touched.clear();
+    m.forCellEntriesNearB(q, [&](const ContactModel::CellEntry& e) {
+      const double d2 = (e.p - q).squaredNorm();
+      NearPair& best = bestPerPatch[e.patch];
+      if (best.sa != i) best = {i, e.sample, d2}, touched.push_back(e.patch);
+      else if (d2 < best.dist || (d2 == best.dist && e.sample < best.sb)) best.sb = e.sample, best.dist = d2;
+    });
     int nearest = -1;
     double nd = 1e300;
-    touched.clear();
-    m.forSamplesNearB(q, [&](int j) {
-      const int pb = SB[j].patch;
-      if (!nearB[pb]) return;
-      const double d2 = (SB[j].p - q).squaredNorm();
-      if (d2 < nd) nd = d2, nearest = j;
-      if (d2 > r2) return;
-      NearPair& best = bestPerPatch[pb];
-      if (best.sa != i) best = {i, -1, 1e300}, touched.push_back(pb);
-      if (d2 < best.dist) best.sb = j, best.dist = d2;
-    });
+    std::sort(touched.begin(), touched.end());
     for (int pb : touched) {
-      NearPair np = bestPerPatch[pb];
+      if (!nearB[pb]) continue;
+      const NearPair& best = bestPerPatch[pb];
+      if (best.dist < nd || (best.dist == nd && best.sb < nearest)) nd = best.dist, nearest = best.sb;
+      if (best.dist > r2) continue;
+      NearPair np = best;
       np.dist = std::sqrt(np.dist);
       CellGroup& g = groups[{SA[i].patch, pb}];
       if (g.best.empty()) g.nu = GA[SA[i].patch].nu, g.nv = GA[SA[i].patch].nv, g.best.resize(size_t(g.nu + 1) * (g.nv + 1));
@@ -210,6 +213,13 @@ struct Candidate {
   int regionDim = 0;  // 0 point, 1 line, 2 plane
   bool dropped = false;
 };
+
+// CATLAS_DEBUG_ANALYSE=1 prints every element pair's solution; read once (getenv scans the whole
+// environment, and this is asked for every pair of every call).
+bool debugAnalyse() {
+  static const bool on = std::getenv("CATLAS_DEBUG_ANALYSE") != nullptr;
+  return on;
+}
 
 int dimOf(const ElementRef& e) { return e.kind == ElementKind::Face ? 2 : e.kind == ElementKind::Edge ? 1 : 0; }
 
@@ -503,7 +513,7 @@ struct Analyser {
         for (const ElementStart& eb : bs) {
           const Vec3 ref = coneAt(eb.f, eb.x.data(), m.stars(false)).mean();
           const PairSolution sol = solvePair(ea.f, eb.f, ea.x.data(), eb.x.data(), ref, L);
-          if (std::getenv("CATLAS_DEBUG_ANALYSE"))
+          if (debugAnalyse())
             std::cerr << m.a().elementName(ea.f.element()) << "-" << m.b().elementName(eb.f.element()) << " conv " << sol.converged
                       << " gap " << sol.gap << " res " << sol.residual << " xa " << sol.xa[0] << "," << sol.xa[1] << " xb " << sol.xb[0] << "," << sol.xb[1] << " at " << sol.pb.transpose() << " from "
                       << ea.f.point(ea.x.data()).transpose() << " / " << eb.f.point(eb.x.data()).transpose() << "\n";

@@ -81,7 +81,8 @@ std::vector<int> rulingsOf(const Object& o) {
 void ContactModel::buildGridB() {
   Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
   for (const SurfaceSample& s : samplesB_) lo = lo.cwiseMin(s.p), hi = hi.cwiseMax(s.p);
-  // Cells no smaller than the radius (so the 3x3x3 neighbourhood covers it), and at most ~2M of them.
+  // Cells no smaller than the radius, and at most ~2M of them. (Cells of half the radius visit half as
+  // many samples per lookup but cost more in row overhead than they save: measured slower.)
   const Vec3 extent = (hi - lo).cwiseMax(Vec3::Constant(radius_));
   cellSize_ = std::max(radius_, std::cbrt(extent.prod() / 2e6));
   gridOrigin_ = lo;
@@ -98,6 +99,8 @@ void ContactModel::buildGridB() {
   cellSamples_.resize(samplesB_.size());
   std::vector<int> fill(cellStart_.begin(), cellStart_.end() - 1);
   for (int s = 0; s < int(samplesB_.size()); ++s) cellSamples_[fill[cellOf(samplesB_[s].p)]++] = s;
+  cellEntries_.clear();
+  for (int s : cellSamples_) cellEntries_.push_back({samplesB_[s].p, samplesB_[s].patch, s});
 }
 
 ContactModel::ContactModel(const Object& a, const Object& b, double relTol) : a_(&a), b_(&b) {

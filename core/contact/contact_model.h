@@ -1,7 +1,9 @@
 #pragma once
 // Everything analyse() needs that does not depend on the pose, built once per scene: the tolerance,
 // surface samples of both objects (B's in a hash grid), vertex stars, rulings, edge pieces per patch.
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -60,9 +62,18 @@ class ContactModel {
   // for points far from the surface (when no surfaces are near, one solid may hold the other).
   bool insideSolid(bool ofA, const Vec3& p) const;
 
-  // B samples whose grid cell is near p (B frame); callers filter by distance.
+  // B samples whose grid cell meets the ball of the candidate radius about p (B frame): every sample
+  // within that radius and some beyond it, which callers filter by distance.
   template <typename F>
   void forSamplesNearB(const Vec3& p, F&& f) const;
+  // The same, handing f the sample's position and patch from a copy stored in cell order: the broad
+  // phase streams through contiguous memory instead of gathering whole samples (its inner loop).
+  struct CellEntry {
+    Vec3 p;
+    int patch, sample;
+  };
+  template <typename F>
+  void forCellEntriesNearB(const Vec3& p, F&& f) const;
 
   mutable std::atomic<std::uint64_t> analyseCalls{0};
 
@@ -76,31 +87,46 @@ class ContactModel {
   std::vector<std::vector<Vec3>> starsA_, starsB_;
   std::vector<std::vector<EdgePieceRef>> patchEdgesA_, patchEdgesB_;
   std::vector<int> rulingsA_, rulingsB_;
-  // B's samples in a dense grid of cells of at least the candidate radius over B's box (compressed rows:
-  // cellStart_ indexes cellSamples_), so a lookup is three clamped loops and no hashing.
+  // B's samples in a dense grid of cells (at least the candidate radius) over B's box, compressed rows:
+  // cellStart_ indexes cellSamples_, so a lookup is a few contiguous runs and no hashing.
   Vec3 gridOrigin_ = Vec3::Zero();
   double cellSize_ = 1;
   int gridDims_[3] = {1, 1, 1};
   std::vector<int> cellStart_, cellSamples_;
+  std::vector<CellEntry> cellEntries_;  // cellSamples_'s samples, in the same order
   ObjectTessellation meshA_, meshB_;
 };
 
 template <typename F>
 void ContactModel::forSamplesNearB(const Vec3& p, F&& f) const {
+  forCellEntriesNearB(p, [&](const CellEntry& e) { f(e.sample); });
+}
+
+template <typename F>
+void ContactModel::forCellEntriesNearB(const Vec3& p, F&& f) const {
+  // The cells meeting the ball of the candidate radius about p (in cell units below), row by row: each
+  // row's cells along x are one contiguous run of entries.
   const Vec3 c = (p - gridOrigin_) / cellSize_;
+  const double rc = radius_ / cellSize_;
   int lo[3], hi[3];
   for (int k = 0; k < 3; ++k) {
-    if (!(c[k] > -1.0 && c[k] < gridDims_[k] + 1.0)) return;  // also rejects NaN
-    const int ck = int(std::floor(c[k]));
-    lo[k] = std::max(ck - 1, 0);
-    hi[k] = std::min(ck + 1, gridDims_[k] - 1);
+    if (!(c[k] > -rc && c[k] < gridDims_[k] + rc)) return;  // also rejects NaN
+    lo[k] = std::max(int(std::floor(c[k] - rc)), 0);
+    hi[k] = std::min(int(std::floor(c[k] + rc)), gridDims_[k] - 1);
   }
-  for (int z = lo[2]; z <= hi[2]; ++z)
+  auto gapTo = [](double x, int cell) { return std::max({cell - x, x - (cell + 1), 0.0}); };
+  for (int z = lo[2]; z <= hi[2]; ++z) {
+    const double dz = gapTo(c[2], z);
     for (int y = lo[1]; y <= hi[1]; ++y) {
+      const double dy = gapTo(c[1], y), rest = rc * rc - dy * dy - dz * dz;
+      if (rest < 0) continue;
+      const double dx = std::sqrt(rest);
+      const int x0 = std::max(int(std::floor(c[0] - dx)), lo[0]), x1 = std::min(int(std::floor(c[0] + dx)), hi[0]);
+      if (x0 > x1) continue;
       const int row = (z * gridDims_[1] + y) * gridDims_[0];
-      const int begin = cellStart_[row + lo[0]], end = cellStart_[row + hi[0] + 1];
-      for (int s = begin; s < end; ++s) f(cellSamples_[s]);
+      for (int s = cellStart_[row + x0], end = cellStart_[row + x1 + 1]; s < end; ++s) f(cellEntries_[s]);
     }
+  }
 }
 
 }  // namespace catlas
