@@ -224,7 +224,12 @@ std::vector<PCCondition> buildConditions(const ContactModel& m, const ContactFor
                                          const Analysis* hint) {
   std::vector<PCCondition> out;
   for (const auto& [pc, n] : cf.entries()) {
-    std::vector<NearestPair> starts = nearestPairs(m, pc, pose, n);
+    // Sampled starts only where the hint has too few regions of this PC to replace them all (the
+    // sampling is a quadratic search over both elements' samples, and the hint is the usual case).
+    int hinted = 0;
+    if (hint)
+      for (const ContactRegion& r : hint->regions) hinted += r.pc == pc;
+    std::vector<NearestPair> starts = hinted >= n ? std::vector<NearestPair>(n) : nearestPairs(m, pc, pose, n);
     // Exact contact points of the same PC found by analyse() replace the sampled starts.
     if (hint) {
       int k = 0;
