@@ -217,7 +217,9 @@ PairSolution solvePair(const Feature& a, const Feature& b, const double* xa0, co
     P.distanceOnly = false;
     cost = levenbergMarquardt(P, x, 60, tolF);
     // A face's pole is no boundary of the surface, only of its rectangle: a solution pinned there may
-    // lie just across it, at the other side of the angular parameter. Try from there too.
+    // lie just across it, at the other side of the angular parameter, or just off it at another angle
+    // (the pole's angular parameter does nothing, so the solver cannot turn it). Try from there: the
+    // other side, and the best of a ring of angles just off the pole.
     for (int side = 0; side < 2 && cost > 1e-6 * std::max(1.0, L); ++side) {
       const Feature& f = side == 0 ? a : b;
       const int off = side == 0 ? 0 : P.da;
@@ -225,15 +227,26 @@ PairSolution solvePair(const Feature& a, const Feature& b, const double* xa0, co
       double y[2] = {x[off], x[off + 1]};
       int across = -1;
       if (!f.atPole(y, across)) continue;
-      VecX x2 = x;
       const Interval r = f.range(across);
-      const double turned = y[across] + 0.5 * r.length();
-      x2[off + across] = turned <= r.hi ? turned : turned - r.length();
       const int along = 1 - across;
       const Interval ra = f.range(along);
-      x2[off + along] = y[along] <= ra.mid() ? ra.lo + 1e-3 * ra.length() : ra.hi - 1e-3 * ra.length();
-      const double c2 = levenbergMarquardt(P, x2, 60, tolF);
-      if (c2 < cost) cost = c2, x = x2;
+      const double offPole = y[along] <= ra.mid() ? ra.lo + 1e-3 * ra.length() : ra.hi - 1e-3 * ra.length();
+      VecX turned = x;
+      const double half = y[across] + 0.5 * r.length();
+      turned[off + across] = half <= r.hi ? half : half - r.length();
+      turned[off + along] = offPole;
+      VecX ring = x, best = x;
+      double bestF = 1e300;
+      for (int k = 0; k < 16; ++k) {
+        ring[off + across] = r.lo + r.length() * k / 16;
+        ring[off + along] = offPole;
+        const double fk = P.residual(ring).squaredNorm();
+        if (fk < bestF) bestF = fk, best = ring;
+      }
+      for (VecX* start : {&turned, &best}) {
+        const double c2 = levenbergMarquardt(P, *start, 60, tolF);
+        if (c2 < cost) cost = c2, x = *start;
+      }
     }
   }
   cost = cost * cost;

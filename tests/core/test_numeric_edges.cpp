@@ -34,6 +34,19 @@ TEST(NumericEdges, SphereTouchingAtItsPolesAndSeam) {
 
 // Def. 3.1: a contact exactly at a point of an edge belongs to the edge, exactly at a vertex to the
 // vertex, even though the faces around them touch at the same point.
+// A pose from a generated motion (the sphere sliding under the slab's bottom face, fB1): tilted by
+// 2e-5 rad, so the contact lies 2e-5 rad from the pole at v = pi, at an angle u the pair solver cannot
+// reach from the pole (u does nothing there). It used to give {} (no contact at all). The rotation
+// is as the motion left it, orthonormal to 1e-15.
+TEST(NumericEdges, ContactJustOffThePoleAtAnotherAngle) {
+  const Scene s = test::loadSample("sphere_on_slab");
+  Pose p = Pose::Identity();
+  p.matrix() << -0.90121227162018602, 0.43337794251829209, 2.0488919953185083e-05, 3.755557248498258,
+      0.43337794260352841, 0.90121227181205044, -3.0913376021355177e-07, 2.7310177898006085,
+      -1.8598837850949468e-05, 8.6008508372031883e-06, -0.99999999979005427, -1.9999999999999993, 0, 0, 0, 1;
+  EXPECT_EQ(cfAt(s, p), "{(fA0-P-fB1,1)}");
+}
+
 TEST(NumericEdges, ContactExactlyAtAnEdgeOrAVertex) {
   const Scene s = test::loadSample("sphere_on_slab");
   EXPECT_EQ(cfAt(s, pose6(5, 0, 1, 0, 0, 0)), "{(fA0-P-eB1,1)}");
