@@ -27,7 +27,9 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: catlas <command> [options]\n"
-    "  inspect FILE [--json]     objects, elements and their App. A classes (object, scene or mesh file)\n"
+    "  inspect FILE [--json] [--role A|B]\n"
+    "                            objects, elements and their App. A classes (object, scene or mesh file;\n"
+    "                            a lone object is B when its faces are named fB*, else A)\n"
     "  import-mesh MESH --out OBJECT.yaml [--role A|B] [--scale S] [--max-triangles N]\n"
     "                            a closed mesh (.stl .obj .ply .off .gltf .glb) as an object file\n"
     "  classify SCENE --pose \"tx ty tz rx ry rz\" [--json]\n"
@@ -56,15 +58,31 @@ bool hasFlag(std::vector<std::string>& args, const std::string& flag) {
   return false;
 }
 
+std::string takeOption(std::vector<std::string>& args, const std::string& name);
+
+// The role of a lone object file: --role, else B when its faces are named fB* (as B's files are), else
+// A; the role's letter names the derived edges and vertices, so they match the faces' names.
+template <typename Load>
+std::pair<catlas::Object, std::string> loadInRole(const std::string& role, Load load) {
+  if (!role.empty()) {
+    if (role != "A" && role != "B") throw catlas::InputError({"", 0, "--role", role}, "must be A or B");
+    return {load(role), role};
+  }
+  catlas::Object o = load("A");
+  if (!o.faces.empty() && o.faces.front().name.rfind("fB", 0) == 0) return {load("B"), "B"};
+  return {o, "A"};
+}
+
 int inspect(std::vector<std::string> args) {
   const bool json = hasFlag(args, "--json");
+  const std::string role = takeOption(args, "--role");
   if (args.size() != 1) return usage("inspect needs exactly one FILE");
   const std::string& path = args[0];
   nlohmann::json out = {{"objects", nlohmann::json::array()}};
   std::string text;
   if (catlas::isMeshPath(path)) {
-    const catlas::Object o = catlas::loadMeshObject(path, "A");
-    out["objects"].push_back(catlas::inspectJson(o, "A"));
+    const auto [o, r] = loadInRole(role, [&](const std::string& x) { return catlas::loadMeshObject(path, x); });
+    out["objects"].push_back(catlas::inspectJson(o, r));
     text = catlas::inspectText(o, path);
   } else if (catlas::isSceneFile(path)) {
     const catlas::Scene s = catlas::loadSceneFile(path);
@@ -78,8 +96,8 @@ int inspect(std::vector<std::string> args) {
     text = "scene " + s.name + "\n" + catlas::inspectText(s.a, "A (moving)") + catlas::inspectText(s.b, "B (fixed)");
     for (const auto& seed : s.seeds) text += "seed " + seed.cf + "\n";
   } else {
-    const catlas::Object o = catlas::loadObjectFile(path, "A");
-    out["objects"].push_back(catlas::inspectJson(o, "A"));
+    const auto [o, r] = loadInRole(role, [&](const std::string& x) { return catlas::loadObjectFile(path, x); });
+    out["objects"].push_back(catlas::inspectJson(o, r));
     text = catlas::inspectText(o, path);
   }
   if (json) std::cout << out.dump(2) << "\n";

@@ -198,6 +198,24 @@ TEST(InspectCli, ObjectFileJson) {
   EXPECT_EQ(strings(vA1["edges"]), (std::set<std::string>{"eA0", "eA1", "eA2"}));
 }
 
+// A lone B file (faces named fB*) names its derived edges and vertices with B, as the scene does;
+// --role overrides, and a role other than A or B is an input error.
+TEST(InspectCli, ALoneObjectFileOfBNamesItsDerivedElementsWithB) {
+  const std::string slab = test::samplePath("sphere_on_slab/slab.yaml");
+  const json j = inspectJson(slab);
+  ASSERT_EQ(j["objects"].size(), 1u);
+  const json& b = j["objects"][0];
+  EXPECT_EQ(b["name"], "B");
+  EXPECT_EQ(b["edges"].size(), 12u);
+  EXPECT_EQ(b["vertices"].size(), 8u);
+  for (const json& e : b["edges"]) EXPECT_EQ(e["name"].get<std::string>().substr(0, 2), "eB");
+  for (const json& v : b["vertices"]) EXPECT_EQ(v["name"].get<std::string>().substr(0, 2), "vB");
+  const CliResult asA = runCli("inspect '" + slab + "' --json --role A");
+  ASSERT_EQ(asA.exitCode, 0);
+  EXPECT_EQ(json::parse(asA.out)["objects"][0]["edges"][0]["name"], "eA0");
+  EXPECT_EQ(runCli("inspect '" + slab + "' --role C 2>/dev/null").exitCode, 2);
+}
+
 TEST(InspectCli, TextReportAndUsage) {
   const CliResult text = runCli("inspect '" + test::samplePath("example1/scene.yaml") + "'");
   EXPECT_EQ(text.exitCode, 0);
