@@ -135,6 +135,18 @@ struct Problem {
 
 namespace {
 
+// Central differences of P's residual, steps of `relative` times each parameter's range.
+void differencedJacobian(const Problem& P, const VecX& x, double relative, MatX& J) {
+  J.resize(P.rows(), P.da + P.db);
+  for (int k = 0; k < P.da + P.db; ++k) {
+    const double h = relative * std::max(P.rangeOf(k), 1e-9);
+    VecX xp = x, xm = x;
+    xp[k] += h;
+    xm[k] -= h;
+    J.col(k) = (P.residual(xp) - P.residual(xm)) / (2 * h);
+  }
+}
+
 // Levenberg-Marquardt on P's residual from x, inside the parameter boxes; returns the residual norm.
 double levenbergMarquardt(const Problem& P, VecX& x, int iterations, double tolF) {
   const int m = P.da + P.db;
@@ -142,15 +154,7 @@ double levenbergMarquardt(const Problem& P, VecX& x, int iterations, double tolF
   double cost = F.squaredNorm(), lambda = 1e-6;
   for (int it = 0; it < iterations && std::sqrt(cost) >= tolF; ++it) {
     MatX J(P.rows(), m);
-    if (!P.jacobian(x, J)) {
-      for (int k = 0; k < m; ++k) {
-        const double h = 1e-7 * std::max(P.rangeOf(k), 1e-9);
-        VecX xp = x, xm = x;
-        xp[k] += h;
-        xm[k] -= h;
-        J.col(k) = (P.residual(xp) - P.residual(xm)) / (2 * h);
-      }
-    }
+    if (!P.jacobian(x, J)) differencedJacobian(P, x, 1e-7, J);
     const MatX JtJ = J.transpose() * J;
     const VecX g = J.transpose() * F;
     bool improved = false;
@@ -186,14 +190,8 @@ PairJacobians pairJacobians(const Feature& a, const Feature& b, const double* xa
   PairJacobians out;
   MatX J(P.rows(), m);
   if (P.jacobian(x, J)) out.analytic = J;
-  out.differenced.resize(P.rows(), m);
-  for (int k = 0; k < m; ++k) {
-    const double h = 1e-6 * std::max(P.rangeOf(k), 1e-9);
-    VecX xp = x, xm = x;
-    xp[k] += h;
-    xm[k] -= h;
-    out.differenced.col(k) = (P.residual(xp) - P.residual(xm)) / (2 * h);
-  }
+  differencedJacobian(P, x, 1e-6, J);
+  out.differenced = J;
   return out;
 }
 
