@@ -1,30 +1,14 @@
 // analyse() and realise() on the paper's three examples, at the seed pose and at a free pose.
 #include <benchmark/benchmark.h>
 
+#include "bench_scenes.h"
 #include "contact/analyse.h"
 #include "contact/realise.h"
-#include "io/scene_file.h"
 
 namespace {
 
-struct Loaded {
-  catlas::Scene scene;
-  std::unique_ptr<catlas::ContactModel> model;
-  catlas::ContactFormation seed;
-  catlas::Pose pose;
-};
-
-Loaded& example(int k) {
-  static std::map<int, Loaded> cache;
-  auto it = cache.find(k);
-  if (it != cache.end()) return it->second;
-  Loaded& l = cache[k];
-  l.scene = catlas::loadSceneFile(std::string(CATLAS_SAMPLES_DIR) + "/example" + std::to_string(k) + "/scene.yaml");
-  l.model = std::make_unique<catlas::ContactModel>(l.scene.a, l.scene.b, l.scene.tolerance);
-  l.seed = catlas::parseContactFormation(l.scene.seeds[0].cf, l.scene.a, l.scene.b);
-  l.pose = catlas::realise(*l.model, l.seed, catlas::poseFromVector(*l.scene.seeds[0].pose)).pose;
-  return l;
-}
+using catlas::bench::Loaded;
+Loaded& example(int k) { return catlas::bench::scene(k); }
 
 void BM_AnalyseAtSeed(benchmark::State& state) {
   Loaded& l = example(int(state.range(0)));

@@ -2,9 +2,7 @@
 // the units a generation run is made of, timed on the paper's examples and the tracer's test obstacle.
 #include <benchmark/benchmark.h>
 
-#include <map>
-#include <memory>
-
+#include "bench_scenes.h"
 #include "contact/analyse.h"
 #include "contact/realise.h"
 #include "graph/generator.h"
@@ -14,29 +12,8 @@
 
 namespace {
 
-struct Loaded {
-  catlas::Scene scene;
-  std::unique_ptr<catlas::ContactModel> model;
-  catlas::ContactFormation seed;
-  catlas::Pose pose;
-};
-
-std::string scenePath(int k) {
-  static const char* kNames[] = {"", "example1", "example2", "example3", "sphere_on_slab", "cube_on_slab"};
-  return std::string(CATLAS_SAMPLES_DIR) + "/" + kNames[k] + "/scene.yaml";
-}
-
-Loaded& scene(int k) {
-  static std::map<int, Loaded> cache;
-  auto it = cache.find(k);
-  if (it != cache.end()) return it->second;
-  Loaded& l = cache[k];
-  l.scene = catlas::loadSceneFile(scenePath(k));
-  l.model = std::make_unique<catlas::ContactModel>(l.scene.a, l.scene.b, l.scene.tolerance);
-  l.seed = catlas::parseContactFormation(l.scene.seeds[0].cf, l.scene.a, l.scene.b);
-  l.pose = catlas::realise(*l.model, l.seed, catlas::poseFromVector(*l.scene.seeds[0].pose)).pose;
-  return l;
-}
+using catlas::bench::Loaded;
+using catlas::bench::scene;
 
 // One step of sliding in the seed's CF: a target one step length away along B's x axis, projected back
 // onto the CF and analysed (what every motion of Sec. 4.3 is made of).
