@@ -45,8 +45,8 @@ double sampledDepth(const ContactModel& m, const Pose& pose, const std::vector<N
     // The nearest point of B's surface over every face with samples near q: its side is the solid's
     // only when it lies inside that face (near an edge or vertex the stationary points decide).
     std::map<int, const SurfaceSample*> faces;
-    m.forSamplesNearB(q, [&](int j) {
-      if ((SB[j].p - q).norm() <= r) faces.emplace(m.b().patchFace[SB[j].patch], &SB[j]);
+    m.forSamplesNearB(q, [&](const ContactModel::CellEntry& e) {
+      if ((e.p - q).norm() <= r) faces.emplace(m.b().patchFace[e.patch], &SB[e.sample]);
     });
     Projection best;
     for (const auto& [face, smp] : faces) {
@@ -95,7 +95,7 @@ std::vector<Seed> findSeeds(const ContactModel& m, const Pose& pose, std::vector
     const Vec3 q = pose * SA[i].p;
     const std::vector<char>& nearB = near[SA[i].patch];
     touched.clear();
-    m.forCellEntriesNearB(q, [&](const ContactModel::CellEntry& e) {
+    m.forSamplesNearB(q, [&](const ContactModel::CellEntry& e) {
       const double d2 = (e.p - q).squaredNorm();
       NearPair& best = bestPerPatch[e.patch];
       if (best.sa != i) best = {i, e.sample, d2}, touched.push_back(e.patch);
@@ -103,7 +103,6 @@ std::vector<Seed> findSeeds(const ContactModel& m, const Pose& pose, std::vector
     });
     int nearest = -1;
     double nd = 1e300;
-    std::sort(touched.begin(), touched.end());
     for (int pb : touched) {
       if (!nearB[pb]) continue;
       const NearPair& best = bestPerPatch[pb];

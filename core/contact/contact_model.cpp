@@ -96,11 +96,9 @@ void ContactModel::buildGridB() {
   cellStart_.assign(cells + 1, 0);
   for (const SurfaceSample& s : samplesB_) ++cellStart_[cellOf(s.p) + 1];
   for (int c = 0; c < cells; ++c) cellStart_[c + 1] += cellStart_[c];
-  cellSamples_.resize(samplesB_.size());
+  cellEntries_.resize(samplesB_.size());
   std::vector<int> fill(cellStart_.begin(), cellStart_.end() - 1);
-  for (int s = 0; s < int(samplesB_.size()); ++s) cellSamples_[fill[cellOf(samplesB_[s].p)]++] = s;
-  cellEntries_.clear();
-  for (int s : cellSamples_) cellEntries_.push_back({samplesB_[s].p, samplesB_[s].patch, s});
+  for (int s = 0; s < int(samplesB_.size()); ++s) cellEntries_[fill[cellOf(samplesB_[s].p)]++] = {samplesB_[s].p, samplesB_[s].patch, s};
 }
 
 ContactModel::ContactModel(const Object& a, const Object& b, double relTol) : a_(&a), b_(&b) {

@@ -63,17 +63,15 @@ class ContactModel {
   bool insideSolid(bool ofA, const Vec3& p) const;
 
   // B samples whose grid cell meets the ball of the candidate radius about p (B frame): every sample
-  // within that radius and some beyond it, which callers filter by distance.
-  template <typename F>
-  void forSamplesNearB(const Vec3& p, F&& f) const;
-  // The same, handing f the sample's position and patch from a copy stored in cell order: the broad
-  // phase streams through contiguous memory instead of gathering whole samples (its inner loop).
+  // within that radius and some beyond it, which callers filter by distance. f gets the sample's
+  // position, patch and index from a copy stored in cell order, so the broad phase streams through
+  // contiguous memory instead of gathering whole samples (its inner loop).
   struct CellEntry {
     Vec3 p;
     int patch, sample;
   };
   template <typename F>
-  void forCellEntriesNearB(const Vec3& p, F&& f) const;
+  void forSamplesNearB(const Vec3& p, F&& f) const;
 
   mutable std::atomic<std::uint64_t> analyseCalls{0};
 
@@ -88,22 +86,17 @@ class ContactModel {
   std::vector<std::vector<EdgePieceRef>> patchEdgesA_, patchEdgesB_;
   std::vector<int> rulingsA_, rulingsB_;
   // B's samples in a dense grid of cells (at least the candidate radius) over B's box, compressed rows:
-  // cellStart_ indexes cellSamples_, so a lookup is a few contiguous runs and no hashing.
+  // cellStart_ indexes cellEntries_, so a lookup is a few contiguous runs and no hashing.
   Vec3 gridOrigin_ = Vec3::Zero();
   double cellSize_ = 1;
   int gridDims_[3] = {1, 1, 1};
-  std::vector<int> cellStart_, cellSamples_;
-  std::vector<CellEntry> cellEntries_;  // cellSamples_'s samples, in the same order
+  std::vector<int> cellStart_;
+  std::vector<CellEntry> cellEntries_;  // B's samples, cell by cell
   ObjectTessellation meshA_, meshB_;
 };
 
 template <typename F>
 void ContactModel::forSamplesNearB(const Vec3& p, F&& f) const {
-  forCellEntriesNearB(p, [&](const CellEntry& e) { f(e.sample); });
-}
-
-template <typename F>
-void ContactModel::forCellEntriesNearB(const Vec3& p, F&& f) const {
   // The cells meeting the ball of the candidate radius about p (in cell units below), row by row: each
   // row's cells along x are one contiguous run of entries.
   const Vec3 c = (p - gridOrigin_) / cellSize_;
