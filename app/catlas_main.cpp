@@ -38,8 +38,10 @@ constexpr const char* kUsage =
     "                            a pose where exactly that contact formation holds\n"
     "  generate SCENE [--seed CF]... [--out graph.json] [--graphml F] [--dot F]\n"
     "           [--angular-step X] [--parametric-step X] [--M m] [--N n] [--threads t] [--auto-seeds K]\n"
-    "           [--time-limit SECONDS]\n"
-    "                            grow the contact state graph from the seeds (Alg. 1), merged\n"
+    "           [--complete SAMPLES] [--complete-rounds R] [--time-limit SECONDS]\n"
+    "                            grow the contact state graph from the seeds (Alg. 1), merged;\n"
+    "                            --complete: then seed every CF that SAMPLES random contacts find\n"
+    "                            missing, up to R rounds (default 3)\n"
     "  verify SCENE graph.json   re-analyse every state, replay every arc (exit 1 on any failure)\n"
     "  audit SCENE graph.json [--samples N] [--seed S]\n"
     "                            random contact configurations: list every CF the graph lacks\n";
@@ -237,6 +239,8 @@ catlas::GenerationParameters parametersFor(const catlas::Scene& s, std::vector<s
   p.M = int(numberOption(args, "--M", p.M));
   p.N = int(numberOption(args, "--N", p.N));
   p.threads = int(numberOption(args, "--threads", 0));
+  p.completionSamples = int(numberOption(args, "--complete", 0));
+  p.completionRounds = int(numberOption(args, "--complete-rounds", p.completionRounds));
   return p;
 }
 

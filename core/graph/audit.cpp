@@ -89,11 +89,11 @@ void perturb(const ContactModel& m, const Pose& pose, const Analysis& an, std::m
 
 }  // namespace
 
-AuditReport auditGraph(const ContactModel& m, const ContactGraph& g, int samples, unsigned seed) {
+AuditReport auditGraph(const ContactModel& m, const ContactGraph& g, int samples, unsigned seed, const std::atomic<bool>* cancel) {
   AuditReport r;
   std::mt19937 rng(seed);
   std::map<ContactFormation, SampledCF> seen;
-  for (int i = 0; i < samples; ++i) {
+  for (int i = 0; i < samples && !(cancel && cancel->load()); ++i) {
     const Pose p = randomFirstContact(m, rng);
     const Analysis an = analyse(m, p);
     collect(seen, an, p);
@@ -105,6 +105,13 @@ AuditReport auditGraph(const ContactModel& m, const ContactGraph& g, int samples
     if (g.findState(cf) < 0) r.missing.push_back(s);
   }
   return r;
+}
+
+std::vector<SampledCF> completionSeeds(const ContactModel& m, const ContactGraph& g, int samples, unsigned seed,
+                                       const std::atomic<bool>* cancel) {
+  std::vector<SampledCF> out = auditGraph(m, g, samples, seed, cancel).missing;
+  std::stable_sort(out.begin(), out.end(), [](const SampledCF& x, const SampledCF& y) { return x.count > y.count; });
+  return out;
 }
 
 std::vector<SampledCF> automaticSeeds(const ContactModel& m, int count, unsigned seed, int samples) {

@@ -2,6 +2,7 @@
 // Trust (DESIGN): verify re-analyses every state and replays every arc; audit samples random contact
 // configurations and lists every CF the graph lacks; automatic seeds are the sampled CFs of locally
 // greatest cardinality.
+#include <atomic>
 #include <random>
 #include <string>
 #include <vector>
@@ -31,8 +32,15 @@ struct AuditReport {
   std::vector<SampledCF> distinct;  // every CF seen
   std::vector<SampledCF> missing;   // those no state of the graph has
 };
-// samples: first-contact configurations; each also takes a few random compliant perturbations.
-AuditReport auditGraph(const ContactModel& m, const ContactGraph& g, int samples, unsigned seed);
+// samples: first-contact configurations; each also takes a few random compliant perturbations. A set
+// cancel flag ends the sampling early (the report then covers the samples taken).
+AuditReport auditGraph(const ContactModel& m, const ContactGraph& g, int samples, unsigned seed,
+                       const std::atomic<bool>* cancel = nullptr);
+
+// Audit-guided completion's seeds for one round: the audit's missing CFs, most often sampled first
+// (ties in CF order), each with a sampled pose where it holds.
+std::vector<SampledCF> completionSeeds(const ContactModel& m, const ContactGraph& g, int samples, unsigned seed,
+                                       const std::atomic<bool>* cancel = nullptr);
 
 // Seeds found by sampling: CFs of greatest cardinality among those sampled (count of them).
 std::vector<SampledCF> automaticSeeds(const ContactModel& m, int count, unsigned seed, int samples = 200);

@@ -37,6 +37,11 @@ struct GenerationParameters {
   int M = 4;                                         // Alg. 2: re-encounters of the first obstacle
   int N = 400;                                       // Alg. 2: collisions with one obstacle only
   int threads = 0;                                   // 0: all cores
+  // Audit-guided completion (Sec. 4's several seeds, found by sampling): after the given seeds, up to
+  // completionRounds rounds of completionSamples random contact configurations; every sampled CF the
+  // graph lacks becomes a seed at its sampled pose. 0 samples: off (the paper's LN graph alone).
+  int completionSamples = 0;
+  int completionRounds = 3;
 };
 
 struct GenerationStats {

@@ -16,6 +16,7 @@ namespace catlas {
 struct SeedState {
   ContactFormation cf;
   std::optional<Pose> pose;  // a start for realise (or the exact pose, when it holds the CF)
+  bool sampled = false;      // pose is a sampled configuration of cf (completion): kept as it is
 };
 
 struct GenerationProgress {

@@ -3,11 +3,14 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <memory>
 #include <thread>
 
 #include "contact/realise.h"
+#include "graph/audit.h"
 #include "graph/generator.h"
 #include "graph/ln_hypothesis.h"
+#include "graph/transition_pool.h"
 #include "motion/transition_motion.h"
 
 namespace catlas {
@@ -19,6 +22,7 @@ struct Generation {
   GenerationControl* control;
   TransitionSettings settings;
   ContactGraph g;
+  std::unique_ptr<TransitionPool> pool;  // searches every queued node's hypotheses ahead of its expansion
   std::vector<int> queue;  // FIFO (Alg. 1 line 2), as indices into g.states
   size_t head = 0;
   std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
@@ -39,6 +43,7 @@ struct Generation {
     s.graph = graph;
     g.states.push_back(s);
     queue.push_back(s.id);
+    pool->submit(s, hypothesiseLN(cf, m.a(), m.b()));
     return s.id;
   }
 
@@ -61,8 +66,23 @@ struct Generation {
     return -1;
   }
 
+  // A sampled seed's pose as it is when the CF holds there (the CF's region may be too thin for
+  // realise's least squares to stay in), else realise from it.
+  RealiseResult sampledPose(const ContactFormation& cf, const Pose& pose) const {
+    RealiseResult r;
+    r.analysis = analyse(m, pose);
+    if (!r.analysis.penetration && r.analysis.cf == cf) {
+      r.ok = true;
+      r.pose = pose;
+      return r;
+    }
+    return realise(m, cf, pose);
+  }
+
   void addSeed(const SeedState& seed, int index) {
-    RealiseResult r = seed.pose ? realise(m, seed.cf, *seed.pose) : realiseAnywhere(m, seed.cf);
+    RealiseResult r = !seed.pose       ? realiseAnywhere(m, seed.cf)
+                      : seed.sampled ? sampledPose(seed.cf, *seed.pose)
+                                     : realise(m, seed.cf, *seed.pose);
     if (!r.ok) {
       g.notes.push_back("seed " + seed.cf.text(m.a(), m.b()) + " not realised: " + r.message);
       return;
@@ -73,23 +93,6 @@ struct Generation {
       return;
     }
     addState(seed.cf, r.pose, r.analysis, true, index);
-  }
-
-  // The transition searches of one node's hypotheses depend only on that node, so they run on a pool
-  // of threads; their results are merged below in hypothesis order, so the graph is the same for any
-  // thread count.
-  std::vector<TransitionResult> transitions(const GraphState& from, const std::vector<Hypothesis>& hyps) const {
-    std::vector<TransitionResult> out(hyps.size());
-    std::atomic<size_t> next{0};
-    auto work = [&] {
-      for (size_t k = next++; k < hyps.size() && !cancelled(); k = next++) out[k] = findTransition(m, from, hyps[k], settings);
-    };
-    const int n = std::min<int>(workerThreads(), int(hyps.size()));
-    std::vector<std::thread> pool;
-    for (int t = 1; t < n; ++t) pool.emplace_back(work);
-    work();
-    for (std::thread& t : pool) t.join();
-    return out;
   }
 
   // Threads only when every formula evaluates without muparser (whose parsers keep state).
@@ -103,10 +106,10 @@ struct Generation {
 
   // Alg. 1 lines 4-21 for one node.
   void expand(int i, int graphIndex) {
-    const std::vector<Hypothesis> hyps = hypothesiseLN(g.states[i].cf, m.a(), m.b());
+    const TransitionPool::Results searched = pool->take(i);
+    const std::vector<Hypothesis>& hyps = searched.hyps;
+    const std::vector<TransitionResult>& results = searched.transitions;
     g.stats.hypothesized += long(hyps.size());
-    const GraphState from = g.states[i];  // copy: g.states grows below
-    const std::vector<TransitionResult> results = transitions(from, hyps);
     for (size_t k = 0; k < hyps.size(); ++k) {
       if (cancelled()) return;
       const Hypothesis& h = hyps[k];
@@ -133,6 +136,40 @@ struct Generation {
     }
   }
 
+  // Alg. 1 from one seed, on the shared graph.
+  void growFrom(const SeedState& seed, int graphIndex) {
+    addSeed(seed, graphIndex);
+    while (head < queue.size() && !cancelled()) {
+      const int i = queue[head++];
+      expand(i, graphIndex);
+      report();
+    }
+  }
+
+  // Seeds the LN graphs cannot reach from the given ones (a CF whose neighbours only add PCs, which
+  // hypotheses never do; or a search miss) are found by sampling, as the audit does, and grown from in
+  // turn, most often sampled first. Each round samples afresh (random seed 1000 + round, so that
+  // `catlas audit`'s default seed 1 stays an independent check) until one finds nothing new.
+  // Deterministic: the sampling depends only on the round and on which CFs the graph has.
+  void completeFromAudit(int nextGraphIndex) {
+    if (params.completionSamples <= 0) return;
+    for (int round = 1; round <= params.completionRounds && !cancelled(); ++round) {
+      const std::vector<SampledCF> missing = completionSeeds(m, g, params.completionSamples, unsigned(1000 + round), settings.cancel);
+      if (cancelled()) return;  // an interrupted sampling proves nothing
+      std::string added;
+      for (const SampledCF& s : missing) {
+        if (cancelled()) break;
+        if (g.findState(s.cf) >= 0) continue;  // reached from an earlier seed of this round
+        const size_t before = g.states.size();
+        growFrom({s.cf, s.pose, true}, nextGraphIndex++);
+        if (g.states.size() > before) added += (added.empty() ? "" : ", ") + s.cf.text(m.a(), m.b());
+      }
+      g.notes.push_back("completion round " + std::to_string(round) + ": " + std::to_string(params.completionSamples) +
+                        " samples, " + std::to_string(missing.size()) + " CFs missing" + (added.empty() ? "" : "; seeded " + added));
+      if (missing.empty()) break;
+    }
+  }
+
   void report() {
     if (!control || !control->progress) return;
     GenerationProgress p;
@@ -149,22 +186,18 @@ struct Generation {
     settings.M = params.M;
     settings.N = params.N;
     settings.cancel = control ? &control->cancel : nullptr;
+    pool = std::make_unique<TransitionPool>(m, settings, workerThreads() - 1);
     // The first seed is always added, however early a cancel comes: a partial graph holds at least the
     // state it was asked to grow from (the cancel-anywhere test found a run cancelled before the loop
     // began, under ASan's timing, that returned no state at all).
-    for (size_t k = 0; k < seeds.size() && (k == 0 || !cancelled()); ++k) {
-      addSeed(seeds[k], int(k));
-      while (head < queue.size() && !cancelled()) {
-        const int i = queue[head++];
-        expand(i, int(k));
-        report();
-      }
-    }
+    for (size_t k = 0; k < seeds.size() && (k == 0 || !cancelled()); ++k) growFrom(seeds[k], int(k));
+    completeFromAudit(int(seeds.size()));
     g.partial = cancelled();
     g.stats.cancelled = cancelled();
     g.stats.valid = long(g.states.size());
     g.stats.analyseCalls = long(m.analyseCalls.load() - callsAtStart);
     g.stats.seconds = elapsed();
+    pool.reset();  // joins the workers before g leaves
     return g;
   }
 };
@@ -173,7 +206,7 @@ struct Generation {
 
 ContactGraph generateGraph(const ContactModel& model, const std::vector<SeedState>& seeds, const GenerationParameters& params,
                            GenerationControl* control) {
-  Generation gen{model, params, control, {}, {}, {}};
+  Generation gen{model, params, control, {}, {}, {}, {}};
   return gen.run(seeds);
 }
 

@@ -44,7 +44,8 @@ nlohmann::json graphToJson(const ContactGraph& g, const std::string& sceneName, 
   const GenerationParameters& p = g.parameters;
   nlohmann::json params = {{"angular_step", p.angularStep}, {"parametric_step", p.parametricStep},
                            {"face_parametric_steps", p.faceParametric}, {"face_angular_steps", p.faceAngular},
-                           {"tolerance", p.tolerance}, {"M", p.M}, {"N", p.N}, {"threads", p.threads}};
+                           {"tolerance", p.tolerance}, {"M", p.M}, {"N", p.N}, {"threads", p.threads},
+                           {"completion_samples", p.completionSamples}, {"completion_rounds", p.completionRounds}};
   nlohmann::json states = nlohmann::json::array();
   for (const GraphState& s : g.states) {
     nlohmann::json pcs = nlohmann::json::array();
@@ -86,6 +87,8 @@ ContactGraph graphFromJson(const nlohmann::json& j, const Object& a, const Objec
   g.parameters.tolerance = params.value("tolerance", g.parameters.tolerance);
   g.parameters.M = params.value("M", g.parameters.M);
   g.parameters.N = params.value("N", g.parameters.N);
+  g.parameters.completionSamples = params.value("completion_samples", g.parameters.completionSamples);
+  g.parameters.completionRounds = params.value("completion_rounds", g.parameters.completionRounds);
   g.partial = j.value("partial", false);
   for (const nlohmann::json& s : j["states"]) {
     GraphState st;

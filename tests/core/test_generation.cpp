@@ -45,14 +45,50 @@ TEST(Generation, SphereOnTheSlabReachesEveryEdgeAndVertexOfTheTopFace) {
   EXPECT_TRUE(v.failures.empty()) << v.failures.front();
 }
 
-// The seed's hypotheses are searched on a thread pool and merged in order: one and two threads give
-// the same graph (states, ids, poses, arcs and their motions).
+// Audit-guided completion's seeds: sampled CFs the graph lacks, each at a pose where it holds, most
+// often sampled first. From the seed's first ring on the slab's top face, sampling finds contacts on
+// the slab's other faces.
+TEST(Generation, CompletionSeedsAreSampledCFsTheGraphLacks) {
+  const Scene s = test::loadSample("sphere_on_slab");
+  const ContactModel model(s.a, s.b, s.tolerance);
+  GenerationControl control;
+  control.progress = [&](const GenerationProgress&, const ContactGraph&) { control.cancel = true; };
+  const std::vector<SeedState> seeds{{parseContactFormation(s.seeds[0].cf, s.a, s.b), poseFromVector(*s.seeds[0].pose)}};
+  const ContactGraph g = generateGraph(model, seeds, GenerationParameters{}, &control);
+  const std::vector<SampledCF> found = completionSeeds(model, g, 40, 1001);
+  ASSERT_FALSE(found.empty());
+  const ElementRef top = *s.b.findElement("fB0");
+  bool otherFace = false;
+  for (size_t k = 0; k < found.size(); ++k) {
+    const SampledCF& c = found[k];
+    EXPECT_LT(g.findState(c.cf), 0) << c.cf.text(s.a, s.b) << " is in the graph";
+    const Analysis an = analyse(model, c.pose);
+    EXPECT_FALSE(an.penetration);
+    EXPECT_EQ(an.cf, c.cf) << c.cf.text(s.a, s.b);
+    if (k > 0) {
+      EXPECT_GE(found[k - 1].count, c.count);
+    }
+    for (const auto& [pc, n] : c.cf.entries())
+      if (pc.b.kind == ElementKind::Face && !(pc.b == top)) otherFace = true;
+  }
+  EXPECT_TRUE(otherFace);
+  // A cancelled sampling stops at once.
+  std::atomic<bool> cancel{true};
+  EXPECT_TRUE(completionSeeds(model, g, 40, 1001, &cancel).empty());
+}
+
+// Every queued node's hypotheses are searched on a thread pool, ahead of the node's expansion, and
+// merged in order: one and two threads give the same graph (states, ids, poses, arcs and their
+// motions) over several expansions.
 TEST(Generation, OneAndTwoThreadsGiveTheSameGraph) {
   const Scene s = test::loadSample("sphere_on_slab");
   auto run = [&](int threads) {
     const ContactModel model(s.a, s.b, s.tolerance);
     GenerationControl control;
-    control.progress = [&](const GenerationProgress&, const ContactGraph&) { control.cancel = true; };
+    int expanded = 0;  // three nodes: the searches of later nodes run ahead of their expansion
+    control.progress = [&](const GenerationProgress&, const ContactGraph&) {
+      if (++expanded == 3) control.cancel = true;
+    };
     GenerationParameters params;
     params.threads = threads;
     const std::vector<SeedState> seeds{{parseContactFormation(s.seeds[0].cf, s.a, s.b), poseFromVector(*s.seeds[0].pose)}};
