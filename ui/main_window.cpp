@@ -213,7 +213,11 @@ void MainWindow::createActions() {
   connect(openGraphAction_, &QAction::triggered, this, &MainWindow::openGraphDialog);
   generateAction_ = new QAction(QIcon::fromTheme(QStringLiteral("system-run")), tr("&Generate graph"), this);
   generateAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_G));
-  connect(generateAction_, &QAction::triggered, this, &MainWindow::startGeneration);
+  connect(generateAction_, &QAction::triggered, this, [this] { startGeneration(); });
+  completeAction_ = new QAction(tr("Generate and &complete by sampling\u2026"), this);
+  completeAction_->setToolTip(tr("After the seeds' LN graphs, sample random contact configurations and grow from "
+                                 "every contact formation the graph lacks (several rounds)"));
+  connect(completeAction_, &QAction::triggered, this, &MainWindow::startCompletedGenerationDialog);
   cancelAction_ = new QAction(QIcon::fromTheme(QStringLiteral("process-stop")), tr("&Cancel generation"), this);
   cancelAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Period));
   cancelAction_->setEnabled(false);
@@ -273,6 +277,7 @@ void MainWindow::createMenus() {
                   &MainWindow::snapPickedIntoContact);
   QMenu* graph = menuBar()->addMenu(tr("&Graph"));
   graph->addAction(generateAction_);
+  graph->addAction(completeAction_);
   graph->addAction(cancelAction_);
   viewMenu_ = menuBar()->addMenu(tr("&View"));
   viewMenu_->addAction(fitAction_);
@@ -955,7 +960,15 @@ void MainWindow::removeSeed(int index) {
 
 // ---- generation ----------------------------------------------------------------------------------
 
-bool MainWindow::startGeneration() {
+void MainWindow::startCompletedGenerationDialog() {
+  bool ok = false;
+  const int samples = QInputDialog::getInt(this, tr("Generate and complete"),
+                                           tr("Random contact configurations per completion round:"), 2000, 1, 1000000,
+                                           500, &ok);
+  if (ok) startGeneration(samples);
+}
+
+bool MainWindow::startGeneration(int completionSamples) {
   if (!doc_) {
     reportError(tr("Cannot generate"), tr("open a scene first"));
     return false;
@@ -964,7 +977,9 @@ bool MainWindow::startGeneration() {
     reportError(tr("Cannot generate"), tr("the scene has no seed states: add one in the Seeds dock"));
     return false;
   }
-  if (!runner_->start(doc_, generatorSeeds(seeds_), parameters_)) return false;
+  GenerationParameters run = parameters_;
+  run.completionSamples = std::max(0, completionSamples);
+  if (!runner_->start(doc_, generatorSeeds(seeds_), run)) return false;
   graph_.reset();
   graphPath_.clear();
   motionDock_->clear();
@@ -983,6 +998,7 @@ void MainWindow::cancelGeneration() {
 
 void MainWindow::setGenerating(bool running) {
   generateAction_->setEnabled(!running);
+  completeAction_->setEnabled(!running);
   cancelAction_->setEnabled(running);
   progressBar_->setVisible(running);
   cancelButton_->setVisible(running);

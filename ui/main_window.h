@@ -68,7 +68,11 @@ class MainWindow : public QMainWindow {
   // An undoable edit (Edit > Undo restores the previous settings).
   void setGenerationParameters(const GenerationParameters& p, const QString& what);
   QString graphPath() const { return graphPath_; }
-  bool startGeneration();
+  // completionSamples > 0: after the seeds' LN graphs, audit-guided completion with that many random
+  // contact configurations per round (generate --complete).
+  bool startGeneration(int completionSamples = 0);
+  // Graph > Generate and complete: asks for the sample count, then starts.
+  void startCompletedGenerationDialog();
   void cancelGeneration();
   bool isGenerating() const { return runner_->isRunning(); }
   bool selectState(int stateId);
@@ -227,6 +231,7 @@ class MainWindow : public QMainWindow {
   QAction* keepContactsAction_ = nullptr;
   QAction* openGraphAction_ = nullptr;
   QAction* generateAction_ = nullptr;
+  QAction* completeAction_ = nullptr;
   QAction* cancelAction_ = nullptr;
   QAction* fitAction_ = nullptr;
   QAction* fitGraphAction_ = nullptr;

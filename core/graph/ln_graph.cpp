@@ -59,10 +59,27 @@ struct Generation {
     return a;
   }
 
+  // Is `pose` CF-connected to node s's representative? The search (straight way, then obstacle
+  // tracing) is not symmetric: it can fail from one end and succeed from the other (Example 1's rim on
+  // the dish was three nodes, each reachable from another's pose), so when the way from `pose` fails
+  // the way back is tried. *path: the poses from `pose` to just before s.pose.
+  bool connectedTo(const GraphState& s, const Pose& pose, const Analysis& an, std::vector<Pose>* path) {
+    if (cfConnected(m, s.cf, pose, an, s.pose, settings, path)) return true;
+    if (cancelled()) return false;
+    std::vector<Pose> back;
+    if (!cfConnected(m, s.cf, s.pose, analysisOf(s), pose, settings, &back)) return false;
+    if (path) {
+      // back runs from s.pose's first step to within a step of pose: reversed, it runs from next to
+      // pose to next to s.pose (which the caller appends).
+      path->assign(back.rbegin(), back.rend());
+    }
+    return true;
+  }
+
   // The existing node of cf whose region holds `pose` (CF-connected to its representative), or -1.
   int regionOf(const ContactFormation& cf, const Pose& pose, const Analysis& an, std::vector<Pose>* path) {
     for (const GraphState& s : g.states)
-      if (s.cf == cf && cfConnected(m, cf, pose, an, s.pose, settings, path)) return s.id;
+      if (s.cf == cf && connectedTo(s, pose, an, path)) return s.id;
     return -1;
   }
 
@@ -119,7 +136,7 @@ struct Generation {
       for (const GraphState& s : std::vector<GraphState>(g.states)) {
         if (!(s.cf == h.cf)) continue;
         std::vector<Pose> path;
-        if (!cfConnected(m, h.cf, tr.reached, tr.analysis, s.pose, settings, &path)) continue;
+        if (!connectedTo(s, tr.reached, tr.analysis, &path)) continue;
         std::vector<Pose> motion = tr.motion;
         motion.insert(motion.end(), path.begin(), path.end());
         motion.push_back(s.pose);

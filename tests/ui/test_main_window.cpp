@@ -113,6 +113,7 @@ class MainWindowTests : public QObject {
   void graphSearchHighlightsMatchingStates();
   void clickingGraphNodeShowsStateIn3DView();
   void generationRunsOnWorkerAndCancels();
+  void completedGenerationRecordsItsSampling();
   void screenshotWritesNonUniformPng();
   void openGraphFileShowsItsStates();
   void badGraphFileShowsDialogAndKeepsGraph_data();
@@ -341,6 +342,22 @@ void MainWindowTests::generationRunsOnWorkerAndCancels() {
   QVERIFY(window_->selectState(last.id));
   QCOMPARE(window_->stateView()->currentCfText(),
            canonicalCfText(last.cf, window_->document()->a(), window_->document()->b()));
+}
+
+// Graph > Generate and complete: the run's graph records the completion's sample count (the setting
+// the CLI's --complete gives), and the plain Generate's does not.
+void MainWindowTests::completedGenerationRecordsItsSampling() {
+  QVERIFY(window_->openScene(samplePath(QStringLiteral("sphere_on_slab"))));
+  for (const int samples : {40, 0}) {
+    QSignalSpy finished(window_.get(), &MainWindow::generationFinished);
+    QVERIFY(window_->startGeneration(samples));
+    window_->cancelGeneration();
+    QVERIFY(finished.count() == 1 || finished.wait(30000));
+    const auto graph = window_->graph();
+    QVERIFY(graph);
+    QCOMPARE(graph->parameters.completionSamples, samples);
+    QVERIFY(!graph->states.empty());
+  }
 }
 
 void MainWindowTests::screenshotWritesNonUniformPng() {
