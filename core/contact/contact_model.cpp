@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <thread>
 
 #include "topology/element_classes.h"
 
@@ -126,6 +127,13 @@ ContactModel::ContactModel(const Object& a, const Object& b, double relTol) : a_
   rulingsB_ = rulingsOf(b);
   meshA_ = tessellate(a, 1e-3 * a.size(), 120);
   meshB_ = tessellate(b, 1e-3 * b.size(), 120);
+}
+
+int ContactModel::usableThreads(int wanted) const {
+  for (const Object* o : {a_, b_})
+    for (const Patch& p : o->patches)
+      if (!p.exactDerivatives()) return 1;
+  return std::max(1, wanted > 0 ? wanted : int(std::thread::hardware_concurrency()));
 }
 
 bool ContactModel::insideSolid(bool ofA, const Vec3& p) const {

@@ -58,6 +58,10 @@ class ContactModel {
   // Per patch: 0 not ruled along an isoline, 1 the v-isolines (u fixed) are straight, 2 the u-isolines.
   const std::vector<int>& rulings(bool ofA) const { return ofA ? rulingsA_ : rulingsB_; }
 
+  // Threads that may share this model (analyse() and the motions on it at once): `wanted` (0: all
+  // cores) when every formula evaluates without muparser, whose parsers keep state; else 1.
+  int usableThreads(int wanted) const;
+
   // Is the point (in the object's own frame) inside the solid? Ray parity on its tessellation; meant
   // for points far from the surface (when no surfaces are near, one solid may hold the other).
   bool insideSolid(bool ofA, const Vec3& p) const;

@@ -1,7 +1,9 @@
 #include "graph/audit.h"
 
 #include <algorithm>
+#include <functional>
 #include <map>
+#include <thread>
 
 #include "motion/compliant_motion.h"
 
@@ -65,16 +67,25 @@ Pose randomFirstContact(const ContactModel& m, std::mt19937& rng) {
 
 namespace {
 
-void collect(std::map<ContactFormation, SampledCF>& seen, const Analysis& an, const Pose& pose) {
+// What the sampling saw: per CF, how often, and a pose from the lowest-numbered sample that saw it.
+struct Seen {
+  SampledCF cf;
+  long firstSample = 0;
+};
+using SeenMap = std::map<ContactFormation, Seen>;
+
+void collect(SeenMap& seen, const Analysis& an, const Pose& pose, long sample) {
   if (an.penetration || an.cf.empty()) return;
-  SampledCF& s = seen[an.cf];
-  if (s.count++ == 0) s.cf = an.cf, s.pose = pose;
+  auto [it, fresh] = seen.try_emplace(an.cf);
+  Seen& s = it->second;
+  if (fresh || sample < s.firstSample) s.cf.cf = an.cf, s.cf.pose = pose, s.firstSample = sample;
+  ++s.cf.count;
 }
 
 // From a contact pose: random small motions kept compliant with its CF, and random pushes that may
 // add or change contacts; every result analysed.
-void perturb(const ContactModel& m, const Pose& pose, const Analysis& an, std::mt19937& rng, int count,
-             std::map<ContactFormation, SampledCF>& seen) {
+void perturb(const ContactModel& m, const Pose& pose, const Analysis& an, std::mt19937& rng, int count, long sample,
+             SeenMap& seen) {
   std::normal_distribution<double> n(0, 1);
   const double len = 0.05 * std::min(m.a().size(), m.b().size());
   for (int k = 0; k < count; ++k) {
@@ -83,27 +94,56 @@ void perturb(const ContactModel& m, const Pose& pose, const Analysis& an, std::m
     t.rotation = 0.15 * Vec3(n(rng), n(rng), n(rng));
     t.pivot = an.regions.empty() ? pose.translation() : an.regions.front().points.front();
     const StepResult s = compliantStep(m, an.cf, applyTwist(pose, t), &an);
-    if (s.pose.matrix().allFinite()) collect(seen, s.analysis, s.pose);
+    if (s.pose.matrix().allFinite()) collect(seen, s.analysis, s.pose, sample);
   }
+}
+
+// `samples` first-contact configurations, each followed by `perturbations` compliant perturbations.
+// Sample i draws from its own generator, seeded by (seed, i), so the samples can run on every core in
+// any order: the counts and the pose kept per CF (the lowest sample's) do not depend on the threads.
+std::vector<SampledCF> sampleContacts(const ContactModel& m, int samples, unsigned seed, int perturbations,
+                                      const std::atomic<bool>* cancel, int wantedThreads, int* taken = nullptr) {
+  std::atomic<int> next{0}, done{0};
+  const int threads = std::min(m.usableThreads(wantedThreads), std::max(1, samples));
+  std::vector<SeenMap> perThread(static_cast<size_t>(threads));
+  auto work = [&](SeenMap& seen) {
+    for (int i = next++; i < samples && !(cancel && cancel->load()); i = next++) {
+      std::seed_seq seq{seed, unsigned(i)};
+      std::mt19937 rng(seq);
+      const Pose p = randomFirstContact(m, rng);
+      const Analysis an = analyse(m, p);
+      collect(seen, an, p, i);
+      if (!an.penetration && !an.cf.empty()) perturb(m, p, an, rng, perturbations, i, seen);
+      ++done;
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(work, std::ref(perThread[size_t(t)]));
+  work(perThread[0]);
+  for (std::thread& t : pool) t.join();
+  SeenMap all;
+  for (const SeenMap& part : perThread)
+    for (const auto& [cf, s] : part) {
+      auto [it, fresh] = all.try_emplace(cf, s);
+      if (fresh) continue;
+      Seen& a = it->second;
+      if (s.firstSample < a.firstSample) a.cf.pose = s.cf.pose, a.firstSample = s.firstSample;
+      a.cf.count += s.cf.count;
+    }
+  if (taken) *taken = done.load();
+  std::vector<SampledCF> out;
+  for (auto& [cf, s] : all) out.push_back(s.cf);
+  return out;  // in CF order
 }
 
 }  // namespace
 
-AuditReport auditGraph(const ContactModel& m, const ContactGraph& g, int samples, unsigned seed, const std::atomic<bool>* cancel) {
+AuditReport auditGraph(const ContactModel& m, const ContactGraph& g, int samples, unsigned seed, const std::atomic<bool>* cancel,
+                       int threads) {
   AuditReport r;
-  std::mt19937 rng(seed);
-  std::map<ContactFormation, SampledCF> seen;
-  for (int i = 0; i < samples && !(cancel && cancel->load()); ++i) {
-    const Pose p = randomFirstContact(m, rng);
-    const Analysis an = analyse(m, p);
-    collect(seen, an, p);
-    if (!an.penetration && !an.cf.empty()) perturb(m, p, an, rng, 2, seen);
-    ++r.samples;
-  }
-  for (auto& [cf, s] : seen) {
-    r.distinct.push_back(s);
-    if (g.findState(cf) < 0) r.missing.push_back(s);
-  }
+  r.distinct = sampleContacts(m, samples, seed, 2, cancel, threads, &r.samples);
+  for (const SampledCF& s : r.distinct)
+    if (g.findState(s.cf) < 0) r.missing.push_back(s);
   return r;
 }
 
@@ -115,16 +155,7 @@ std::vector<SampledCF> completionSeeds(const ContactModel& m, const ContactGraph
 }
 
 std::vector<SampledCF> automaticSeeds(const ContactModel& m, int count, unsigned seed, int samples) {
-  std::mt19937 rng(seed);
-  std::map<ContactFormation, SampledCF> seen;
-  for (int i = 0; i < samples; ++i) {
-    const Pose p = randomFirstContact(m, rng);
-    const Analysis an = analyse(m, p);
-    collect(seen, an, p);
-    if (!an.penetration && !an.cf.empty()) perturb(m, p, an, rng, 4, seen);
-  }
-  std::vector<SampledCF> all;
-  for (auto& [cf, s] : seen) all.push_back(s);
+  std::vector<SampledCF> all = sampleContacts(m, samples, seed, 4, nullptr, 0);
   std::stable_sort(all.begin(), all.end(), [](const SampledCF& x, const SampledCF& y) { return x.cf.card() > y.cf.card(); });
   if (int(all.size()) > count) all.resize(count);
   return all;

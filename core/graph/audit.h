@@ -33,9 +33,10 @@ struct AuditReport {
   std::vector<SampledCF> missing;   // those no state of the graph has
 };
 // samples: first-contact configurations; each also takes a few random compliant perturbations. A set
-// cancel flag ends the sampling early (the report then covers the samples taken).
+// cancel flag ends the sampling early (the report then covers the samples taken). The samples run on
+// `threads` threads (0: all cores); the report is the same for any count.
 AuditReport auditGraph(const ContactModel& m, const ContactGraph& g, int samples, unsigned seed,
-                       const std::atomic<bool>* cancel = nullptr);
+                       const std::atomic<bool>* cancel = nullptr, int threads = 0);
 
 // Audit-guided completion's seeds for one round: the audit's missing CFs, most often sampled first
 // (ties in CF order), each with a sampled pose where it holds.

@@ -112,15 +112,6 @@ struct Generation {
     addState(seed.cf, r.pose, r.analysis, true, index);
   }
 
-  // Threads only when every formula evaluates without muparser (whose parsers keep state).
-  int workerThreads() const {
-    for (const Object* o : {&m.a(), &m.b()})
-      for (const Patch& p : o->patches)
-        if (!p.exactDerivatives()) return 1;
-    const int wanted = params.threads > 0 ? params.threads : int(std::thread::hardware_concurrency());
-    return std::max(1, wanted);
-  }
-
   // Alg. 1 lines 4-21 for one node.
   void expand(int i, int graphIndex) {
     const TransitionPool::Results searched = pool->take(i);
@@ -203,7 +194,7 @@ struct Generation {
     settings.M = params.M;
     settings.N = params.N;
     settings.cancel = control ? &control->cancel : nullptr;
-    pool = std::make_unique<TransitionPool>(m, settings, workerThreads() - 1);
+    pool = std::make_unique<TransitionPool>(m, settings, m.usableThreads(params.threads) - 1);
     // The first seed is always added, however early a cancel comes: a partial graph holds at least the
     // state it was asked to grow from (the cancel-anywhere test found a run cancelled before the loop
     // began, under ASan's timing, that returned no state at all).

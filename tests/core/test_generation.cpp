@@ -77,6 +77,25 @@ TEST(Generation, CompletionSeedsAreSampledCFsTheGraphLacks) {
   EXPECT_TRUE(completionSeeds(model, g, 40, 1001, &cancel).empty());
 }
 
+// The audit's samples each draw from their own generator, so one and two threads see the same CFs,
+// as often, with the same pose kept for each.
+TEST(Generation, AuditIsTheSameForOneAndTwoThreads) {
+  const Scene s = test::loadSample("sphere_on_slab");
+  const ContactModel model(s.a, s.b, s.tolerance);
+  const ContactGraph empty;
+  const AuditReport one = auditGraph(model, empty, 30, 7, nullptr, 1), two = auditGraph(model, empty, 30, 7, nullptr, 2);
+  EXPECT_EQ(one.samples, 30);
+  EXPECT_EQ(two.samples, 30);
+  ASSERT_FALSE(one.distinct.empty());
+  ASSERT_EQ(one.distinct.size(), two.distinct.size());
+  for (size_t k = 0; k < one.distinct.size(); ++k) {
+    EXPECT_EQ(one.distinct[k].cf, two.distinct[k].cf);
+    EXPECT_EQ(one.distinct[k].count, two.distinct[k].count);
+    EXPECT_TRUE(one.distinct[k].pose.isApprox(two.distinct[k].pose, 0.0));
+  }
+  EXPECT_EQ(one.missing.size(), one.distinct.size());  // an empty graph lacks every CF
+}
+
 // Every queued node's hypotheses are searched on a thread pool, ahead of the node's expansion, and
 // merged in order: one and two threads give the same graph (states, ids, poses, arcs and their
 // motions) over several expansions.
