@@ -2,6 +2,7 @@
 // Exit codes: 0 success, 1 a check failed (verify/audit), 2 bad input or usage.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <iostream>
 #include <mutex>
@@ -219,14 +220,28 @@ std::vector<std::string> takeAll(std::vector<std::string>& args, const std::stri
   return out;
 }
 
+// The value of a numeric option (a constant expression such as "pi/24"), named in the error.
+double optionValue(const std::string& name, const std::string& text) {
+  try {
+    return catlas::evaluateConstant(text, {});
+  } catch (const std::exception& e) {
+    throw catlas::InputError({"", 0, name, text}, e.what());
+  }
+}
+
 double numberOption(std::vector<std::string>& args, const std::string& name, double fallback) {
   const std::string v = takeOption(args, name);
-  if (v.empty()) return fallback;
-  try {
-    return catlas::evaluateConstant(v, {});
-  } catch (const std::exception& e) {
-    throw catlas::InputError({"", 0, name, v}, e.what());
-  }
+  return v.empty() ? fallback : optionValue(name, v);
+}
+
+// A count option: a whole number, at least `least` (--threads 0 means all cores; --M needs 1).
+int countOption(std::vector<std::string>& args, const std::string& name, int fallback, int least) {
+  const std::string text = takeOption(args, name);
+  if (text.empty()) return fallback;
+  const double v = optionValue(name, text);
+  if (!(v >= least && v <= 1e9) || v != std::floor(v))
+    throw catlas::InputError({"", 0, name, text}, "needs a whole number of at least " + std::to_string(least));
+  return int(v);
 }
 
 catlas::GenerationParameters parametersFor(const catlas::Scene& s, std::vector<std::string>& args) {
@@ -236,11 +251,11 @@ catlas::GenerationParameters parametersFor(const catlas::Scene& s, std::vector<s
   p.faceParametric = s.steps.faceParametric;
   p.faceAngular = s.steps.faceAngular;
   p.tolerance = s.tolerance;
-  p.M = int(numberOption(args, "--M", p.M));
-  p.N = int(numberOption(args, "--N", p.N));
-  p.threads = int(numberOption(args, "--threads", 0));
-  p.completionSamples = int(numberOption(args, "--complete", 0));
-  p.completionRounds = int(numberOption(args, "--complete-rounds", p.completionRounds));
+  p.M = countOption(args, "--M", p.M, 1);
+  p.N = countOption(args, "--N", p.N, 1);
+  p.threads = countOption(args, "--threads", 0, 0);
+  p.completionSamples = countOption(args, "--complete", 0, 0);
+  p.completionRounds = countOption(args, "--complete-rounds", p.completionRounds, 1);
   return p;
 }
 
@@ -336,8 +351,8 @@ int verifyCommand(std::vector<std::string> args) {
 }
 
 int auditCommand(std::vector<std::string> args) {
-  const int samples = int(numberOption(args, "--samples", 1000));
-  const unsigned seed = unsigned(numberOption(args, "--seed", 1));
+  const int samples = countOption(args, "--samples", 1000, 1);
+  const unsigned seed = unsigned(countOption(args, "--seed", 1, 0));
   if (args.size() != 2) return usage("audit needs SCENE and graph.json");
   const catlas::Scene s = catlas::loadSceneFile(args[0]);
   const catlas::ContactGraph g = catlas::loadGraphFile(args[1], s.a, s.b);

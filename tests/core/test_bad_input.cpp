@@ -21,8 +21,8 @@ struct CliResult {
   std::string output;  // stdout and stderr together
 };
 
-CliResult runInspect(const std::string& path) {
-  const std::string cmd = std::string("'") + CATLAS_CLI + "' inspect '" + path + "' 2>&1";
+CliResult runCatlas(const std::string& args) {
+  const std::string cmd = std::string("'") + CATLAS_CLI + "' " + args + " 2>&1";
   CliResult r;
   FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe) return r;
@@ -32,6 +32,8 @@ CliResult runInspect(const std::string& path) {
   if (WIFEXITED(status)) r.exitCode = WEXITSTATUS(status);
   return r;
 }
+
+CliResult runInspect(const std::string& path) { return runCatlas("inspect '" + path + "'"); }
 
 // What one bad file must produce.
 struct Expected {
@@ -120,6 +122,23 @@ TEST(BadInput, FaceThatDoesNotCloseTheSolid) {
   const std::string f = test::samplePath("fixtures/example2_object_b_as_printed.yaml");
   expectObjectRejected(f, {f, 12, "face fB1", "",
                            {"the solid is not closed", "boundary v=0", "also face fB2 boundary v=1", "-3)"}});
+}
+
+// Count options of the command line: a whole number in range, or exit 2 naming the option and value
+// (before any generation starts).
+TEST(BadInput, CountOptionsMustBeWholeNumbersInRange) {
+  std::string scene = test::samplePath("sphere_on_slab/scene.yaml");
+  scene.insert(0, 1, '\'').push_back('\'');
+  for (const auto& [option, value] : std::vector<std::pair<std::string, std::string>>{
+           {"--complete", "-5"}, {"--complete-rounds", "0"}, {"--complete-rounds", "1.5"}, {"--M", "0"},
+           {"--threads", "-1"}, {"--N", "abc"}}) {
+    const CliResult r = runCatlas("generate " + scene + " " + option + " " + value);
+    EXPECT_EQ(r.exitCode, 2) << option << " " << value << ": " << r.output;
+    EXPECT_NE(r.output.find(option + ": '" + value + "'"), std::string::npos) << r.output;
+  }
+  const CliResult r = runCatlas("audit " + scene + " no_graph.json --samples 0");
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.output.find("needs a whole number of at least 1"), std::string::npos) << r.output;
 }
 
 TEST(BadInput, MissingFile) {
