@@ -305,7 +305,8 @@ int generateCommand(std::vector<std::string> args) {
   catlas::GenerationControl control;
   if (verbose)
     control.progress = [](const catlas::GenerationProgress& p, const catlas::ContactGraph&) {
-      std::cerr << "  " << p.states << " states, " << p.queue << " queued, " << p.hypotheses << " hypotheses, " << p.elapsed << " s\n";
+      std::cerr << "  " << p.states << " states, " << p.queue << " queued, " << p.hypotheses << " hypotheses, " << p.elapsed << " s"
+                << (p.phase.empty() ? "" : "; " + p.phase) << "\n";
     };
   // --time-limit: a watchdog cancels the run, which then returns its consistent partial graph.
   std::mutex doneMutex;

@@ -65,9 +65,10 @@ GenerationRunner::Outcome GenerationRunner::run(const std::shared_ptr<Job>& job)
 
 // On the worker thread: copy the graph (throttled) and queue it to the GUI thread.
 void GenerationRunner::reportProgress(Job& job, const GenerationProgress& p, const ContactGraph& g) {
+  const bool newPhase = p.phase != job.lastProgress.phase;  // shown at once, however soon after the last
   job.lastProgress = p;
   const auto now = std::chrono::steady_clock::now();
-  if (now - job.lastSnapshot < kSnapshotInterval) return;
+  if (!newPhase && now - job.lastSnapshot < kSnapshotInterval) return;
   job.lastSnapshot = now;
   Q_EMIT progressed(GraphSnapshot{std::make_shared<const ContactGraph>(g), p});
 }

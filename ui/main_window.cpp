@@ -1007,11 +1007,9 @@ void MainWindow::setGenerating(bool running) {
 }
 
 void MainWindow::updateProgressLabel(const GenerationProgress& p) {
-  progressLabel_->setText(tr("%1 states, %2 hypotheses, queue %3, %4 s")
-                              .arg(p.states)
-                              .arg(p.hypotheses)
-                              .arg(p.queue)
-                              .arg(p.elapsed, 0, 'f', 1));
+  QString text = tr("%1 states, %2 hypotheses, queue %3, %4 s").arg(p.states).arg(p.hypotheses).arg(p.queue).arg(p.elapsed, 0, 'f', 1);
+  if (!p.phase.empty()) text += QStringLiteral(" \u2014 ") + QString::fromStdString(p.phase) + QStringLiteral("\u2026");
+  progressLabel_->setText(text);
 }
 
 void MainWindow::onGenerationProgress(const GraphSnapshot& snapshot) {

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <functional>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "contact/contact_model.h"
@@ -24,6 +25,7 @@ struct GenerationProgress {
   int queue = 0;
   long hypotheses = 0;
   double elapsed = 0;
+  std::string phase;  // what runs now when it is not node expansion, e.g. a completion round's sampling
 };
 
 struct GenerationControl {

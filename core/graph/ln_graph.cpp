@@ -162,6 +162,8 @@ struct Generation {
   void completeFromAudit(int nextGraphIndex) {
     if (params.completionSamples <= 0) return;
     for (int round = 1; round <= params.completionRounds && !cancelled(); ++round) {
+      report("completion round " + std::to_string(round) + ": sampling " + std::to_string(params.completionSamples) +
+             " contact configurations");
       const std::vector<SampledCF> missing = completionSeeds(m, g, params.completionSamples, unsigned(1000 + round), settings.cancel);
       if (cancelled()) return;  // an interrupted sampling proves nothing
       std::string added;
@@ -178,9 +180,10 @@ struct Generation {
     }
   }
 
-  void report() {
+  void report(const std::string& phase = {}) {
     if (!control || !control->progress) return;
     GenerationProgress p;
+    p.phase = phase;
     p.states = int(g.states.size());
     p.queue = int(queue.size() - head);
     p.hypotheses = g.stats.hypothesized;

@@ -77,6 +77,32 @@ TEST(Generation, CompletionSeedsAreSampledCFsTheGraphLacks) {
   EXPECT_TRUE(completionSeeds(model, g, 40, 1001, &cancel).empty());
 }
 
+// The whole run with completion: the sphere on the slab's LN graph already holds all 26 CFs (a sphere
+// touches a convex slab at one point: 6 faces, 12 edges, 8 vertices), so the first completion round
+// finds nothing missing and ends the completion; the progress callback says when it samples.
+TEST(Generation, CompletionOfACompleteGraphStopsAfterOneRound) {
+  const Scene s = test::loadSample("sphere_on_slab");
+  const ContactModel model(s.a, s.b, s.tolerance);
+  GenerationParameters params;
+  params.completionSamples = 40;
+  params.completionRounds = 2;
+  std::vector<std::string> phases;
+  GenerationControl control;
+  control.progress = [&](const GenerationProgress& p, const ContactGraph&) {
+    if (!p.phase.empty()) phases.push_back(p.phase);
+  };
+  const std::vector<SeedState> seeds{{parseContactFormation(s.seeds[0].cf, s.a, s.b), poseFromVector(*s.seeds[0].pose)}};
+  const ContactGraph g = generateGraph(model, seeds, params, &control);
+  EXPECT_FALSE(g.partial);
+  std::set<ContactFormation> cfs;
+  for (const GraphState& st : g.states) cfs.insert(st.cf);
+  EXPECT_EQ(cfs.size(), 26u);
+  EXPECT_EQ(phases, std::vector<std::string>{"completion round 1: sampling 40 contact configurations"});
+  ASSERT_FALSE(g.notes.empty());
+  EXPECT_EQ(g.notes.back(), "completion round 1: 40 samples, 0 CFs missing");
+  EXPECT_EQ(g.parameters.completionSamples, 40);
+}
+
 // The audit's samples each draw from their own generator, so one and two threads see the same CFs,
 // as often, with the same pose kept for each.
 TEST(Generation, AuditIsTheSameForOneAndTwoThreads) {
