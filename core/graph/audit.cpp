@@ -76,9 +76,11 @@ using SeenMap = std::map<ContactFormation, Seen>;
 
 void collect(SeenMap& seen, const Analysis& an, const Pose& pose, long sample) {
   if (an.penetration || an.cf.empty()) return;
+  // One thread's samples come in increasing order, so its first sighting is its lowest sample; the
+  // merge of the threads' maps keeps the lowest overall.
   auto [it, fresh] = seen.try_emplace(an.cf);
   Seen& s = it->second;
-  if (fresh || sample < s.firstSample) s.cf.cf = an.cf, s.cf.pose = pose, s.firstSample = sample;
+  if (fresh) s.cf.cf = an.cf, s.cf.pose = pose, s.firstSample = sample;
   ++s.cf.count;
 }
 
