@@ -184,10 +184,12 @@ std::vector<ElementStart> elementsNear(const ContactModel& m, bool ofA, const Su
   for (const EdgePieceRef& ref : m.patchEdges(ofA)[s.patch]) {
     const SideSpan& span = o.edges[ref.edge].pieces[ref.piece].span;
     const Patch& p = o.patches[span.patch];
+    const std::vector<Vec3>& coarse = o.edges[ref.edge].pieces[ref.piece].coarse;
     double bestT = span.t.mid(), bd = 1e300;
-    for (int i = 0; i <= 32; ++i) {
-      const double t = span.t.lo + span.t.length() * i / 32;
-      const double d = (p.point(p.sidePoint(span.side, t)) - q).norm();
+    for (int i = 0; i <= EdgePiece::kCoarse; ++i) {
+      const double t = span.t.lo + span.t.length() * i / EdgePiece::kCoarse;
+      const Vec3 at = coarse.empty() ? p.point(p.sidePoint(span.side, t)) : coarse[i];
+      const double d = (at - q).norm();
       if (d < bd) bd = d, bestT = t;
     }
     if (bd > R) continue;

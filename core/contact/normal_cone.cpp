@@ -145,11 +145,11 @@ LocalCone coneAt(const Feature& f, const double* x, const std::vector<std::vecto
       const Patch& p = o.patches[o.faces[fi].patches.front()];
       double best = 1e300;
       Vec2 bestUV(p.u().mid(), p.v().mid());
-      for (int i = 0; i <= 8; ++i)
-        for (int k = 0; k <= 8; ++k) {
-          const Vec2 uv(p.u().lo + p.u().length() * i / 8, p.v().lo + p.v().length() * k / 8);
-          const double d = (p.point(uv) - vx.position).norm();
-          if (d < best) best = d, bestUV = uv;
+      for (int i = 0; i <= Patch::kCoarse; ++i)
+        for (int k = 0; k <= Patch::kCoarse; ++k) {
+          const double d = (p.coarsePoint(i, k) - vx.position).norm();
+          if (d < best)
+            best = d, bestUV = Vec2(p.u().lo + p.u().length() * i / Patch::kCoarse, p.v().lo + p.v().length() * k / Patch::kCoarse);
         }
       // Step slightly inside to stay clear of a singular corner.
       const Vec2 mid(p.u().mid(), p.v().mid());

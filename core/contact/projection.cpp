@@ -8,9 +8,9 @@ namespace {
 
 Projection projectToPatch(const Patch& p, const Vec3& q, Vec2 uv) {
   for (int it = 0; it < 30; ++it) {
-    Vec3 su, sv;
-    p.firstDerivatives(uv.x(), uv.y(), su, sv);
-    const Vec3 r = p.point(uv) - q;
+    Vec3 at, su, sv;
+    p.pointAndFirstDerivatives(uv.x(), uv.y(), at, su, sv);  // one pass of the formulas
+    const Vec3 r = at - q;
     Eigen::Matrix2d A;
     A << su.dot(su), su.dot(sv), su.dot(sv), sv.dot(sv);
     const Eigen::Vector2d g(su.dot(r), sv.dot(r));
@@ -35,11 +35,11 @@ Projection projectToPatch(const Patch& p, const Vec3& q, Vec2 uv) {
 Vec2 coarseStart(const Patch& p, const Vec3& q) {
   Vec2 best(p.u().mid(), p.v().mid());
   double bd = 1e300;
-  for (int i = 0; i <= 8; ++i)
-    for (int k = 0; k <= 8; ++k) {
-      const Vec2 uv(p.u().lo + p.u().length() * i / 8, p.v().lo + p.v().length() * k / 8);
-      const double d = (p.point(uv) - q).squaredNorm();
-      if (d < bd) bd = d, best = uv;
+  for (int i = 0; i <= Patch::kCoarse; ++i)
+    for (int k = 0; k <= Patch::kCoarse; ++k) {
+      const double d = (p.coarsePoint(i, k) - q).squaredNorm();
+      if (d < bd)
+        bd = d, best = Vec2(p.u().lo + p.u().length() * i / Patch::kCoarse, p.v().lo + p.v().length() * k / Patch::kCoarse);
     }
   return best;
 }
@@ -70,17 +70,19 @@ Projection projectToEdge(const Object& o, int edge, const Vec3& q) {
     const SideSpan& s = e.pieces[k].span;
     const Patch& p = o.patches[s.patch];
     double t = s.t.mid(), bd = 1e300;
-    for (int i = 0; i <= 32; ++i) {
-      const double ti = s.t.lo + s.t.length() * i / 32;
-      const double d = (p.point(p.sidePoint(s.side, ti)) - q).squaredNorm();
+    const std::vector<Vec3>& coarse = e.pieces[k].coarse;
+    for (int i = 0; i <= EdgePiece::kCoarse; ++i) {
+      const double ti = s.t.lo + s.t.length() * i / EdgePiece::kCoarse;
+      const Vec3 at = coarse.empty() ? p.point(p.sidePoint(s.side, ti)) : coarse[i];
+      const double d = (at - q).squaredNorm();
       if (d < bd) bd = d, t = ti;
     }
     for (int it = 0; it < 30; ++it) {
       const Vec2 uv = p.sidePoint(s.side, t);
-      Vec3 su, sv;
-      p.firstDerivatives(uv.x(), uv.y(), su, sv);
+      Vec3 at, su, sv;
+      p.pointAndFirstDerivatives(uv.x(), uv.y(), at, su, sv);
       const Vec3 d = (s.side == Side::V0 || s.side == Side::V1) ? su : sv;
-      const double step = (p.point(uv) - q).dot(d) / std::max(d.squaredNorm(), 1e-300);
+      const double step = (at - q).dot(d) / std::max(d.squaredNorm(), 1e-300);
       t = s.t.clamp(t - step);
       if (std::abs(step) < 1e-14 * s.t.length()) break;
     }

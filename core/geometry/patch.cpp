@@ -71,7 +71,11 @@ std::string describeSide(Side s, const Interval& u, const Interval& v) {
 
 Patch::Patch(Expression x, Expression y, Expression z, Interval u, Interval v)
     : x_(std::move(x)), y_(std::move(y)), z_(std::move(z)), u_(u), v_(v),
-      exact_(x_.hasJet() && y_.hasJet() && z_.hasJet()) {}
+      exact_(x_.hasJet() && y_.hasJet() && z_.hasJet()) {
+  for (int k = 0; k <= kCoarse; ++k)
+    for (int i = 0; i <= kCoarse; ++i)
+      coarse_[k * (kCoarse + 1) + i] = point(u_.lo + u_.length() * i / kCoarse, v_.lo + v_.length() * k / kCoarse);
+}
 
 Vec3 Patch::point(double u, double v) const { return {x_(u, v), y_(u, v), z_(u, v)}; }
 

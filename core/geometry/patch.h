@@ -77,6 +77,11 @@ class Patch {
   // The finite-difference path alone (tests compare it with the exact one).
   SurfaceJet finiteDifferenceJet(double u, double v) const;
 
+  // The 9 x 9 grid of points at (lo + length * i / 8) in u and v, i = 0..8, row k = v index: projection
+  // starts search it, and evaluating the formulas 81 times per projection was a third of analyse().
+  static constexpr int kCoarse = 8;
+  const Vec3& coarsePoint(int i, int k) const { return coarse_[k * (kCoarse + 1) + i]; }
+
   const Expression& x() const { return x_; }
   const Expression& y() const { return y_; }
   const Expression& z() const { return z_; }
@@ -87,6 +92,7 @@ class Patch {
   bool exactFirst(double u, double v, Vec3& p, Vec3& su, Vec3& sv) const;
   void finiteDifferenceFirst(double u, double v, Vec3& su, Vec3& sv) const;
   Interval u_, v_;
+  std::array<Vec3, (kCoarse + 1) * (kCoarse + 1)> coarse_;
   bool exact_ = false;
   bool flipped_ = false;
 };

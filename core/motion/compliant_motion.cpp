@@ -20,11 +20,8 @@ StepSize stepSizeFor(const ContactModel& m, const GenerationParameters& p) {
     Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
     for (int pi : f.patches) {
       const Patch& pa = B.patches[pi];
-      for (int i = 0; i <= 8; ++i)
-        for (int k = 0; k <= 8; ++k) {
-          const Vec3 q = pa.point(pa.u().lo + pa.u().length() * i / 8, pa.v().lo + pa.v().length() * k / 8);
-          lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
-        }
+      for (int i = 0; i <= Patch::kCoarse; ++i)
+        for (int k = 0; k <= Patch::kCoarse; ++k) lo = lo.cwiseMin(pa.coarsePoint(i, k)), hi = hi.cwiseMax(pa.coarsePoint(i, k));
     }
     const auto it = p.faceParametric.find(f.name);
     len = std::min(len, (it != p.faceParametric.end() ? it->second : p.parametricStep) * (hi - lo).norm());

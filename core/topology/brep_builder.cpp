@@ -237,7 +237,7 @@ struct Builder {
     for (int j0 = 0; j0 < int(obj.joins.size()); ++j0) {
       const int fa = obj.patchFace[obj.joins[j0].a.patch], fb = obj.patchFace[obj.joins[j0].b.patch];
       if (used[j0] || fa == fb) continue;
-      std::deque<EdgePiece> chain{{obj.joins[j0].a, false, j0}};
+      std::deque<EdgePiece> chain{{obj.joins[j0].a, false, j0, {}}};
       used[j0] = 1;
       auto samePair = [&](int k) {
         const int ga = obj.patchFace[obj.joins[k].a.patch], gb = obj.patchFace[obj.joins[k].b.patch];
@@ -252,12 +252,12 @@ struct Builder {
           if (used[k] || !samePair(k)) continue;
           for (bool rev : {false, true}) {
             if (continues(tail, startOf(obj.joins[k], rev))) {
-              chain.push_back({obj.joins[k].a, rev, k});
+              chain.push_back({obj.joins[k].a, rev, k, {}});
               used[k] = grew = true;
               break;
             }
             if (continues(endOf(obj.joins[k], rev), head)) {
-              chain.push_front({obj.joins[k].a, rev, k});
+              chain.push_front({obj.joins[k].a, rev, k, {}});
               used[k] = grew = true;
               break;
             }
@@ -413,6 +413,13 @@ Object buildObject(ObjectSpec spec) {
   classifyEdges(b.obj, b.tol);
   classifyVertices(b.obj);
   b.applyNames();
+  for (Edge& e : b.obj.edges)
+    for (EdgePiece& piece : e.pieces) {
+      const Patch& p = b.obj.patches[piece.span.patch];
+      piece.coarse.clear();
+      for (int i = 0; i <= EdgePiece::kCoarse; ++i)
+        piece.coarse.push_back(p.point(p.sidePoint(piece.span.side, piece.span.t.lo + piece.span.t.length() * i / EdgePiece::kCoarse)));
+    }
   return std::move(b.obj);
 }
 

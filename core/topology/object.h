@@ -62,6 +62,10 @@ struct EdgePiece {
   SideSpan span;
   bool reversed = false;
   int join = -1;  // the SideJoin this piece comes from (its other side is on the edge's other face)
+  // The piece's points at t = span.t.lo + span.t.length() * i / kCoarse, i = 0..kCoarse: projection
+  // starts search them (filled by buildObject; empty means evaluate them on the spot).
+  static constexpr int kCoarse = 32;
+  std::vector<Vec3> coarse;
 };
 
 struct Edge {
