@@ -55,18 +55,6 @@ double sampleObject(const Object& o, double h, std::vector<SurfaceSample>& out, 
   return used;
 }
 
-// The largest distance between two neighbouring samples of one patch's grid, over all patches.
-double neighbourSpacing(const std::vector<SurfaceSample>& samples, const std::vector<PatchGrid>& grids) {
-  double h = 0;
-  for (const PatchGrid& g : grids)
-    for (int j = 0; j <= g.nv; ++j)
-      for (int i = 0; i <= g.nu; ++i) {
-        if (i < g.nu) h = std::max(h, (samples[g.at(i + 1, j)].p - samples[g.at(i, j)].p).norm());
-        if (j < g.nv) h = std::max(h, (samples[g.at(i, j + 1)].p - samples[g.at(i, j)].p).norm());
-      }
-  return h;
-}
-
 std::vector<std::vector<EdgePieceRef>> edgesByPatch(const Object& o) {
   std::vector<std::vector<EdgePieceRef>> out(o.patches.size());
   for (int e = 0; e < int(o.edges.size()); ++e)
@@ -128,13 +116,8 @@ ContactModel::ContactModel(const Object& a, const Object& b, double relTol) : a_
         g.boxMin = g.boxMin.cwiseMin(smp[k].p), g.boxMax = g.boxMax.cwiseMax(smp[k].p);
     }
   }
-  // Any contact point lies in a cell of each grid, within half that cell's diagonal of one of its
-  // corners, so an A sample and a B sample are within 0.71 (h_A + h_B) of each other there, h the
-  // largest distance between grid neighbours. The radius h_A + h_B keeps a margin of 1.4 for curvature
-  // between samples. (h is measured: a non-uniform parametrisation, such as a paraboloid's, spaces its
-  // samples up to 1.6 times the nominal spacing apart; and a tight radius matters, because the
-  // candidate search's pairs grow as its square.)
-  radius_ = std::max(neighbourSpacing(samplesA_, gridsA_), usedA) + std::max(neighbourSpacing(samplesB_, gridsB_), usedB);
+  // Any contact point has an A sample and a B sample within one spacing each of it.
+  radius_ = 1.5 * (usedA + usedB);
   buildGridB();
   starsA_ = vertexStars(a);
   starsB_ = vertexStars(b);

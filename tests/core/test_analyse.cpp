@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "contact/analyse.h"
 #include "test_helpers.h"
@@ -117,6 +118,36 @@ TEST(Analyse, Example1LensAtTheBottomOfTheDish) {
   EXPECT_FALSE(higher.penetration);
   EXPECT_EQ(higher.cf.text(s.a, s.b), "{}");
   EXPECT_TRUE(analyse(model, parsePose("0 0 0.42505 0 0 0")).penetration);
+}
+
+// The candidate search pairs an A sample with a B sample when they are within the candidate radius;
+// a contact point must have such a pair near it. That holds when every surface point has a sample of
+// its own patch within the covering distance c, and c_A + c_B <= radius. Checked on random points of
+// every patch, including the paraboloids whose samples are spaced 1.6 times the nominal spacing apart.
+TEST(Analyse, CandidateRadiusCoversEverySurfacePoint) {
+  for (const char* sample : {"example1", "example2", "example3", "sphere_on_slab"}) {
+    const Scene s = test::loadSample(sample);
+    const ContactModel model(s.a, s.b, s.tolerance);
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> unit(0, 1);
+    double cover[2] = {0, 0};
+    for (bool ofA : {true, false}) {
+      const Object& o = ofA ? s.a : s.b;
+      const auto& samples = model.samples(ofA);
+      for (const PatchGrid& g : model.grids(ofA)) {
+        const Patch& p = o.patches[samples[g.first].patch];
+        for (int k = 0; k < 300; ++k) {
+          const Vec3 x = p.point(p.u().lo + unit(rng) * p.u().length(), p.v().lo + unit(rng) * p.v().length());
+          double nearest = 1e300;
+          for (int i = g.first; i < g.first + (g.nu + 1) * (g.nv + 1); ++i) nearest = std::min(nearest, (samples[i].p - x).norm());
+          cover[ofA ? 0 : 1] = std::max(cover[ofA ? 0 : 1], nearest);
+        }
+      }
+    }
+    EXPECT_LE(cover[0] + cover[1], model.candidateRadius()) << sample;
+    // Not far above the need either: the pairs to test grow as the radius squared.
+    EXPECT_GE(cover[0] + cover[1], 0.4 * model.candidateRadius()) << sample;
+  }
 }
 
 TEST(Analyse, AttributionFollowsDefinition31) {

@@ -137,5 +137,25 @@ TEST(Topology, AdjacencyOfExample3) {
   EXPECT_EQ(s.b.faces[f0.index].vertices.size(), 3u);
 }
 
+// Projection starts search cached points (a patch's 9 x 9 grid, an edge piece's 33 points); they must
+// be the points the formulas give there.
+TEST(Topology, CachedCoarsePointsAreTheFormulasPoints) {
+  const Scene s = test::loadSample("example3");
+  for (const Object* o : {&s.a, &s.b}) {
+    for (const Patch& p : o->patches)
+      for (int i = 0; i <= Patch::kCoarse; ++i)
+        for (int k = 0; k <= Patch::kCoarse; ++k)
+          EXPECT_EQ(p.coarsePoint(i, k), p.point(p.u().lo + p.u().length() * i / Patch::kCoarse, p.v().lo + p.v().length() * k / Patch::kCoarse));
+    for (const Edge& e : o->edges)
+      for (const EdgePiece& piece : e.pieces) {
+        ASSERT_EQ(piece.coarse.size(), size_t(EdgePiece::kCoarse + 1)) << e.name;
+        const Patch& p = o->patches[piece.span.patch];
+        for (int i = 0; i <= EdgePiece::kCoarse; ++i)
+          EXPECT_EQ(piece.coarse[i], p.point(p.sidePoint(piece.span.side, piece.span.t.lo + piece.span.t.length() * i / EdgePiece::kCoarse)))
+              << e.name;
+      }
+  }
+}
+
 }  // namespace
 }  // namespace catlas
