@@ -184,11 +184,11 @@ std::vector<ElementStart> elementsNear(const ContactModel& m, bool ofA, const Su
   for (const EdgePieceRef& ref : m.patchEdges(ofA)[s.patch]) {
     const SideSpan& span = o.edges[ref.edge].pieces[ref.piece].span;
     const Patch& p = o.patches[span.patch];
-    const std::vector<Vec3>& coarse = o.edges[ref.edge].pieces[ref.piece].coarse;
+    const EdgePiece& piece = o.edges[ref.edge].pieces[ref.piece];
     double bestT = span.t.mid(), bd = 1e300;
     for (int i = 0; i <= EdgePiece::kCoarse; ++i) {
-      const double t = span.t.lo + span.t.length() * i / EdgePiece::kCoarse;
-      const Vec3 at = coarse.empty() ? p.point(p.sidePoint(span.side, t)) : coarse[i];
+      const double t = piece.coarseT(i);
+      const Vec3 at = piece.coarse.empty() ? p.point(p.sidePoint(span.side, t)) : piece.coarse[i];
       const double d = (at - q).norm();
       if (d < bd) bd = d, bestT = t;
     }

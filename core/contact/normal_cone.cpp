@@ -148,8 +148,7 @@ LocalCone coneAt(const Feature& f, const double* x, const std::vector<std::vecto
       for (int i = 0; i <= Patch::kCoarse; ++i)
         for (int k = 0; k <= Patch::kCoarse; ++k) {
           const double d = (p.coarsePoint(i, k) - vx.position).norm();
-          if (d < best)
-            best = d, bestUV = Vec2(p.u().lo + p.u().length() * i / Patch::kCoarse, p.v().lo + p.v().length() * k / Patch::kCoarse);
+          if (d < best) best = d, bestUV = p.coarseUV(i, k);
         }
       // Step slightly inside to stay clear of a singular corner.
       const Vec2 mid(p.u().mid(), p.v().mid());

@@ -38,8 +38,7 @@ Vec2 coarseStart(const Patch& p, const Vec3& q) {
   for (int i = 0; i <= Patch::kCoarse; ++i)
     for (int k = 0; k <= Patch::kCoarse; ++k) {
       const double d = (p.coarsePoint(i, k) - q).squaredNorm();
-      if (d < bd)
-        bd = d, best = Vec2(p.u().lo + p.u().length() * i / Patch::kCoarse, p.v().lo + p.v().length() * k / Patch::kCoarse);
+      if (d < bd) bd = d, best = p.coarseUV(i, k);
     }
   return best;
 }
@@ -70,10 +69,10 @@ Projection projectToEdge(const Object& o, int edge, const Vec3& q) {
     const SideSpan& s = e.pieces[k].span;
     const Patch& p = o.patches[s.patch];
     double t = s.t.mid(), bd = 1e300;
-    const std::vector<Vec3>& coarse = e.pieces[k].coarse;
+    const EdgePiece& piece = e.pieces[k];
     for (int i = 0; i <= EdgePiece::kCoarse; ++i) {
-      const double ti = s.t.lo + s.t.length() * i / EdgePiece::kCoarse;
-      const Vec3 at = coarse.empty() ? p.point(p.sidePoint(s.side, ti)) : coarse[i];
+      const double ti = piece.coarseT(i);
+      const Vec3 at = piece.coarse.empty() ? p.point(p.sidePoint(s.side, ti)) : piece.coarse[i];
       const double d = (at - q).squaredNorm();
       if (d < bd) bd = d, t = ti;
     }

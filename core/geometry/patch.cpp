@@ -74,7 +74,7 @@ Patch::Patch(Expression x, Expression y, Expression z, Interval u, Interval v)
       exact_(x_.hasJet() && y_.hasJet() && z_.hasJet()) {
   for (int k = 0; k <= kCoarse; ++k)
     for (int i = 0; i <= kCoarse; ++i)
-      coarse_[k * (kCoarse + 1) + i] = point(u_.lo + u_.length() * i / kCoarse, v_.lo + v_.length() * k / kCoarse);
+      coarse_[k * (kCoarse + 1) + i] = point(coarseUV(i, k));
 }
 
 Vec3 Patch::point(double u, double v) const { return {x_(u, v), y_(u, v), z_(u, v)}; }

@@ -80,6 +80,7 @@ class Patch {
   // The 9 x 9 grid of points at (lo + length * i / 8) in u and v, i = 0..8, row k = v index: projection
   // starts search it, and evaluating the formulas 81 times per projection was a third of analyse().
   static constexpr int kCoarse = 8;
+  Vec2 coarseUV(int i, int k) const { return {u_.lo + u_.length() * i / kCoarse, v_.lo + v_.length() * k / kCoarse}; }
   const Vec3& coarsePoint(int i, int k) const { return coarse_[k * (kCoarse + 1) + i]; }
 
   const Expression& x() const { return x_; }

@@ -418,7 +418,7 @@ Object buildObject(ObjectSpec spec) {
       const Patch& p = b.obj.patches[piece.span.patch];
       piece.coarse.clear();
       for (int i = 0; i <= EdgePiece::kCoarse; ++i)
-        piece.coarse.push_back(p.point(p.sidePoint(piece.span.side, piece.span.t.lo + piece.span.t.length() * i / EdgePiece::kCoarse)));
+        piece.coarse.push_back(p.point(p.sidePoint(piece.span.side, piece.coarseT(i))));
     }
   return std::move(b.obj);
 }

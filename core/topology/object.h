@@ -66,6 +66,7 @@ struct EdgePiece {
   // starts search them (filled by buildObject; empty means evaluate them on the spot).
   static constexpr int kCoarse = 32;
   std::vector<Vec3> coarse;
+  double coarseT(int i) const { return span.t.lo + span.t.length() * i / kCoarse; }
 };
 
 struct Edge {
