@@ -188,8 +188,7 @@ std::vector<ElementStart> elementsNear(const ContactModel& m, bool ofA, const Su
     double bestT = span.t.mid(), bd = 1e300;
     for (int i = 0; i <= EdgePiece::kCoarse; ++i) {
       const double t = piece.coarseT(i);
-      const Vec3 at = piece.coarse.empty() ? p.point(p.sidePoint(span.side, t)) : piece.coarse[i];
-      const double d = (at - q).norm();
+      const double d = (piece.coarsePoint(p, i) - q).norm();
       if (d < bd) bd = d, bestT = t;
     }
     if (bd > R) continue;

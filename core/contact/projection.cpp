@@ -72,8 +72,7 @@ Projection projectToEdge(const Object& o, int edge, const Vec3& q) {
     const EdgePiece& piece = e.pieces[k];
     for (int i = 0; i <= EdgePiece::kCoarse; ++i) {
       const double ti = piece.coarseT(i);
-      const Vec3 at = piece.coarse.empty() ? p.point(p.sidePoint(s.side, ti)) : piece.coarse[i];
-      const double d = (at - q).squaredNorm();
+      const double d = (piece.coarsePoint(p, i) - q).squaredNorm();
       if (d < bd) bd = d, t = ti;
     }
     for (int it = 0; it < 30; ++it) {

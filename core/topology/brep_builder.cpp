@@ -416,9 +416,10 @@ Object buildObject(ObjectSpec spec) {
   for (Edge& e : b.obj.edges)
     for (EdgePiece& piece : e.pieces) {
       const Patch& p = b.obj.patches[piece.span.patch];
-      piece.coarse.clear();
-      for (int i = 0; i <= EdgePiece::kCoarse; ++i)
-        piece.coarse.push_back(p.point(p.sidePoint(piece.span.side, piece.coarseT(i))));
+      piece.coarse.clear();  // so that coarsePoint evaluates on the patch
+      std::vector<Vec3> points;
+      for (int i = 0; i <= EdgePiece::kCoarse; ++i) points.push_back(piece.coarsePoint(p, i));
+      piece.coarse = std::move(points);
     }
   return std::move(b.obj);
 }

@@ -67,6 +67,8 @@ struct EdgePiece {
   static constexpr int kCoarse = 32;
   std::vector<Vec3> coarse;
   double coarseT(int i) const { return span.t.lo + span.t.length() * i / kCoarse; }
+  // The cached point i, or the same point evaluated on p (the span's patch) when there is no cache.
+  Vec3 coarsePoint(const Patch& p, int i) const { return coarse.empty() ? p.point(p.sidePoint(span.side, coarseT(i))) : coarse[i]; }
 };
 
 struct Edge {
