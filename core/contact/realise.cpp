@@ -193,27 +193,27 @@ int contactDof(const ContactFormation& cf, const Object&, const Object&) {
   return std::max(0, 6 - codim);
 }
 
-int manifoldDof(const ContactModel& m, const ContactFormation& cf, const Pose& pose, const Analysis* hint) {
+std::vector<PoseTangent> manifoldTangents(const ContactModel& m, const ContactFormation& cf, const Pose& pose, const Analysis* hint) {
+  std::vector<PoseTangent> out;
   std::vector<PCCondition> conds = buildConditions(m, cf, pose, hint);
   const std::vector<double> x0 = freeParameters(conds);
   const int n = 6 + int(x0.size());
   const double L = m.lengthScale();
   auto residuals = [&](const Eigen::VectorXd& z) {
     // z: translation (in units of L), rotation vector, then the free contact parameters.
-    Pose q = pose;
-    const Eigen::Vector3d w = z.segment<3>(3);
-    if (w.norm() > 0) q.linear() = Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix() * pose.linear();
-    q.translation() = pose.translation() + L * z.head<3>();
     std::vector<double> x(x0.begin(), x0.end());
     for (int k = 0; k < int(x.size()); ++k) x[k] += z[6 + k];
     setFreeParameters(conds, x);
     std::vector<double> r;
-    conditionResiduals(m, conds, q, r);
+    conditionResiduals(m, conds, poseFrom(pose, z, L), r);
     return Eigen::Map<Eigen::VectorXd>(r.data(), long(r.size())).eval();
   };
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
   const long rows = residuals(zero).size();
-  if (rows == 0) return 6;
+  if (rows == 0) {
+    for (int k = 0; k < 6; ++k) out.push_back(PoseTangent::Unit(k));
+    return out;
+  }
   Eigen::MatrixXd J(rows, n);
   const double h = 1e-6;
   for (int k = 0; k < n; ++k) {
@@ -222,18 +222,27 @@ int manifoldDof(const ContactModel& m, const ContactFormation& cf, const Pose& p
     J.col(k) = (residuals(zp) - residuals(zm)) / (2 * h);
   }
   setFreeParameters(conds, x0);
-  // Null space of J, then the rank of its pose part.
+  // Null space of J, then the span of its pose part.
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeFullV);
   const Eigen::VectorXd sv = svd.singularValues();
   const double tol = 1e-6 * std::max(1.0, sv.size() ? sv[0] : 0.0);
   int rank = 0;
   for (long k = 0; k < sv.size(); ++k) rank += sv[k] > tol;
   const Eigen::MatrixXd null = svd.matrixV().rightCols(n - rank);
-  if (null.cols() == 0) return 0;
-  Eigen::JacobiSVD<Eigen::MatrixXd> poseSvd(null.topRows(6));
+  if (null.cols() == 0) return out;
+  Eigen::JacobiSVD<Eigen::MatrixXd> poseSvd(null.topRows(6), Eigen::ComputeThinU);
   const Eigen::VectorXd ps = poseSvd.singularValues();
-  int dof = 0;
-  for (long k = 0; k < ps.size(); ++k) dof += ps[k] > 1e-6;
+  for (long k = 0; k < ps.size(); ++k)
+    if (ps[k] > 1e-6) out.push_back(poseSvd.matrixU().col(k));
+  return out;
+}
+
+Pose moveAlong(const ContactModel& m, const Pose& pose, const PoseTangent& z) {
+  return poseFrom(pose, z, m.lengthScale());
+}
+
+int manifoldDof(const ContactModel& m, const ContactFormation& cf, const Pose& pose, const Analysis* hint) {
+  const int dof = int(manifoldTangents(m, cf, pose, hint).size());
   // Dependent constraints only add freedom, so the generic count is a lower bound; at a pole of a
   // parametrisation the linearisation loses a direction and the rank would undercount.
   return std::max(dof, contactDof(cf, m.a(), m.b()));

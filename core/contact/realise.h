@@ -41,6 +41,16 @@ double solveConditions(const ContactModel& model, std::vector<PCCondition>& cond
 // its PCs (v-f 1, v-e 2, v-v 3, e-e cross 1, e-e touch 3, f-f / e-f point 1, line 2, plane 3).
 int contactDof(const ContactFormation& cf, const Object& a, const Object& b);
 
+// A direction of A's motion: translation in units of the length scale, then a rotation vector (A
+// turned about its own origin), as realise's least squares parametrise the pose.
+using PoseTangent = Eigen::Matrix<double, 6, 1>;
+// A basis of the tangent space of cf's configuration manifold at pose (the pose part of the null
+// space of its conditions' Jacobian, pose twist and contact parameters); empty when cf fixes A.
+std::vector<PoseTangent> manifoldTangents(const ContactModel& m, const ContactFormation& cf, const Pose& pose,
+                                          const Analysis* hint = nullptr);
+// pose moved by z (a PoseTangent, any length).
+Pose moveAlong(const ContactModel& m, const Pose& pose, const PoseTangent& z);
+
 // The dimension of cf's configuration manifold at pose, from the rank of its conditions' Jacobian
 // (pose twist and contact parameters; only the pose part of the null space counts). Unlike contactDof
 // it sees dependent constraints: a box on two perpendicular planes keeps 1 DOF (6 - 3 - 3 + 1). Never

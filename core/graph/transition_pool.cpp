@@ -34,7 +34,11 @@ void TransitionPool::run(const Task& t, std::unique_lock<std::mutex>& lock) {
   NodeWork& w = nodes_.at(t.node);  // stays valid: only take() erases it, after its last task
   lock.unlock();
   TransitionResult r;
-  if (!cancelled()) r = findTransition(m_, w.from, w.hyps[t.k], settings_);
+  if (!cancelled()) {
+    if (w.from.dof == 1 && !w.hyps[t.k].removal)
+      std::call_once(w.curveTraced, [&] { w.curve = std::make_unique<CfCurve>(traceCfCurve(m_, w.from, settings_)); });
+    r = findTransition(m_, w.from, w.hyps[t.k], settings_, w.curve.get());
+  }
   lock.lock();
   w.transitions[t.k] = std::move(r);
   --w.remaining;

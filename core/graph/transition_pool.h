@@ -10,11 +10,13 @@
 #include <condition_variable>
 #include <deque>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <thread>
 #include <vector>
 
 #include "graph/ln_hypothesis.h"
+#include "motion/cf_curve.h"
 #include "motion/transition_motion.h"
 
 namespace catlas {
@@ -43,6 +45,9 @@ class TransitionPool {
     std::vector<Hypothesis> hyps;
     std::vector<TransitionResult> transitions;
     size_t remaining = 0;
+    // A 1-DOF node's curve, traced by whichever of its tasks comes first, for all of them.
+    std::once_flag curveTraced;
+    std::unique_ptr<CfCurve> curve;
   };
   struct Task {
     int node;

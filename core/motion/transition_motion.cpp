@@ -6,6 +6,7 @@
 
 #include "contact/projection.h"
 #include "contact/realise.h"
+#include "motion/cf_curve.h"
 #include "motion/obstacle_tracing.h"
 
 namespace catlas {
@@ -392,8 +393,62 @@ bool guidedKeepMotion(const ContactModel& m, const TraceProblem& pb, const Hypot
   return false;
 }
 
+namespace {
+
+// A change from a 1-DOF CF_i, checked one by one (Sec. 4.4) at the places along CF_i's curve where it
+// can happen (C_i itself is tried before): where each branch ends, CF_h just past the end or the
+// change made at the last point (realised there, or the rotation onto an element bounding the
+// contact); and the point of the curve nearest to the configuration of CF_h nearest C_i, for a change
+// that can happen anywhere along the curve. On success p is the configuration of CF_h and path runs
+// from the first step after C_i to p.
+bool changeAlongCurve(const ContactModel& m, const TraceProblem& pb, const GraphState& from, const Hypothesis& h,
+                      const CfCurve& curve, TracePoint& p, std::vector<Pose>& path) {
+  auto posesTo = [](const CurveBranch& b, size_t count) {
+    std::vector<Pose> out;
+    for (size_t k = 0; k < count; ++k) out.push_back(b.points[k].pose);
+    return out;
+  };
+  for (const CurveBranch& b : curve.branches) {
+    if (pb.cancelled()) return false;
+    if (b.beyond && b.beyond->analysis.cf == h.cf) {
+      path = posesTo(b, b.points.size());
+      path.push_back(b.beyond->pose);
+      p = *b.beyond;
+      return true;
+    }
+    if (b.points.empty() || b.closed) continue;
+    TracePoint end = b.points.back();
+    std::vector<Pose> steps = posesTo(b, b.points.size());
+    if (changeHere(pb, end, steps)) {
+      p = end, path = steps;
+      return true;
+    }
+  }
+  if (pb.cancelled()) return false;
+  RealiseOptions opt;
+  opt.starts = 1;
+  const RealiseResult nearest = realise(m, h.cf, from.pose, opt);
+  if (!nearest.ok) return false;
+  const CurveBranch* best = nullptr;
+  size_t bestIndex = 0;
+  double bestDistance = stepDistance(from.pose, nearest.pose, pb.step);
+  for (const CurveBranch& b : curve.branches)
+    for (size_t k = 0; k < b.points.size(); ++k) {
+      const double d = stepDistance(b.points[k].pose, nearest.pose, pb.step);
+      if (d < bestDistance) best = &b, bestIndex = k, bestDistance = d;
+    }
+  if (!best || bestDistance > 2.0) return false;  // C_i nearest: tried already; or no point near it
+  TracePoint q = best->points[bestIndex];
+  std::vector<Pose> steps = posesTo(*best, bestIndex + 1);
+  if (!changeHere(pb, q, steps)) return false;
+  p = q, path = steps;
+  return true;
+}
+
+}  // namespace
+
 TransitionResult findTransition(const ContactModel& m, const GraphState& from, const Hypothesis& h,
-                                const TransitionSettings& settings) {
+                                const TransitionSettings& settings, const CfCurve* curve) {
   TransitionResult r;
   if (immediatelyInfeasible(h, m.a(), m.b())) {
     r.whyNot = "Fig. 14: a kept v-v PC allows only rotation";
@@ -443,8 +498,21 @@ TransitionResult findTransition(const ContactModel& m, const GraphState& from, c
   }
   // CF_i with no freedom (e.g. three plane contacts in a corner): no CF_i-compliant motion exists, so
   // the change can only happen right here, by the rotations above.
-  if (manifoldDof(m, from.cf, from.pose, &startAn) == 0) {
+  const int dof = manifoldDof(m, from.cf, from.pose, &startAn);
+  if (dof == 0) {
     r.whyNot = "CF_i allows no motion and the change cannot happen here";
+    return r;
+  }
+  // CF_i with one DOF: its compliant motions run along one curve, traced once per state (the
+  // generator shares it among the state's hypotheses); the change is checked where it can happen.
+  if (dof == 1) {
+    std::optional<CfCurve> own;
+    if (!curve) curve = &own.emplace(traceCfCurve(m, from, settings));
+    std::vector<Pose> path;
+    TracePoint p{from.pose, startAn};
+    if (changeAlongCurve(m, pb, from, h, *curve, p, path)) return found(p, path);
+    r.whyNot = "CF_i has 1 DOF: the change happens neither at C_i nor where its curve ends (" +
+               curve->branches[0].end + "; " + curve->branches[1].end + ")";
     return r;
   }
   {

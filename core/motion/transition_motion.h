@@ -7,6 +7,7 @@
 //  - change (action set 1): a keep motion of CF_i to where the change can happen (realise(CF_h) near
 //    C_i gives the place), then the change itself; the keep motion follows the path tau with obstacle
 //    tracing (Alg. 2-3) when it is finite and blocked;
+//  - a change from a 1-DOF CF_i: checked one by one where it can happen along CF_i's curve (cf_curve.h);
 //  - immediate rejection (Fig. 14): a kept vertex-vertex PC allows only pure rotation, which cannot
 //    slide another PC from an edge onto one of its vertices.
 #include <atomic>
@@ -35,8 +36,11 @@ struct TransitionSettings {
   const std::atomic<bool>* cancel = nullptr;  // generation's cancel flag, checked at every step
 };
 
+struct CfCurve;
+// curve: from.cf's curve through from.pose when CF_i has one DOF (traceCfCurve), shared by all of the
+// state's hypotheses; traced here when null.
 TransitionResult findTransition(const ContactModel& m, const GraphState& from, const Hypothesis& h,
-                                const TransitionSettings& settings);
+                                const TransitionSettings& settings, const CfCurve* curve = nullptr);
 
 // Fig. 14: true when the hypothesis can be rejected without constructing any motion.
 bool immediatelyInfeasible(const Hypothesis& h, const Object& a, const Object& b);
