@@ -268,6 +268,25 @@ struct Analyser {
     return false;
   }
 
+  // Overlap witnesses that are none (the candidates skipped when their gap is below -eps):
+  //  - a pair of vertices or edges whose normal is the direction between their points: the sense is
+  //    B's outward reference, so A's corner 0.36 below B's vertex on their common edge line reads as
+  //    0.36 deep (Example 3's octant slid up the notch's edge, where nothing overlaps). Where a vertex
+  //    or edge does enter B, a face of one crosses the other, and that pair, with the face's normal,
+  //    measures it (or the sampled depth does);
+  //  - a solution pinned on a bounding element of either element (a face's edge or corner, an edge's
+  //    end; onBoundaryOf): by Def. 3.1 the point is that element's, whose own pair measures any overlap
+  //    there. Its gap along this pair's normal is no depth: a face's corner lying on B's edge, 1.26
+  //    below B's vertex on A's edge, reads as 1.26 deep (the same octant, higher up).
+  bool onBoundaryOf(const ElementRef& ea, const ElementRef& eb, const PairSolution& sol) const {
+    auto onBounding = [&](bool ofA, const ElementRef& e, const Vec3& q) {
+      for (const ElementRef& b : (ofA ? m.a() : m.b()).boundingElements(e))
+        if (onElement(ofA, b, q, eps)) return true;
+      return false;
+    };
+    return onBounding(true, ea, sol.pa) || onBounding(false, eb, sol.pb);
+  }
+
   // Follows the line through c along d while it stays on both elements and within eps: true when the
   // contact runs all the way to the elements' ends (a line contact), with the segment's ends.
   bool followLine(const Candidate& c, const Vec3& d, Vec3& end0, Vec3& end1) const {
@@ -518,9 +537,14 @@ struct Analyser {
                       << " gap " << sol.gap << " res " << sol.residual << " xa " << sol.xa[0] << "," << sol.xa[1] << " xb " << sol.xb[0] << "," << sol.xb[1] << " at " << sol.pb.transpose() << " from "
                       << ea.f.point(ea.x.data()).transpose() << " / " << eb.f.point(eb.x.data()).transpose() << "\n";
           if (!sol.converged || sol.gap > eps) continue;
+          if (sol.gap < -eps && (sol.normalFromSeparation || (!sol.inside && onBoundaryOf(ea.f.element(), eb.f.element(), sol))))
+            continue;
           if ((sol.pa - sol.pb).norm() > 2 * m.candidateRadius() + std::abs(sol.gap)) continue;
           const LocalCone ca = coneAt(ea.f, sol.xa.data(), m.stars(true)), cb = coneAt(eb.f, sol.xb.data(), m.stars(false));
           if (!conesCompatible(ca, cb, sol.normal, 1e-6)) continue;
+          if (debugAnalyse())
+            std::cerr << "candidate " << m.a().elementName(ea.f.element()) << "-" << m.b().elementName(eb.f.element()) << " gap " << sol.gap
+                      << " inside " << sol.inside << " at " << sol.pa.transpose() << " / " << sol.pb.transpose() << "\n";
           cands.push_back({ea.f, eb.f, sol, ContactType::Point, false, {}, 0, false});
         }
     }

@@ -279,6 +279,7 @@ PairSolution solvePair(const Feature& a, const Feature& b, const double* xa0, co
       const Vec3 c = ea.d[0].cross(eb.d[0]);
       if (c.norm() > 1e-6 * ea.d[0].norm() * eb.d[0].norm()) n = c.normalized();
     }
+    s.normalFromSeparation = n.isZero();
     if (n.isZero() && r.norm() > 1e-12 * std::max(1.0, L)) n = r.normalized();
     if (n.isZero()) n = refNormal;
     if (n.dot(refNormal) < 0) n = -n;

@@ -21,6 +21,9 @@ struct PairSolution {
   Vec3 pa = Vec3::Zero(), pb = Vec3::Zero();
   Vec3 normal = Vec3::UnitZ();    // contact normal, pointing from B towards A
   double gap = 0;                 // signed: > 0 apart, < 0 overlapping
+  // Neither element is a face and the normal is the direction between the points (not two edges'
+  // common normal): its sense, and so the gap's sign, comes from refNormal alone.
+  bool normalFromSeparation = false;
   double residual = 0;
 };
 
