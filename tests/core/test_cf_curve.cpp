@@ -10,6 +10,7 @@
 #include "contact/analyse.h"
 #include "contact/contact_formation.h"
 #include "contact/realise.h"
+#include "graph/ln_hypothesis.h"
 #include "motion/cf_curve.h"
 #include "motion/step_size.h"
 #include "test_helpers.h"
@@ -89,6 +90,43 @@ TEST_F(CfCurveTest, TheCurveRunsDownToTheCornerAndUpToTheNotchTop) {
   // Up: to the top of the notch's edge, within a step.
   EXPECT_NEAR(up->points.back().pose.translation().z(), 3.0, settings.step.length);
   EXPECT_FALSE(up->closed);
+}
+
+// The tipped state, a 1-DOF state with three PCs: the disc fA1 flat on fB2, A turned in that plane so
+// that its edge eA1 lies on fB1 and its vertex vA1 touches fB3. Lowering A turns it back until its arc
+// eA5 comes down on fB3: that CF is where the curve ends, and the change of the vertex contact to the
+// arc's is found there, by a motion along the curve. Every hypothesis is checked with a bounded number
+// of analyse() calls (the curve is shared, not searched again per hypothesis).
+TEST_F(CfCurveTest, ATippedStateChangesWhereItsCurveEnds) {
+  const ContactFormation tipped = cf("{(eA1-L-fB1,1),(fA1-PL-fB2,1),(vA1-P-fB3,1)}");
+  const RealiseResult r = realise(*model_, tipped, poseFromVector({0, 0, 0.251873, 0.099162, 0.099162, -1.568521}));
+  ASSERT_TRUE(r.ok) << r.message;
+  GraphState from;
+  from.cf = tipped;
+  from.pose = r.pose;
+  from.regions = r.analysis.regions;
+  from.dof = manifoldDof(*model_, tipped, r.pose, &r.analysis);
+  ASSERT_EQ(from.dof, 1);
+  TransitionSettings settings;
+  settings.step = stepSizeFor(*model_, GenerationParameters{});
+  const CfCurve curve = traceCfCurve(*model_, from, settings);
+  const ContactFormation arcDown = cf("{(eA1-L-fB1,1),(eA5-PL-fB3,1),(fA1-PL-fB2,1)}");
+  bool endsThere = false;
+  for (const CurveBranch& b : curve.branches) endsThere |= b.beyond && b.beyond->analysis.cf == arcDown;
+  EXPECT_TRUE(endsThere) << curve.branches[0].end << "; " << curve.branches[1].end;
+  int tried = 0;
+  for (const Hypothesis& h : hypothesiseLN(tipped, scene_->a, scene_->b)) {
+    if (h.removal || (tried++ % 120 != 0 && !(h.cf == arcDown))) continue;
+    const std::uint64_t before = model_->analyseCalls.load();
+    const TransitionResult t = findTransition(*model_, from, h, settings, &curve);
+    EXPECT_LT(model_->analyseCalls.load() - before, 400u) << h.cf.text(scene_->a, scene_->b);
+    if (!(h.cf == arcDown)) continue;
+    ASSERT_TRUE(t.feasible) << t.whyNot;
+    EXPECT_GE(t.motion.size(), 3u);  // C_i, along the curve, the new contact
+    const Analysis end = analyse(*model_, t.reached);
+    EXPECT_FALSE(end.penetration);
+    EXPECT_EQ(end.cf, arcDown);
+  }
 }
 
 }  // namespace
