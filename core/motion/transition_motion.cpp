@@ -268,8 +268,10 @@ std::optional<Pose> keepMotionGoal(const ContactModel& m, const GraphState& from
 // element. On B's side A slides (a translation along B's tangent plane, slidingA); on A's side A turns
 // about the contact point so that A's surface towards the new element comes down onto B (the contact
 // point of A moves: slidingB with rotation); from B's edge or vertex onto a face A rolls about it.
+// remaining: how far the new element still is, in steps (for CATLAS_DEBUG_MOTION's trace).
 std::optional<Twist> guidedStep(const ContactModel& m, const TracePoint& p, const PrincipalContact& f, const PrincipalContact& t,
-                                const StepSize& step, double turn) {
+                                const StepSize& step, double turn, double& remaining) {
+  remaining = 0;
   const ContactRegion* reg = nullptr;
   for (const ContactRegion& r : p.analysis.regions)
     if (r.pc == f) reg = &r;
@@ -287,12 +289,14 @@ std::optional<Twist> guidedStep(const ContactModel& m, const TracePoint& p, cons
       const Vec3 nt = m.b().patches[pr.patch].normal(pr.uv.x(), pr.uv.y());
       const Vec3 axis = n.cross(nt);
       if (axis.norm() < 1e-9) return std::nullopt;
+      remaining = std::atan2(axis.norm(), n.dot(nt)) / step.angular;
       tw.rotation = std::min(step.angular, std::atan2(axis.norm(), n.dot(nt))) * axis.normalized();
       return tw;
     }
     Vec3 d = nearestB(t.b) - c;
     d -= d.dot(n) * n;
     if (d.norm() < 1e-12) return std::nullopt;
+    remaining = d.norm() / step.length;
     tw.translation = std::min(step.length, d.norm()) * d.normalized();
     return tw;
   }
@@ -306,6 +310,7 @@ std::optional<Twist> guidedStep(const ContactModel& m, const TracePoint& p, cons
     Vec3 d = p.pose * target - c;
     d -= d.dot(n) * n;
     if (d.norm() < 1e-12) return std::nullopt;
+    remaining = d.norm() / step.length;
     // turn != 0: head for another part of the new element (round the contact normal), when the
     // nearest part is out of reach.
     d = Eigen::AngleAxisd(turn, n) * d;
@@ -325,12 +330,17 @@ bool guidedKeepMotionTurned(const ContactModel& m, const TraceProblem& pb, const
   const PrincipalContact& t = h.changedTo.front();
   const int maxSteps = std::min(pb.N, 200);
   int escapes = 0;
+  // Held in place: steps that CF_i's projection undoes (A already as near the new element as CF_i
+  // lets it come) repeat themselves to the step bound; a few in a row end the motion instead.
+  constexpr int kHeld = 4;
+  int held = 0;
   for (int k = 0; k < maxSteps; ++k) {
-    const std::optional<Twist> tw = guidedStep(m, p, f, t, pb.step, turn);
+    double remaining = 0;
+    const std::optional<Twist> tw = guidedStep(m, p, f, t, pb.step, turn, remaining);
     if (!tw) return changeHere(pb, p, path);
     const StepOutcome o = tryPossibleStepMotions(pb, p, applyTwist(p.pose, *tw));
     if (std::getenv("CATLAS_DEBUG_MOTION"))
-      std::cerr << "guided step " << k << " ok " << o.ok << " reached " << o.reached << " obstacle "
+      std::cerr << "guided step " << k << " remaining " << remaining << " ok " << o.ok << " reached " << o.reached << " obstacle "
                 << (o.obstacle.index >= 0 ? m.b().elementName(o.obstacle) : "-") << " cf "
                 << (o.ok ? o.next.analysis.cf.text(m.a(), m.b()) : "") << " xa "
                 << (o.ok && !o.next.analysis.regions.empty() ? o.next.analysis.regions[0].xa[1] : -1.0) << " rot "
@@ -338,6 +348,11 @@ bool guidedKeepMotionTurned(const ContactModel& m, const TraceProblem& pb, const
     if (o.reached) {
       p = o.next, path.push_back(p.pose);
       return true;
+    }
+    if (o.ok && stepDistance(p.pose, o.next.pose, pb.step) < 0.05) {
+      if (++held >= kHeld) return changeHere(pb, p, path);
+    } else {
+      held = 0;
     }
     if (!o.ok) {
       if (changeHere(pb, p, path)) return true;
