@@ -28,6 +28,13 @@ struct CurveBranch {
 
 struct CfCurve {
   std::array<CurveBranch, 2> branches;  // along the tangent at C_i, then against it
+  // Either branch took a step or found what lies past its end (none did where C_i has no single
+  // tangent direction).
+  bool traced() const {
+    for (const CurveBranch& b : branches)
+      if (!b.points.empty() || b.beyond) return true;
+    return false;
+  }
 };
 
 // Both branches of from.cf's curve through from.pose; each ends where CF_i gives way, located to half

@@ -520,9 +520,11 @@ TransitionResult findTransition(const ContactModel& m, const GraphState& from, c
   }
   // CF_i with one DOF: its compliant motions run along one curve, traced once per state (the
   // generator shares it among the state's hypotheses); the change is checked where it can happen.
-  if (dof == 1) {
-    std::optional<CfCurve> own;
-    if (!curve) curve = &own.emplace(traceCfCurve(m, from, settings));
+  std::optional<CfCurve> own;
+  if (dof == 1 && !curve) curve = &own.emplace(traceCfCurve(m, from, settings));
+  // (A curve with no step either way, where the tangent space is not one direction after all, as
+  // at a parametrisation's pole: the general search below.)
+  if (dof == 1 && curve->traced()) {
     std::vector<Pose> path;
     TracePoint p{from.pose, startAn};
     if (changeAlongCurve(m, pb, from, h, *curve, p, path)) return found(p, path);
