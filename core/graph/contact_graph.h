@@ -17,9 +17,16 @@ struct GraphState {
   ContactFormation cf;
   Pose pose = Pose::Identity();         // representative configuration, A in B's frame
   std::vector<ContactRegion> regions;   // analyse() at pose
-  int dof = 0;                          // 6 - sum of the PCs' codimensions (contactDof)
+  int dof = 0;                          // the CF's manifold's dimension at pose (manifoldDof)
   bool seed = false;
   int graph = 0;                        // which LN graph (seed) found it first
+  // analyse() at pose as recorded (CF and regions), a hint for the projections that start there.
+  Analysis analysis() const {
+    Analysis a;
+    a.cf = cf;
+    a.regions = regions;
+    return a;
+  }
 };
 
 struct GraphArc {

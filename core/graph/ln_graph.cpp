@@ -52,13 +52,6 @@ struct Generation {
     g.arcs.push_back({from, to, kind, std::move(motion)});
   }
 
-  Analysis analysisOf(const GraphState& s) const {
-    Analysis a;
-    a.cf = s.cf;
-    a.regions = s.regions;
-    return a;
-  }
-
   // Is `pose` CF-connected to node s's representative? The search (straight way, then obstacle
   // tracing) is not symmetric: it can fail from one end and succeed from the other (Example 1's rim on
   // the dish was three nodes, each reachable from another's pose), so when the way from `pose` fails
@@ -67,7 +60,7 @@ struct Generation {
     if (cfConnected(m, s.cf, pose, an, s.pose, settings, path)) return true;
     if (cancelled()) return false;
     std::vector<Pose> back;
-    if (!cfConnected(m, s.cf, s.pose, analysisOf(s), pose, settings, &back)) return false;
+    if (!cfConnected(m, s.cf, s.pose, s.analysis(), pose, settings, &back)) return false;
     if (path) {
       // back runs from s.pose's first step to within a step of pose: reversed, it runs from next to
       // pose to next to s.pose (which the caller appends).

@@ -110,9 +110,7 @@ CurveBranch traceBranch(const ContactModel& m, const GraphState& from, const Tra
 
 CfCurve traceCfCurve(const ContactModel& m, const GraphState& from, const TransitionSettings& settings) {
   CfCurve c;
-  TracePoint start{from.pose, {}};
-  start.analysis.cf = from.cf;
-  start.analysis.regions = from.regions;
+  const TracePoint start{from.pose, from.analysis()};
   c.branches[0] = traceBranch(m, from, start, 1.0, settings);
   if (c.branches[0].closed) return c;  // the other way round is the same curve
   c.branches[1] = traceBranch(m, from, start, -1.0, settings);

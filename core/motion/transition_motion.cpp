@@ -56,12 +56,7 @@ TransitionResult tryRemove(const ContactModel& m, const GraphState& from, const 
     t.translation[k % 3] = (k < 3 ? 1 : -1) * d;
     tries.push_back(t);
   }
-  const Analysis startAn = [&] {
-    Analysis a;
-    a.cf = from.cf;
-    a.regions = from.regions;
-    return a;
-  }();
+  const Analysis startAn = from.analysis();
   for (const Twist& t : tries) {
     const StepResult s = compliantStep(m, keep, applyTwist(from.pose, t), &startAn);
     if (!s.ok) continue;
@@ -470,9 +465,7 @@ TransitionResult findTransition(const ContactModel& m, const GraphState& from, c
     return r;
   }
   if (h.removal) return tryRemove(m, from, h.cf, settings.step);
-  Analysis startAn;
-  startAn.cf = from.cf;
-  startAn.regions = from.regions;
+  const Analysis startAn = from.analysis();
   // The change right here (a rotation or a type change needs no keep motion first).
   TraceProblem pb;
   pb.model = &m;
