@@ -407,8 +407,8 @@ namespace {
 
 // A change from a 1-DOF CF_i, checked one by one (Sec. 4.4) at the places along CF_i's curve where it
 // can happen (C_i itself is tried before): where each branch ends, CF_h just past the end or the
-// change made at the last point (realised there, or the rotation onto an element bounding the
-// contact); and the point of the curve nearest to the configuration of CF_h nearest C_i, for a change
+// change made at the last point (CF_h realised within two steps of it); and the point of the curve
+// nearest to the configuration of CF_h nearest C_i, for a change
 // that can happen anywhere along the curve. On success p is the configuration of CF_h and path runs
 // from the first step after C_i to p.
 bool changeAlongCurve(const ContactModel& m, const TraceProblem& pb, const GraphState& from, const Hypothesis& h,
