@@ -40,9 +40,11 @@ constexpr const char* kUsage =
     "  generate SCENE [--seed CF]... [--out graph.json] [--graphml F] [--dot F]\n"
     "           [--angular-step X] [--parametric-step X] [--M m] [--N n] [--threads t] [--auto-seeds K]\n"
     "           [--complete SAMPLES] [--complete-rounds R] [--time-limit SECONDS]\n"
+    "           [--multi-change-motions]\n"
     "                            grow the contact state graph from the seeds (Alg. 1), merged;\n"
     "                            --complete: then seed every CF that SAMPLES random contacts find\n"
-    "                            missing, up to R rounds (default 3)\n"
+    "                            missing, up to R rounds (default 3); --multi-change-motions: search\n"
+    "                            finite motions for changes of several PCs at once too\n"
     "  verify SCENE graph.json   re-analyse every state, replay every arc (exit 1 on any failure)\n"
     "  audit SCENE graph.json [--samples N] [--seed S]\n"
     "                            random contact configurations: list every CF the graph lacks\n";
@@ -256,6 +258,7 @@ catlas::GenerationParameters parametersFor(const catlas::Scene& s, std::vector<s
   p.threads = countOption(args, "--threads", 0, 0);
   p.completionSamples = countOption(args, "--complete", 0, 0);
   p.completionRounds = countOption(args, "--complete-rounds", p.completionRounds, 1);
+  p.multiChangeMotions = hasFlag(args, "--multi-change-motions");
   return p;
 }
 

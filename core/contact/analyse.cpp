@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
+#include <unordered_map>
 #include <iostream>
 #include <map>
 #include <set>
@@ -610,10 +612,53 @@ struct Analyser {
 
 }  // namespace
 
+namespace {
+
+// The memo's key: the model's serial and the bits of the pose's 3x4 part.
+struct PoseKey {
+  std::uint64_t model;
+  std::array<std::uint64_t, 12> bits;
+  bool operator==(const PoseKey&) const = default;
+};
+
+struct PoseKeyHash {
+  size_t operator()(const PoseKey& k) const {
+    std::uint64_t h = k.model * 0x9E3779B97F4A7C15ull;
+    for (std::uint64_t b : k.bits) h = (h ^ b) * 0x100000001B3ull + (h >> 29);
+    return size_t(h);
+  }
+};
+
+PoseKey keyOf(const ContactModel& model, const Pose& pose) {
+  PoseKey k{model.serial(), {}};
+  const auto& mat = pose.matrix();
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 4; ++c) std::memcpy(&k.bits[size_t(r * 4 + c)], &mat(r, c), sizeof(double));
+  return k;
+}
+
+std::unordered_map<PoseKey, Analysis, PoseKeyHash>& threadMemo() {
+  thread_local std::unordered_map<PoseKey, Analysis, PoseKeyHash> memo;
+  return memo;
+}
+
+}  // namespace
+
+void clearAnalyseMemo() { threadMemo().clear(); }
+
 Analysis analyse(const ContactModel& model, const Pose& pose) {
+  auto& memo = threadMemo();
+  const PoseKey key = keyOf(model, pose);
+  if (const auto it = memo.find(key); it != memo.end()) {
+    model.analyseMemoHits.fetch_add(1, std::memory_order_relaxed);
+    return it->second;
+  }
   model.analyseCalls.fetch_add(1, std::memory_order_relaxed);
   Analyser an(model, pose);
-  return an.run();
+  Analysis out = an.run();
+  if (memo.size() >= kAnalyseMemoSize) memo.clear();
+  memo.emplace(key, out);
+  return out;
 }
 
 }  // namespace catlas

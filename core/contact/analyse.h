@@ -31,6 +31,13 @@ struct Analysis {
   std::vector<ContactRegion> regions;  // one per PC occurrence, in CF order
 };
 
+// A pure function of the pose: each thread remembers its recent answers by the pose's exact bits, so
+// searches that revisit a configuration (the hypotheses of one state that share their first change
+// retrace the same keep motion and pivot rotations) do not recompute it. The memo holds at most
+// kAnalyseMemoSize answers per thread and starts afresh when full.
 Analysis analyse(const ContactModel& model, const Pose& pose);
+constexpr size_t kAnalyseMemoSize = 1 << 16;
+// Forgets this thread's memo (benchmarks that time analyse() itself on one pose over and over).
+void clearAnalyseMemo();
 
 }  // namespace catlas

@@ -1,6 +1,7 @@
 #include "contact/contact_model.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <thread>
 
@@ -103,6 +104,8 @@ void ContactModel::buildGridB() {
 }
 
 ContactModel::ContactModel(const Object& a, const Object& b, double relTol) : a_(&a), b_(&b) {
+  static std::atomic<std::uint64_t> models{0};
+  serial_ = ++models;
   length_ = std::max({a.size(), b.size(), 1e-12});
   epsilon_ = relTol * length_;
   spacing_ = std::min(a.size(), b.size()) / kSamplesAcross;

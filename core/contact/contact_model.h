@@ -77,12 +77,17 @@ class ContactModel {
   template <typename F>
   void forSamplesNearB(const Vec3& p, F&& f) const;
 
+  // analyse() computations, and the calls answered from its per-thread memo instead (analyse.h).
   mutable std::atomic<std::uint64_t> analyseCalls{0};
+  mutable std::atomic<std::uint64_t> analyseMemoHits{0};
+  // Distinct for every model ever built (the memo's key: a later model may reuse this one's address).
+  std::uint64_t serial() const { return serial_; }
 
  private:
   void buildGridB();
   const Object* a_;
   const Object* b_;
+  std::uint64_t serial_;
   double length_ = 1, epsilon_ = 1e-5, spacing_ = 0.1, radius_ = 0.2;
   std::vector<SurfaceSample> samplesA_, samplesB_;
   std::vector<PatchGrid> gridsA_, gridsB_;

@@ -49,6 +49,9 @@ struct GenerationParameters {
   // graph lacks becomes a seed at its sampled pose. 0 samples: off (the paper's LN graph alone).
   int completionSamples = 0;
   int completionRounds = 3;
+  // Changes of several PCs at once from a state with >= 2 DOF: also search finite keep motions
+  // (TransitionSettings::multiChangeMotions; off: at C_i and by pivot rotations only).
+  bool multiChangeMotions = false;
 };
 
 struct GenerationStats {

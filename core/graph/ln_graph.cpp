@@ -189,6 +189,7 @@ struct Generation {
     settings.step = stepSizeFor(m, params);
     settings.M = params.M;
     settings.N = params.N;
+    settings.multiChangeMotions = params.multiChangeMotions;
     settings.cancel = control ? &control->cancel : nullptr;
     pool = std::make_unique<TransitionPool>(m, settings, m.usableThreads(params.threads) - 1);
     // The first seed is always added, however early a cancel comes: a partial graph holds at least the

@@ -45,7 +45,8 @@ nlohmann::json graphToJson(const ContactGraph& g, const std::string& sceneName, 
   nlohmann::json params = {{"angular_step", p.angularStep}, {"parametric_step", p.parametricStep},
                            {"face_parametric_steps", p.faceParametric}, {"face_angular_steps", p.faceAngular},
                            {"tolerance", p.tolerance}, {"M", p.M}, {"N", p.N}, {"threads", p.threads},
-                           {"completion_samples", p.completionSamples}, {"completion_rounds", p.completionRounds}};
+                           {"completion_samples", p.completionSamples}, {"completion_rounds", p.completionRounds},
+                           {"multi_change_motions", p.multiChangeMotions}};
   nlohmann::json states = nlohmann::json::array();
   for (const GraphState& s : g.states) {
     nlohmann::json pcs = nlohmann::json::array();
@@ -89,6 +90,7 @@ ContactGraph graphFromJson(const nlohmann::json& j, const Object& a, const Objec
   g.parameters.N = params.value("N", g.parameters.N);
   g.parameters.completionSamples = params.value("completion_samples", g.parameters.completionSamples);
   g.parameters.completionRounds = params.value("completion_rounds", g.parameters.completionRounds);
+  g.parameters.multiChangeMotions = params.value("multi_change_motions", g.parameters.multiChangeMotions);
   g.partial = j.value("partial", false);
   for (const nlohmann::json& s : j["states"]) {
     GraphState st;

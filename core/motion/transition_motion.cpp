@@ -65,6 +65,7 @@ TransitionResult tryRemove(const ContactModel& m, const GraphState& from, const 
     r.analysis = s.analysis;
     r.motion = {from.pose, s.pose};
     r.kind = "remove";
+    r.search = "remove";
     return r;
   }
   r.whyNot = "no small motion keeping the kept PCs breaks the others without a new contact";
@@ -484,12 +485,14 @@ TransitionResult findTransition(const ContactModel& m, const GraphState& from, c
       r.analysis = here.analysis;
       r.motion = {from.pose, here.pose};
       r.kind = motionKind(startAn, r.analysis, from.pose, r.reached);
+      r.search = "here";
       return r;
     }
   }
   // A motion found by one of the searches below: from C_i along path to p.
-  auto found = [&](const TracePoint& p, const std::vector<Pose>& path) {
+  auto found = [&](const TracePoint& p, const std::vector<Pose>& path, const char* search) {
     r.feasible = true;
+    r.search = search;
     r.reached = p.pose;
     r.analysis = p.analysis;
     r.motion.push_back(from.pose);
@@ -502,7 +505,7 @@ TransitionResult findTransition(const ContactModel& m, const GraphState& from, c
   {
     std::vector<Pose> path;
     TracePoint p{from.pose, startAn};
-    if (pivotChange(m, pb, from, h, p, path)) return found(p, path);
+    if (pivotChange(m, pb, from, h, p, path)) return found(p, path, "pivot");
   }
   // CF_i with no freedom (e.g. three plane contacts in a corner): no CF_i-compliant motion exists, so
   // the change can only happen right here, by the rotations above.
@@ -520,15 +523,19 @@ TransitionResult findTransition(const ContactModel& m, const GraphState& from, c
   if (dof == 1 && curve->traced()) {
     std::vector<Pose> path;
     TracePoint p{from.pose, startAn};
-    if (changeAlongCurve(m, pb, from, h, *curve, p, path)) return found(p, path);
+    if (changeAlongCurve(m, pb, from, h, *curve, p, path)) return found(p, path, "curve");
     r.whyNot = "CF_i has 1 DOF: the change happens neither at C_i nor where its curve ends (" +
                curve->branches[0].end + "; " + curve->branches[1].end + ")";
+    return r;
+  }
+  if (h.changedFrom.size() >= 2 && !settings.multiChangeMotions) {
+    r.whyNot = "several PCs change at once: neither at C_i nor by a pivot rotation (finite motions not searched)";
     return r;
   }
   {
     std::vector<Pose> path;
     TracePoint p{from.pose, startAn};
-    if (guidedKeepMotion(m, pb, h, p, path)) return found(p, path);
+    if (guidedKeepMotion(m, pb, h, p, path)) return found(p, path, "guided");
   }
   // The same keep motion towards a fixed goal, along tau, tracing obstacles (Alg. 2-3): the goal from
   // the geometry of the change, else (or when that fails) the configuration of CF_h nearest C_i (realise).
@@ -551,6 +558,7 @@ TransitionResult findTransition(const ContactModel& m, const GraphState& from, c
     return r;
   }
   r.feasible = true;
+  r.search = "tracing";
   r.reached = tr.path.back();
   r.analysis = analyse(m, r.reached);
   if (r.analysis.penetration || !(r.analysis.cf == h.cf)) {

@@ -8,6 +8,10 @@
 //    C_i gives the place), then the change itself; the keep motion follows the path tau with obstacle
 //    tracing (Alg. 2-3) when it is finite and blocked;
 //  - a change from a 1-DOF CF_i: checked one by one where it can happen along CF_i's curve (cf_curve.h);
+//  - a change of several PCs at once from a CF_i with >= 2 DOF: at C_i and by the pivot rotations only
+//    (unless settings.multiChangeMotions). Such a change needs the motion to meet two region
+//    boundaries at once; the ones found (Example 3) are at C_i, at a pivot, or along a 1-DOF curve,
+//    and the reverse transition (the same two PCs changed back) is searched from CF_h's side too;
 //  - immediate rejection (Fig. 14): a kept vertex-vertex PC allows only pure rotation, which cannot
 //    slide another PC from an edge onto one of its vertices.
 #include <atomic>
@@ -26,6 +30,7 @@ struct TransitionResult {
   Analysis analysis;                // analyse() there
   std::vector<Pose> motion;         // from C_i to reached
   std::string kind;                 // motion type (App. B names), "remove", ...
+  std::string search;               // which search found it: here, pivot, curve, guided, tracing, remove
   std::string whyNot;
 };
 
@@ -33,6 +38,9 @@ struct TransitionSettings {
   StepSize step;
   int M = 4, N = 400;
   int realiseStarts = 3;
+  // A change of two or more PCs at once from a CF_i with two or more DOF: also search the finite keep
+  // motions (guided, then obstacle tracing), not only the change at C_i and the pivot rotations.
+  bool multiChangeMotions = false;
   const std::atomic<bool>* cancel = nullptr;  // generation's cancel flag, checked at every step
 };
 

@@ -160,5 +160,35 @@ TEST(Analyse, AttributionFollowsDefinition31) {
   EXPECT_EQ(analyse(model, pose6(5 + off, 0, std::sqrt(1 - off * off), 0, 0, 0)).cf.text(s.a, s.b), "{(fA0-P-eB1,1)}");
 }
 
+TEST(Analyse, ARepeatedPoseIsAnsweredFromTheMemoAlike) {
+  // The same pose twice: the second answer is the memo's, equal to the first in every field; a
+  // second model of the same objects (which may take the first one's address) computes afresh.
+  const Scene s = test::loadSample("cube_on_slab");
+  const Pose pose = pose6(0, 0, std::sqrt(0.5), M_PI / 4, 0, 0);
+  Analysis first;
+  {
+    const ContactModel model(s.a, s.b, s.tolerance);
+    first = analyse(model, pose);
+    const Analysis again = analyse(model, pose);
+    EXPECT_EQ(model.analyseCalls.load(), 1u);
+    EXPECT_EQ(model.analyseMemoHits.load(), 1u);
+    EXPECT_EQ(again.cf, first.cf);
+    ASSERT_EQ(again.regions.size(), first.regions.size());
+    for (size_t k = 0; k < first.regions.size(); ++k) {
+      EXPECT_EQ(again.regions[k].points, first.regions[k].points);
+      EXPECT_EQ(again.regions[k].normal, first.regions[k].normal);
+    }
+    // A pose one bit away is another pose.
+    Pose nudged = pose;
+    nudged.translation().z() = std::nextafter(pose.translation().z(), 1.0);
+    analyse(model, nudged);
+    EXPECT_EQ(model.analyseCalls.load(), 2u);
+  }
+  const ContactModel other(s.a, s.b, s.tolerance);
+  EXPECT_EQ(analyse(other, pose).cf, first.cf);
+  EXPECT_EQ(other.analyseCalls.load(), 1u);
+  EXPECT_EQ(other.analyseMemoHits.load(), 0u);
+}
+
 }  // namespace
 }  // namespace catlas
