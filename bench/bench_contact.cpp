@@ -12,14 +12,20 @@ Loaded& example(int k) { return catlas::bench::scene(k); }
 
 void BM_AnalyseAtSeed(benchmark::State& state) {
   Loaded& l = example(int(state.range(0)));
-  for (auto _ : state) benchmark::DoNotOptimize(catlas::analyse(*l.model, l.pose));
+  for (auto _ : state) {
+    catlas::clearAnalyseMemo();  // time analyse() itself, not its memo of the same pose
+    benchmark::DoNotOptimize(catlas::analyse(*l.model, l.pose));
+  }
 }
 
 void BM_AnalyseLifted(benchmark::State& state) {
   Loaded& l = example(int(state.range(0)));
   catlas::Pose p = l.pose;
   p.translation().z() += 0.3;
-  for (auto _ : state) benchmark::DoNotOptimize(catlas::analyse(*l.model, p));
+  for (auto _ : state) {
+    catlas::clearAnalyseMemo();
+    benchmark::DoNotOptimize(catlas::analyse(*l.model, p));
+  }
 }
 
 void BM_RealiseSeed(benchmark::State& state) {
@@ -27,7 +33,10 @@ void BM_RealiseSeed(benchmark::State& state) {
   catlas::RealiseOptions one;
   one.starts = 1;
   const catlas::Pose start = catlas::poseFromVector(*l.scene.seeds[0].pose);
-  for (auto _ : state) benchmark::DoNotOptimize(catlas::realise(*l.model, l.seed, start, one));
+  for (auto _ : state) {
+    catlas::clearAnalyseMemo();
+    benchmark::DoNotOptimize(catlas::realise(*l.model, l.seed, start, one));
+  }
 }
 
 }  // namespace

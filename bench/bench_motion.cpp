@@ -7,7 +7,11 @@
 #include "contact/realise.h"
 #include "graph/generator.h"
 #include "io/scene_file.h"
+#include "graph/ln_hypothesis.h"
+#include "motion/cf_curve.h"
 #include "motion/compliant_motion.h"
+#include "motion/step_size.h"
+#include "motion/transition_motion.h"
 #include "motion/obstacle_tracing.h"
 
 namespace {
@@ -25,6 +29,7 @@ void BM_CompliantStep(benchmark::State& state) {
   target.translation().x() += step.length;
   bool ok = true;
   for (auto _ : state) {
+    catlas::clearAnalyseMemo();
     const catlas::StepResult r = catlas::compliantStep(*l.model, l.seed, target, &here);
     ok = ok && r.ok;
     benchmark::DoNotOptimize(r);
@@ -52,11 +57,56 @@ void BM_ObstacleTrace(benchmark::State& state) {
   const catlas::TracePoint start{at(-2.5), catlas::analyse(m, at(-2.5))};
   long steps = 0;
   for (auto _ : state) {
+    catlas::clearAnalyseMemo();
     const catlas::TraceResult r = catlas::traceFrom(pb, start);
     steps += long(r.path.size());
     benchmark::DoNotOptimize(r);
   }
   state.counters["poses"] = benchmark::Counter(double(steps), benchmark::Counter::kAvgIterations);
+}
+
+// The transition searches of one state's hypotheses (every 20th of them, in hypothesiseLN's order), on
+// Example 3: range(0) = 1 the tipped 1-DOF state {(eA1-L-fB1,1),(fA1-PL-fB2,1),(vA1-P-fB3,1)} (its
+// curve traced once and shared, as the generator does), 2 the 2-DOF state
+// {(eA2-L-fB2,1),(vA1-P-fB3,1),(vA2-P-fB1,1)}. Counters: hypotheses searched, feasible ones,
+// analyse() computations and memo hits per hypothesis.
+void BM_StateHypotheses(benchmark::State& state) {
+  Loaded& l = scene(3);
+  const bool tipped = state.range(0) == 1;
+  const catlas::ContactFormation cf = catlas::parseContactFormation(
+      tipped ? "{(eA1-L-fB1,1),(fA1-PL-fB2,1),(vA1-P-fB3,1)}" : "{(eA2-L-fB2,1),(vA1-P-fB3,1),(vA2-P-fB1,1)}", l.scene.a, l.scene.b);
+  const catlas::Pose start = catlas::poseFromVector(tipped ? std::array<double, 6>{0, 0, 0.251873, 0.099162, 0.099162, -1.568521}
+                                                           : std::array<double, 6>{0, -0.002985205, 0.25187287, 0.09921602, 0.099066854, -1.567018654});
+  const catlas::RealiseResult r = catlas::realise(*l.model, cf, start);
+  if (!r.ok) {
+    state.SkipWithError("the state was not realised");
+    return;
+  }
+  catlas::GraphState from;
+  from.cf = cf;
+  from.pose = r.pose;
+  from.regions = r.analysis.regions;
+  from.dof = catlas::manifoldDof(*l.model, cf, r.pose, &r.analysis);
+  catlas::TransitionSettings settings;
+  settings.step = catlas::stepSizeFor(*l.model, catlas::GenerationParameters{});
+  const std::vector<catlas::Hypothesis> hyps = catlas::hypothesiseLN(cf, l.scene.a, l.scene.b);
+  long searched = 0, feasible = 0;
+  std::uint64_t calls = 0, hits = 0;
+  for (auto _ : state) {
+    catlas::clearAnalyseMemo();
+    const std::uint64_t c0 = l.model->analyseCalls.load(), h0 = l.model->analyseMemoHits.load();
+    std::optional<catlas::CfCurve> curve;
+    if (from.dof == 1) curve = catlas::traceCfCurve(*l.model, from, settings);
+    for (size_t k = 0; k < hyps.size(); k += 20) {
+      feasible += catlas::findTransition(*l.model, from, hyps[k], settings, curve ? &*curve : nullptr).feasible;
+      ++searched;
+    }
+    calls += l.model->analyseCalls.load() - c0, hits += l.model->analyseMemoHits.load() - h0;
+  }
+  state.counters["hypotheses"] = benchmark::Counter(double(searched), benchmark::Counter::kAvgIterations);
+  state.counters["feasible"] = benchmark::Counter(double(feasible), benchmark::Counter::kAvgIterations);
+  state.counters["calls_per_hyp"] = double(calls) / double(std::max(searched, 1L));
+  state.counters["memo_hits_per_hyp"] = double(hits) / double(std::max(searched, 1L));
 }
 
 // Generation: range(1) = 1 stops after the seed's expansion (its LN graph's first ring), 0 runs to the end.
@@ -88,6 +138,7 @@ void BM_Generate(benchmark::State& state) {
 // 1-3: the paper's examples; 4: sphere on slab; 5: cube on slab.
 BENCHMARK(BM_CompliantStep)->DenseRange(1, 3)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ObstacleTrace)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StateHypotheses)->DenseRange(1, 2)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_Generate)->ArgsProduct({{1, 2, 3, 4}, {1}})->Iterations(1)->Unit(benchmark::kSecond);
 // Whole graphs take minutes: run.sh leaves them out unless CATLAS_BENCH_WHOLE=1.
 BENCHMARK(BM_Generate)->ArgsProduct({{1, 2, 3, 4, 5}, {0}})->Iterations(1)->Unit(benchmark::kSecond);
