@@ -528,7 +528,7 @@ TransitionResult findTransition(const ContactModel& m, const GraphState& from, c
                curve->branches[0].end + "; " + curve->branches[1].end + ")";
     return r;
   }
-  if (h.changedFrom.size() >= 2 && !settings.multiChangeMotions) {
+  if (dof >= 2 && h.changedFrom.size() >= 2 && !settings.multiChangeMotions) {
     r.whyNot = "several PCs change at once: neither at C_i nor by a pivot rotation (finite motions not searched)";
     return r;
   }

@@ -13,26 +13,15 @@
 #include "graph/ln_hypothesis.h"
 #include "motion/cf_curve.h"
 #include "motion/step_size.h"
-#include "test_helpers.h"
+#include "sample_fixture.h"
 
 namespace catlas {
 namespace {
 
-class CfCurveTest : public ::testing::Test {
+class CfCurveTest : public test::SampleSuite<test::kExample3> {
  protected:
-  static void SetUpTestSuite() {
-    scene_ = new Scene(test::loadSample("example3"));
-    model_ = new ContactModel(scene_->a, scene_->b, scene_->tolerance);
-  }
-  static void TearDownTestSuite() {
-    delete model_;
-    delete scene_;
-  }
   // A in the notch's edge, its corner at height z.
   static Pose slidUp(double z) { return poseFromVector({0, 0, z, 0, 0, -M_PI / 2}); }
-  static ContactFormation cf(const std::string& text) { return parseContactFormation(text, scene_->a, scene_->b); }
-  static inline Scene* scene_ = nullptr;
-  static inline ContactModel* model_ = nullptr;
 };
 
 TEST_F(CfCurveTest, TheOctantSlidUpTheNotchEdgeTouchesWithoutEntering) {

@@ -11,22 +11,13 @@
 #include "graph/ln_hypothesis.h"
 #include "motion/step_size.h"
 #include "motion/transition_motion.h"
-#include "test_helpers.h"
+#include "sample_fixture.h"
 
 namespace catlas {
 namespace {
 
-class MultiChangeTest : public ::testing::Test {
+class MultiChangeTest : public test::SampleSuite<test::kExample3> {
  protected:
-  static void SetUpTestSuite() {
-    scene_ = new Scene(test::loadSample("example3"));
-    model_ = new ContactModel(scene_->a, scene_->b, scene_->tolerance);
-  }
-  static void TearDownTestSuite() {
-    delete model_;
-    delete scene_;
-  }
-  static ContactFormation cf(const std::string& text) { return parseContactFormation(text, scene_->a, scene_->b); }
   // The state of `text` realised from the pose "tx ty tz rx ry rz".
   static GraphState stateAt(const std::string& text, const std::array<double, 6>& pose) {
     const RealiseResult r = realise(*model_, cf(text), poseFromVector(pose));
@@ -57,8 +48,6 @@ class MultiChangeTest : public ::testing::Test {
     EXPECT_FALSE(end.penetration);
     EXPECT_EQ(end.cf, cf(to));
   }
-  static inline Scene* scene_ = nullptr;
-  static inline ContactModel* model_ = nullptr;
 };
 
 TEST_F(MultiChangeTest, TheSeedTipsOffTwoFacesAtOnceByAPivot) {
