@@ -6,13 +6,13 @@
 #include "contact/analyse.h"
 #include "contact/realise.h"
 #include "graph/generator.h"
-#include "io/scene_file.h"
 #include "graph/ln_hypothesis.h"
+#include "io/scene_file.h"
 #include "motion/cf_curve.h"
 #include "motion/compliant_motion.h"
+#include "motion/obstacle_tracing.h"
 #include "motion/step_size.h"
 #include "motion/transition_motion.h"
-#include "motion/obstacle_tracing.h"
 
 namespace {
 
