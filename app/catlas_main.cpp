@@ -40,11 +40,12 @@ constexpr const char* kUsage =
     "  generate SCENE [--seed CF]... [--out graph.json] [--graphml F] [--dot F]\n"
     "           [--angular-step X] [--parametric-step X] [--M m] [--N n] [--threads t] [--auto-seeds K]\n"
     "           [--complete SAMPLES] [--complete-rounds R] [--time-limit SECONDS]\n"
-    "           [--multi-change-motions]\n"
+    "           [--multi-change-motions] [--resume PARTIAL.json]\n"
     "                            grow the contact state graph from the seeds (Alg. 1), merged;\n"
     "                            --complete: then seed every CF that SAMPLES random contacts find\n"
     "                            missing, up to R rounds (default 3); --multi-change-motions: search\n"
-    "                            finite motions for changes of several PCs at once too\n"
+    "                            finite motions for changes of several PCs at once too; --resume: go on\n"
+    "                            with a partial graph (a time-limited run's; its parameters)\n"
     "  verify SCENE graph.json   re-analyse every state, replay every arc (exit 1 on any failure)\n"
     "  audit SCENE graph.json [--samples N] [--seed S]\n"
     "                            random contact configurations: list every CF the graph lacks\n";
@@ -262,6 +263,21 @@ catlas::GenerationParameters parametersFor(const catlas::Scene& s, std::vector<s
   return p;
 }
 
+// A resumed run's parameters: the graph file's, which its states were found with; only the threads
+// and audit-guided completion may be given anew. The scene's tolerance must be the graph's.
+catlas::GenerationParameters resumedParameters(const catlas::ContactGraph& partial, const catlas::Scene& s,
+                                               const std::string& file, std::vector<std::string>& args) {
+  catlas::GenerationParameters p = partial.parameters;
+  if (std::abs(p.tolerance - s.tolerance) > 1e-12 * std::max(1.0, std::abs(s.tolerance)))
+    throw catlas::InputError({file, 0, "parameters", "tolerance"}, "the graph was generated with tolerance " +
+                                                                        std::to_string(p.tolerance) + ", the scene has " +
+                                                                        std::to_string(s.tolerance));
+  p.threads = countOption(args, "--threads", 0, 0);
+  p.completionSamples = countOption(args, "--complete", p.completionSamples, 0);
+  p.completionRounds = countOption(args, "--complete-rounds", p.completionRounds, 1);
+  return p;
+}
+
 std::vector<catlas::SeedState> seedsFor(const catlas::Scene& s, const std::vector<std::string>& texts) {
   std::vector<catlas::SeedState> seeds;
   auto poseOf = [&](const catlas::ContactFormation& cf) -> std::optional<catlas::Pose> {
@@ -292,11 +308,19 @@ int generateCommand(std::vector<std::string> args) {
   const std::string autoSeeds = takeOption(args, "--auto-seeds");
   const bool verbose = hasFlag(args, "--verbose");
   const double timeLimit = numberOption(args, "--time-limit", 0);
+  const std::string resumeFrom = takeOption(args, "--resume");
   if (args.empty()) return usage("generate needs SCENE");
   const std::string scenePath = args.front();
   args.erase(args.begin());
   const catlas::Scene s = catlas::loadSceneFile(scenePath);
-  catlas::GenerationParameters params = parametersFor(s, args);
+  std::optional<catlas::ContactGraph> partial;
+  if (!resumeFrom.empty()) {
+    for (const char* fixed : {"--angular-step", "--parametric-step", "--M", "--N", "--multi-change-motions"})
+      if (std::find(args.begin(), args.end(), fixed) != args.end())
+        return usage(std::string("--resume takes ") + fixed + " from the graph file's parameters");
+    partial = catlas::loadGraphFile(resumeFrom, s.a, s.b);
+  }
+  catlas::GenerationParameters params = partial ? resumedParameters(*partial, s, resumeFrom, args) : parametersFor(s, args);
   if (!args.empty()) return usage("unknown option '" + args.front() + "'");
   const catlas::ContactModel model(s.a, s.b, s.tolerance);
   std::vector<catlas::SeedState> seeds = seedsFor(s, seedTexts);
@@ -321,15 +345,23 @@ int generateCommand(std::vector<std::string> args) {
       std::unique_lock lock(doneMutex);
       if (!doneSignal.wait_for(lock, std::chrono::duration<double>(timeLimit), [&] { return done; })) control.cancel = true;
     });
-  const catlas::ContactGraph g = catlas::generateGraph(model, seeds, params, &control);
-  if (watchdog.joinable()) {
+  auto stopWatchdog = [&] {
+    if (!watchdog.joinable()) return;
     {
       std::lock_guard lock(doneMutex);
       done = true;
     }
     doneSignal.notify_all();
     watchdog.join();
+  };
+  catlas::ContactGraph g;
+  try {
+    g = partial ? catlas::resumeGraph(model, *partial, seeds, params, &control) : catlas::generateGraph(model, seeds, params, &control);
+  } catch (const std::invalid_argument& e) {
+    stopWatchdog();
+    throw catlas::InputError({resumeFrom, 0, "graph", ""}, e.what());
   }
+  stopWatchdog();
   if (g.partial) std::cerr << "catlas: time limit reached; the graph is partial\n";
   std::cout << "states " << g.states.size() << ", arcs " << g.arcs.size() << ", hypothesized " << g.stats.hypothesized
             << ", analyse calls " << g.stats.analyseCalls << ", " << g.stats.seconds << " s\n";

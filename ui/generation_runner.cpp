@@ -17,6 +17,7 @@ struct GenerationRunner::Job {
   std::unique_ptr<ContactModel> model;
   std::vector<SeedState> seeds;
   GenerationParameters parameters;
+  std::shared_ptr<const ContactGraph> resumeFrom;
   GenerationControl control;
   std::chrono::steady_clock::time_point lastSnapshot{};
   GenerationProgress lastProgress;
@@ -33,12 +34,13 @@ GenerationRunner::~GenerationRunner() {
 }
 
 bool GenerationRunner::start(std::shared_ptr<const SceneDocument> doc, std::vector<SeedState> seeds,
-                             GenerationParameters parameters) {
+                             GenerationParameters parameters, std::shared_ptr<const ContactGraph> resumeFrom) {
   if (isRunning() || !doc) return false;
   auto job = std::make_shared<Job>();
   job->doc = std::move(doc);
   job->seeds = std::move(seeds);
   job->parameters = std::move(parameters);
+  job->resumeFrom = std::move(resumeFrom);
   job->control.progress = [this, raw = job.get()](const GenerationProgress& p, const ContactGraph& g) {
     reportProgress(*raw, p, g);
   };
@@ -52,7 +54,8 @@ GenerationRunner::Outcome GenerationRunner::run(const std::shared_ptr<Job>& job)
     job->scene = std::make_unique<Scene>(job->doc->scene());
     job->model = std::make_unique<ContactModel>(job->scene->a, job->scene->b, job->scene->tolerance);
     auto graph = std::make_shared<ContactGraph>(
-        generateGraph(*job->model, job->seeds, job->parameters, &job->control));
+        job->resumeFrom ? resumeGraph(*job->model, *job->resumeFrom, job->seeds, job->parameters, &job->control)
+                        : generateGraph(*job->model, job->seeds, job->parameters, &job->control));
     GenerationProgress p = job->lastProgress;
     p.states = int(graph->states.size());
     p.hypotheses = graph->stats.hypothesized;

@@ -26,8 +26,10 @@ class GenerationRunner : public QObject {
   explicit GenerationRunner(QObject* parent = nullptr);
   ~GenerationRunner() override;  // cancels a running job and waits for the worker
 
-  // False when a job is already running.
-  bool start(std::shared_ptr<const SceneDocument> doc, std::vector<SeedState> seeds, GenerationParameters parameters);
+  // False when a job is already running. With resumeFrom (a partial graph of this scene), the job goes
+  // on with it (resumeGraph) instead of starting afresh.
+  bool start(std::shared_ptr<const SceneDocument> doc, std::vector<SeedState> seeds, GenerationParameters parameters,
+             std::shared_ptr<const ContactGraph> resumeFrom = nullptr);
   void cancel();
   bool isRunning() const;
   void waitForFinished();  // blocks; for shutdown and batch use

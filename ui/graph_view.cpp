@@ -208,8 +208,9 @@ void GraphView::addArcs(const std::vector<QPointF>& centres) {
     scene_->addItem(line);
     line->setZValue(-1);
     line->setData(kArcKey, int(i));
-    line->setToolTip(tr("arc %1: state %2 \u2192 state %3\n%4 (%5 poses)\nclick to play its motion")
-                         .arg(i).arg(a.from).arg(a.to).arg(QString::fromStdString(a.motion)).arg(a.poses.size()));
+    const QString found = a.search.empty() ? QString() : tr(", found by the %1 search").arg(QString::fromStdString(a.search));
+    line->setToolTip(tr("arc %1: state %2 \u2192 state %3\n%4 (%5 poses%6)\nclick to play its motion")
+                         .arg(i).arg(a.from).arg(a.to).arg(QString::fromStdString(a.motion)).arg(a.poses.size()).arg(found));
     arcs_[int(i)] = line;
   }
 }

@@ -153,9 +153,15 @@ bool MainWindow::offerRecovery(RecoveryChoice choice) {
   return true;
 }
 
+// The settings the next run takes, where the window shows them (after an edit, its undo, a load).
+void MainWindow::showGenerationSettings() {
+  stepSizeDock_->setCurrentSettings(parameters_);
+  multiChangeAction_->setChecked(parameters_.multiChangeMotions);
+}
+
 void MainWindow::setGenerationParameters(const GenerationParameters& p, const QString& what) {
   if (!doc_) return;
-  undoStack_->push(new GenerationSettingsCommand(what, parameters_, p, [this] { stepSizeDock_->setCurrentSettings(parameters_); }));
+  undoStack_->push(new GenerationSettingsCommand(what, parameters_, p, [this] { showGenerationSettings(); }));
 }
 
 bool MainWindow::measureStepSizes() {
@@ -218,6 +224,21 @@ void MainWindow::createActions() {
   completeAction_->setToolTip(tr("After the seeds' LN graphs, sample random contact configurations and grow from "
                                  "every contact formation the graph lacks (several rounds)"));
   connect(completeAction_, &QAction::triggered, this, &MainWindow::startCompletedGenerationDialog);
+  continueAction_ = new QAction(tr("Con&tinue generation"), this);
+  continueAction_->setToolTip(tr("Go on with the shown partial graph (a cancelled run's), with its own parameters"));
+  continueAction_->setEnabled(false);
+  connect(continueAction_, &QAction::triggered, this, [this] { continueGeneration(); });
+  multiChangeAction_ = new QAction(tr("Search finite motions for &several-PC changes"), this);
+  multiChangeAction_->setCheckable(true);
+  multiChangeAction_->setToolTip(tr("Also search guided motions and obstacle tracing for hypotheses that change two or "
+                                    "more PCs at once from a state with two or more DOF (slow; generate "
+                                    "--multi-change-motions)"));
+  connect(multiChangeAction_, &QAction::toggled, this, [this](bool on) {
+    if (on == parameters_.multiChangeMotions) return;
+    GenerationParameters p = parameters_;
+    p.multiChangeMotions = on;
+    setGenerationParameters(p, on ? tr("Search several-PC changes") : tr("Check several-PC changes at C_i only"));
+  });
   cancelAction_ = new QAction(QIcon::fromTheme(QStringLiteral("process-stop")), tr("&Cancel generation"), this);
   cancelAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Period));
   cancelAction_->setEnabled(false);
@@ -278,7 +299,10 @@ void MainWindow::createMenus() {
   QMenu* graph = menuBar()->addMenu(tr("&Graph"));
   graph->addAction(generateAction_);
   graph->addAction(completeAction_);
+  graph->addAction(continueAction_);
   graph->addAction(cancelAction_);
+  graph->addSeparator();
+  graph->addAction(multiChangeAction_);
   viewMenu_ = menuBar()->addMenu(tr("&View"));
   viewMenu_->addAction(fitAction_);
   viewMenu_->addAction(fitGraphAction_);
@@ -529,7 +553,7 @@ void MainWindow::applyProjectSettings(const BundleContents& contents, const QStr
     return;
   }
   parameters_ = settings.parameters;
-  stepSizeDock_->setCurrentSettings(parameters_);
+  showGenerationSettings();
   seeds_.clear();
   for (const SeedState& s : settings.seeds) seeds_.push_back(realiseSeed(*doc_, s));
   refreshSeeds();
@@ -569,7 +593,7 @@ void MainWindow::setDocument(std::shared_ptr<SceneDocument> doc, std::vector<See
   doc_ = std::move(doc);
   seeds_ = std::move(seeds);
   parameters_ = doc_->generationParameters();
-  stepSizeDock_->setCurrentSettings(parameters_);
+  showGenerationSettings();
   recovered_ = false;
   bundlePath_.clear();  // openBundle sets it again once the bundle's scene is open
   graph_.reset();
@@ -747,7 +771,8 @@ bool MainWindow::playArc(int arcIndex) {
   const GraphArc& arc = graph_->arcs[size_t(arcIndex)];
   const QString name = tr("arc %1: state %2 \u2192 state %3").arg(arcIndex).arg(arc.from).arg(arc.to);
   const QString how = arc.poses.empty() ? tr("no recorded motion: its end states only")
-                                        : tr("%1, %2 poses").arg(QString::fromStdString(arc.motion)).arg(arc.poses.size());
+                                        : tr("%1, %2 poses").arg(QString::fromStdString(arc.motion)).arg(arc.poses.size()) +
+                                              (arc.search.empty() ? QString() : tr(", %1 search").arg(QString::fromStdString(arc.search)));
   graphView_->highlightArc(arcIndex);
   motionDock_->setMotion(name + QStringLiteral(" (") + how + QLatin1Char(')'), arcMotion(*graph_, arcIndex, false), {0},
                          {name});
@@ -990,6 +1015,22 @@ bool MainWindow::startGeneration(int completionSamples) {
   return true;
 }
 
+bool MainWindow::continueGeneration() {
+  if (!doc_ || !graph_ || !graph_->partial) {
+    reportError(tr("Cannot continue"), tr("no partial graph is shown: continue goes on with a cancelled run's graph"));
+    return false;
+  }
+  GenerationParameters run = graph_->parameters;  // the states were found with these
+  run.threads = parameters_.threads;
+  if (!runner_->start(doc_, generatorSeeds(seeds_), run, graph_)) return false;
+  graphPath_.clear();
+  motionDock_->clear();
+  setGenerating(true);
+  updateProgressLabel({});
+  updateTitle();
+  return true;
+}
+
 void MainWindow::cancelGeneration() {
   runner_->cancel();
   cancelButton_->setEnabled(false);
@@ -1000,6 +1041,7 @@ void MainWindow::setGenerating(bool running) {
   generateAction_->setEnabled(!running);
   completeAction_->setEnabled(!running);
   cancelAction_->setEnabled(running);
+  continueAction_->setEnabled(!running && graph_ && graph_->partial);
   progressBar_->setVisible(running);
   cancelButton_->setVisible(running);
   cancelButton_->setEnabled(running);
@@ -1026,6 +1068,7 @@ void MainWindow::refreshLiveGraph() {
 
 void MainWindow::showGraph(std::shared_ptr<const ContactGraph> graph) {
   graph_ = std::move(graph);
+  continueAction_->setEnabled(!runner_->isRunning() && graph_ && graph_->partial);
   graphView_->setGraph(graph_);
   motionDock_->clear();
   refreshPlanStates();

@@ -73,6 +73,9 @@ class MainWindow : public QMainWindow {
   bool startGeneration(int completionSamples = 0);
   // Graph > Generate and complete: asks for the sample count, then starts.
   void startCompletedGenerationDialog();
+  // Graph > Continue generation: goes on with the shown partial graph (a cancelled run's, or one
+  // opened from a file), with its own parameters (generate --resume); false when there is none.
+  bool continueGeneration();
   void cancelGeneration();
   bool isGenerating() const { return runner_->isRunning(); }
   bool selectState(int stateId);
@@ -145,6 +148,7 @@ class MainWindow : public QMainWindow {
 
  private:
   void createActions();
+  void showGenerationSettings();
   void createMenus();
   void createToolBar();
   void createDocks();
@@ -233,6 +237,8 @@ class MainWindow : public QMainWindow {
   QAction* generateAction_ = nullptr;
   QAction* completeAction_ = nullptr;
   QAction* cancelAction_ = nullptr;
+  QAction* continueAction_ = nullptr;
+  QAction* multiChangeAction_ = nullptr;
   QAction* fitAction_ = nullptr;
   QAction* fitGraphAction_ = nullptr;
   QAction* screenshotAction_ = nullptr;

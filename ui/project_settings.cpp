@@ -66,7 +66,8 @@ QByteArray projectSettingsToJson(const std::vector<SeedEntry>& seeds, const Gene
                                {QStringLiteral("faceAngular"), faceMap(p.faceAngular)},
                                {QStringLiteral("faceParametric"), faceMap(p.faceParametric)},
                                {QStringLiteral("M"), p.M},
-                               {QStringLiteral("N"), p.N}};
+                               {QStringLiteral("N"), p.N},
+                               {QStringLiteral("multiChangeMotions"), p.multiChangeMotions}};
   const QJsonObject root{{QStringLiteral("version"), kVersion},
                          {QStringLiteral("seeds"), seedArray},
                          {QStringLiteral("generation"), generation}};
@@ -113,6 +114,7 @@ bool projectSettingsFromJson(const QByteArray& json, const QString& file, const 
   p.parametricStep = g.value(QStringLiteral("parametricStep")).toDouble(defaults.parametricStep);
   p.M = g.value(QStringLiteral("M")).toInt(defaults.M);
   p.N = g.value(QStringLiteral("N")).toInt(defaults.N);
+  p.multiChangeMotions = g.value(QStringLiteral("multiChangeMotions")).toBool(defaults.multiChangeMotions);
   if (!positive(p.angularStep) || !positive(p.parametricStep) || p.M < 1 || p.N < 1)
     return fail(QStringLiteral("generation steps must be positive numbers and M, N positive integers"));
   QString why;

@@ -57,10 +57,17 @@ Pose poseFromRowMajor(const std::array<double, 16>& m) {
   for (int r = 0; r < 4; ++r)
     for (int c = 0; c < 4; ++c) mat(r, c) = m[r * 4 + c];
   Pose p = Pose::Identity();
-  // Re-orthonormalise: files carry rounded numbers.
-  Eigen::JacobiSVD<Eigen::Matrix3d> svd(mat.topLeftCorner<3, 3>(), Eigen::ComputeFullU | Eigen::ComputeFullV);
-  p.linear() = svd.matrixU() * svd.matrixV().transpose();
+  const Eigen::Matrix3d R = mat.topLeftCorner<3, 3>();
   p.translation() = mat.topRightCorner<3, 1>();
+  // A rotation written at full precision (our own files) is taken bit for bit, so a resumed run
+  // starts from exactly the poses the interrupted one had. Composed motion steps leave rotations
+  // some 1e-14 off orthonormal, hence the bound; rounded numbers are re-orthonormalised.
+  if ((R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() < 1e-10 && R.determinant() > 0) {
+    p.linear() = R;
+    return p;
+  }
+  Eigen::JacobiSVD<Eigen::Matrix3d> svd(R, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  p.linear() = svd.matrixU() * svd.matrixV().transpose();
   return p;
 }
 

@@ -33,6 +33,7 @@ struct GraphArc {
   int from = -1, to = -1;
   std::string motion;                   // e.g. "slidingA+rotation", "remove", "obstacle-trace"
   std::vector<Pose> poses;              // the transition motion, from's pose to to's pose
+  std::string search;                   // which search found it (TransitionResult::search), for hand-checking
 };
 
 struct GenerationParameters {
@@ -60,6 +61,10 @@ struct GenerationStats {
   long analyseCalls = 0;
   double seconds = 0;
   bool cancelled = false;
+  // Nodes whose expansion finished: the queue is FIFO over ids, so these are states 0 .. expanded-1
+  // (a run cancelled inside an expansion leaves that node out). -1: not recorded (files written before
+  // it was); a resumed run then infers it from the arcs (resumeGraph).
+  long expanded = -1;
 };
 
 struct ContactGraph {

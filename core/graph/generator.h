@@ -37,4 +37,14 @@ struct GenerationControl {
 ContactGraph generateGraph(const ContactModel& model, const std::vector<SeedState>& seeds,
                            const GenerationParameters& parameters, GenerationControl* control = nullptr);
 
+// Goes on with a partial graph (a cancelled or time-limited run, e.g. read back from its JSON): its
+// unexpanded nodes (ids from partial.stats.expanded on) are expanded in order, then the seeds are
+// grown from as generateGraph does (a seed already grown from joins its node), then completion. With
+// the same model, seeds and parameters (the partial graph's own) and the same code, a run cancelled
+// before completion sampling resumes to the graph an uninterrupted run gives, stats and notes aside
+// (they add up both runs' work); completion rounds start afresh. Throws
+// std::invalid_argument naming the state when a state's pose does not hold its CF on this model.
+ContactGraph resumeGraph(const ContactModel& model, const ContactGraph& partial, const std::vector<SeedState>& seeds,
+                         const GenerationParameters& parameters, GenerationControl* control = nullptr);
+
 }  // namespace catlas

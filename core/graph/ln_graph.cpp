@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <memory>
+#include <stdexcept>
 #include <thread>
 
 #include "contact/realise.h"
@@ -47,9 +48,9 @@ struct Generation {
     return s.id;
   }
 
-  void addArc(int from, int to, const std::string& kind, std::vector<Pose> motion) {
+  void addArc(int from, int to, const TransitionResult& tr, std::vector<Pose> motion) {
     if (from == to || g.hasArc(from, to)) return;
-    g.arcs.push_back({from, to, kind, std::move(motion)});
+    g.arcs.push_back({from, to, tr.kind, std::move(motion), tr.search});
   }
 
   // Is `pose` CF-connected to node s's representative? The search (straight way, then obstacle
@@ -105,14 +106,13 @@ struct Generation {
     addState(seed.cf, r.pose, r.analysis, true, index);
   }
 
-  // Alg. 1 lines 4-21 for one node.
-  void expand(int i, int graphIndex) {
+  // Alg. 1 lines 4-21 for one node; false when a cancel cut it short.
+  bool expand(int i, int graphIndex) {
     const TransitionPool::Results searched = pool->take(i);
     const std::vector<Hypothesis>& hyps = searched.hyps;
     const std::vector<TransitionResult>& results = searched.transitions;
-    g.stats.hypothesized += long(hyps.size());
     for (size_t k = 0; k < hyps.size(); ++k) {
-      if (cancelled()) return;
+      if (cancelled()) return false;
       const Hypothesis& h = hyps[k];
       const TransitionResult& tr = results[k];
       if (!tr.feasible) continue;
@@ -124,27 +124,34 @@ struct Generation {
         std::vector<Pose> motion = tr.motion;
         motion.insert(motion.end(), path.begin(), path.end());
         motion.push_back(s.pose);
-        addArc(i, s.id, tr.kind, motion);
+        addArc(i, s.id, tr, motion);
         linked = true;
         break;
       }
-      if (cancelled()) return;  // an interrupted connection test proves nothing: add no node
+      if (cancelled()) return false;  // an interrupted connection test proves nothing: add no node
       if (!linked) {
         // No node of CF_h yet, or a new CF_h-connected region (Alg. 1 lines 8-9 and 17-18).
         const int id = addState(h.cf, tr.reached, tr.analysis, false, graphIndex);
-        addArc(i, id, tr.kind, tr.motion);
+        addArc(i, id, tr, tr.motion);
       }
+    }
+    g.stats.hypothesized += long(hyps.size());  // counted once the node is done: a resumed run redoes a cut-short one
+    return true;
+  }
+
+  // Alg. 1's loop over the queue (lines 2-3), from its head.
+  void runQueue(int graphIndex) {
+    while (head < queue.size() && !cancelled()) {
+      const int i = queue[head++];
+      if (expand(i, graphIndex)) g.stats.expanded = long(head);
+      report();
     }
   }
 
   // Alg. 1 from one seed, on the shared graph.
   void growFrom(const SeedState& seed, int graphIndex) {
     addSeed(seed, graphIndex);
-    while (head < queue.size() && !cancelled()) {
-      const int i = queue[head++];
-      expand(i, graphIndex);
-      report();
-    }
+    runQueue(graphIndex);
   }
 
   // Seeds the LN graphs cannot reach from the given ones (a CF whose neighbours only add PCs, which
@@ -184,26 +191,84 @@ struct Generation {
     control->progress(p, g);
   }
 
-  ContactGraph run(const std::vector<SeedState>& seeds) {
+  void prepare() {
     g.parameters = params;
+    g.stats.expanded = 0;
     settings.step = stepSizeFor(m, params);
     settings.M = params.M;
     settings.N = params.N;
     settings.multiChangeMotions = params.multiChangeMotions;
     settings.cancel = control ? &control->cancel : nullptr;
     pool = std::make_unique<TransitionPool>(m, settings, m.usableThreads(params.threads) - 1);
+  }
+
+  // Nodes a partial graph without stats.expanded (written before it was recorded) had finished: the
+  // last node with an arc out may have been cut short, and every node before it was expanded (FIFO).
+  static long inferredExpanded(const ContactGraph& partial) {
+    if (!partial.partial) return long(partial.states.size());
+    long last = 0;
+    for (const GraphArc& arc : partial.arcs) last = std::max(last, long(arc.from));
+    return last;
+  }
+
+  // A partial graph's states and arcs, with its unexpanded nodes queued again in id order, as they
+  // were. Each state's regions and DOF come from analyse() at its pose (pure, so as first computed);
+  // a pose that no longer holds its CF (another scene, or changed geometry) is refused.
+  void restore(const ContactGraph& partial) {
+    const long done = std::clamp(partial.stats.expanded >= 0 ? partial.stats.expanded : inferredExpanded(partial), 0L,
+                                 long(partial.states.size()));
+    g.arcs = partial.arcs;
+    g.notes = partial.notes;
+    g.stats.hypothesized = partial.stats.hypothesized;
+    for (const GraphState& saved : partial.states) {
+      const Analysis an = analyse(m, saved.pose);
+      if (an.penetration || !(an.cf == saved.cf))
+        throw std::invalid_argument("state " + std::to_string(saved.id) + " " + saved.cf.text(m.a(), m.b()) + ": its pose " +
+                                    (an.penetration ? "penetrates" : "holds " + an.cf.text(m.a(), m.b())) +
+                                    " here; resume only with the scene and code that wrote the graph");
+      GraphState s = saved;
+      s.id = int(g.states.size());
+      s.regions = an.regions;
+      s.dof = manifoldDof(m, s.cf, s.pose, &an);
+      g.states.push_back(s);
+      queue.push_back(s.id);
+      if (s.id >= done) pool->submit(s, hypothesiseLN(s.cf, m.a(), m.b()));
+    }
+    head = size_t(done);
+    g.stats.expanded = done;
+    g.notes.push_back("resumed with " + std::to_string(done) + " of " + std::to_string(partial.states.size()) + " nodes expanded");
+  }
+
+  ContactGraph finish(int nextGraphIndex, long priorCalls, double priorSeconds) {
+    completeFromAudit(nextGraphIndex);
+    g.partial = cancelled();
+    g.stats.cancelled = cancelled();
+    g.stats.valid = long(g.states.size());
+    g.stats.analyseCalls = priorCalls + long(m.analyseCalls.load() - callsAtStart);
+    g.stats.seconds = priorSeconds + elapsed();
+    pool.reset();  // joins the workers before g leaves
+    return g;
+  }
+
+  ContactGraph run(const std::vector<SeedState>& seeds) {
+    prepare();
     // The first seed is always added, however early a cancel comes: a partial graph holds at least the
     // state it was asked to grow from (the cancel-anywhere test found a run cancelled before the loop
     // began, under ASan's timing, that returned no state at all).
     for (size_t k = 0; k < seeds.size() && (k == 0 || !cancelled()); ++k) growFrom(seeds[k], int(k));
-    completeFromAudit(int(seeds.size()));
-    g.partial = cancelled();
-    g.stats.cancelled = cancelled();
-    g.stats.valid = long(g.states.size());
-    g.stats.analyseCalls = long(m.analyseCalls.load() - callsAtStart);
-    g.stats.seconds = elapsed();
-    pool.reset();  // joins the workers before g leaves
-    return g;
+    return finish(int(seeds.size()), 0, 0);
+  }
+
+  // The queue first, as the interrupted run would have gone on (its states' LN graph index), then the
+  // seeds in turn (each already grown from merges into its node), then completion.
+  ContactGraph resume(const ContactGraph& partial, const std::vector<SeedState>& seeds) {
+    prepare();
+    restore(partial);
+    runQueue(partial.states.empty() ? 0 : partial.states.back().graph);
+    for (size_t k = 0; k < seeds.size() && !cancelled(); ++k) growFrom(seeds[k], int(k));
+    int nextGraphIndex = int(seeds.size());
+    for (const GraphState& s : g.states) nextGraphIndex = std::max(nextGraphIndex, s.graph + 1);
+    return finish(nextGraphIndex, partial.stats.analyseCalls, partial.stats.seconds);
   }
 };
 
@@ -213,6 +278,12 @@ ContactGraph generateGraph(const ContactModel& model, const std::vector<SeedStat
                            GenerationControl* control) {
   Generation gen{model, params, control, {}, {}, {}, {}};
   return gen.run(seeds);
+}
+
+ContactGraph resumeGraph(const ContactModel& model, const ContactGraph& partial, const std::vector<SeedState>& seeds,
+                         const GenerationParameters& params, GenerationControl* control) {
+  Generation gen{model, params, control, {}, {}, {}, {}};
+  return gen.resume(partial, seeds);
 }
 
 }  // namespace catlas

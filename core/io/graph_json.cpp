@@ -65,12 +65,14 @@ nlohmann::json graphToJson(const ContactGraph& g, const std::string& sceneName, 
   for (const GraphArc& arc : g.arcs) {
     nlohmann::json poses = nlohmann::json::array();
     for (const Pose& q : arc.poses) poses.push_back(poseJson(q));
-    arcs.push_back({{"from", arc.from}, {"to", arc.to}, {"motion", arc.motion}, {"poses", poses}});
+    nlohmann::json a = {{"from", arc.from}, {"to", arc.to}, {"motion", arc.motion}, {"poses", poses}};
+    if (!arc.search.empty()) a["search"] = arc.search;
+    arcs.push_back(std::move(a));
   }
   return {{"scene", sceneName},
           {"parameters", params},
           {"stats", {{"hypothesized", g.stats.hypothesized}, {"valid", g.stats.valid}, {"analyse_calls", g.stats.analyseCalls},
-                     {"seconds", g.stats.seconds}, {"cancelled", g.stats.cancelled}}},
+                     {"seconds", g.stats.seconds}, {"cancelled", g.stats.cancelled}, {"expanded", g.stats.expanded}}},
           {"partial", g.partial},
           {"notes", g.notes},
           {"states", states},
@@ -91,6 +93,8 @@ ContactGraph graphFromJson(const nlohmann::json& j, const Object& a, const Objec
   g.parameters.completionSamples = params.value("completion_samples", g.parameters.completionSamples);
   g.parameters.completionRounds = params.value("completion_rounds", g.parameters.completionRounds);
   g.parameters.multiChangeMotions = params.value("multi_change_motions", g.parameters.multiChangeMotions);
+  g.parameters.faceParametric = params.value("face_parametric_steps", g.parameters.faceParametric);
+  g.parameters.faceAngular = params.value("face_angular_steps", g.parameters.faceAngular);
   g.partial = j.value("partial", false);
   for (const nlohmann::json& s : j["states"]) {
     GraphState st;
@@ -118,6 +122,7 @@ ContactGraph graphFromJson(const nlohmann::json& j, const Object& a, const Objec
     if (ga.from < 0 || ga.to < 0 || ga.from >= int(g.states.size()) || ga.to >= int(g.states.size()))
       throw InputError(w, "arc ends must be state ids");
     ga.motion = arc.value("motion", "");
+    ga.search = arc.value("search", "");
     for (const nlohmann::json& q : arc.value("poses", nlohmann::json::array())) ga.poses.push_back(poseFrom(q, w));
     g.arcs.push_back(ga);
   }
@@ -126,6 +131,8 @@ ContactGraph graphFromJson(const nlohmann::json& j, const Object& a, const Objec
   g.stats.valid = st.value("valid", long(g.states.size()));
   g.stats.analyseCalls = st.value("analyse_calls", 0L);
   g.stats.seconds = st.value("seconds", 0.0);
+  g.stats.cancelled = st.value("cancelled", false);
+  g.stats.expanded = st.value("expanded", -1L);
   return g;
 }
 

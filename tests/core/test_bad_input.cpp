@@ -141,6 +141,19 @@ TEST(BadInput, CountOptionsMustBeWholeNumbersInRange) {
   EXPECT_NE(r.output.find("needs a whole number of at least 1"), std::string::npos) << r.output;
 }
 
+// generate --resume: the geometry's parameters are the graph file's; giving one anew is refused, and
+// a graph file that does not exist is named.
+TEST(BadInput, ResumeRefusesNewGenerationParametersAndNamesAMissingGraph) {
+  std::string scene = test::samplePath("sphere_on_slab/scene.yaml");
+  scene.insert(0, 1, '\'').push_back('\'');
+  const CliResult fixed = runCatlas("generate " + scene + " --resume partial.json --angular-step 0.1");
+  EXPECT_EQ(fixed.exitCode, 2) << fixed.output;
+  EXPECT_NE(fixed.output.find("--resume takes --angular-step from the graph file's parameters"), std::string::npos) << fixed.output;
+  const CliResult missing = runCatlas("generate " + scene + " --resume no_such_partial.json");
+  EXPECT_EQ(missing.exitCode, 2) << missing.output;
+  EXPECT_NE(missing.output.find("no_such_partial.json"), std::string::npos) << missing.output;
+}
+
 TEST(BadInput, MissingFile) {
   const std::string f = fixture("no_such_file.yaml");
   expectObjectRejected(f, {f, 0, "", "", {"cannot open the file"}});

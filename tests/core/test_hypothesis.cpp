@@ -75,7 +75,7 @@ TEST(GraphFile, JsonRoundTrip) {
   a.id = 0, a.cf = parseContactFormation("{(fA1-PL-fB0,1)}", s.a, s.b), a.pose = parsePose("0 0 0.5 0 0 0.2"), a.seed = true;
   b.id = 1, b.cf = parseContactFormation("{(eA4-L-fB0,1)}", s.a, s.b), b.pose = parsePose("0 0 0.7071 0.7854 0 0");
   g.states = {a, b};
-  g.arcs.push_back({0, 1, "rotation", {a.pose, b.pose}});
+  g.arcs.push_back({0, 1, "rotation", {a.pose, b.pose}, {}});
   g.stats.hypothesized = 12;
   const nlohmann::json j = graphToJson(g, s.name, s.a, s.b);
   EXPECT_EQ(j["states"][0]["cf"], "{(fA1-PL-fB0,1)}");

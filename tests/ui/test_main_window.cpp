@@ -80,7 +80,7 @@ std::shared_ptr<ContactGraph> realisedGraph(const SceneDocument& doc, const std:
     s.dof = contactDof(cf, doc.a(), doc.b());
     s.seed = s.id == 0;
     g->states.push_back(s);
-    if (s.id > 0) g->arcs.push_back({s.id - 1, s.id, "test", {}});
+    if (s.id > 0) g->arcs.push_back({s.id - 1, s.id, "test", {}, {}});
   }
   return g;
 }
@@ -114,6 +114,8 @@ class MainWindowTests : public QObject {
   void clickingGraphNodeShowsStateIn3DView();
   void generationRunsOnWorkerAndCancels();
   void completedGenerationRecordsItsSampling();
+  void continueGoesOnWithACancelledRun();
+  void severalPcChangeSettingIsUndoableAndRecorded();
   void screenshotWritesNonUniformPng();
   void openGraphFileShowsItsStates();
   void badGraphFileShowsDialogAndKeepsGraph_data();
@@ -358,6 +360,59 @@ void MainWindowTests::completedGenerationRecordsItsSampling() {
     QCOMPARE(graph->parameters.completionSamples, samples);
     QVERIFY(!graph->states.empty());
   }
+}
+
+// Graph > Continue generation: a run cancelled after its first node goes on from that graph (its
+// states kept as they were, in order) to more; the graph notes the resumption.
+void MainWindowTests::continueGoesOnWithACancelledRun() {
+  QVERIFY(window_->openScene(samplePath(QStringLiteral("sphere_on_slab"))));
+  window_->setErrorReporting(MainWindow::ErrorReporting::StandardError);  // the refusal must not wait on a dialog
+  QVERIFY(!window_->continueGeneration());  // nothing to continue yet
+  window_->setErrorReporting(MainWindow::ErrorReporting::Dialog);
+  QSignalSpy finished(window_.get(), &MainWindow::generationFinished);
+  const auto firstSnapshot = connect(window_->generationRunner(), &GenerationRunner::progressed, this,
+                                     [&](const GraphSnapshot&) { window_->cancelGeneration(); });
+  QVERIFY(window_->startGeneration());
+  QVERIFY(finished.count() == 1 || finished.wait(60000));
+  disconnect(firstSnapshot);
+  const auto partial = window_->graph();
+  QVERIFY(partial && partial->partial);
+  QVERIFY(window_->continueGeneration());
+  QVERIFY(window_->isGenerating());
+  QVERIFY(!window_->continueGeneration());  // one run at a time
+  QVERIFY(finished.count() == 2 || finished.wait(120000));
+  const auto resumed = window_->graph();
+  QVERIFY(resumed);
+  QVERIFY(resumed->states.size() > partial->states.size());
+  for (size_t i = 0; i < partial->states.size(); ++i) {
+    QVERIFY(resumed->states[i].cf == partial->states[i].cf);
+    QVERIFY(resumed->states[i].pose.isApprox(partial->states[i].pose, 0));
+  }
+  bool noted = false;
+  for (const std::string& n : resumed->notes) noted |= n.rfind("resumed with", 0) == 0;
+  QVERIFY(noted);
+}
+
+// Graph > Search finite motions for several-PC changes: an undoable setting the next run records.
+void MainWindowTests::severalPcChangeSettingIsUndoableAndRecorded() {
+  QVERIFY(window_->openScene(samplePath(QStringLiteral("sphere_on_slab"))));
+  QAction* action = nullptr;
+  for (QAction* a : window_->findChildren<QAction*>())
+    if (a->text().contains(QStringLiteral("several-PC"))) action = a;
+  QVERIFY(action);
+  QVERIFY(!action->isChecked());
+  action->trigger();
+  QVERIFY(window_->generationParameters().multiChangeMotions);
+  window_->undoStack()->undo();
+  QVERIFY(!window_->generationParameters().multiChangeMotions);
+  QVERIFY(!action->isChecked());
+  action->trigger();
+  QSignalSpy finished(window_.get(), &MainWindow::generationFinished);
+  QVERIFY(window_->startGeneration());
+  window_->cancelGeneration();
+  QVERIFY(finished.count() == 1 || finished.wait(60000));
+  QVERIFY(window_->graph());
+  QVERIFY(window_->graph()->parameters.multiChangeMotions);
 }
 
 void MainWindowTests::screenshotWritesNonUniformPng() {

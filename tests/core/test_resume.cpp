@@ -1,0 +1,119 @@
+// Resuming a partial graph (generate --resume): a run stopped after some nodes and resumed from its
+// JSON gives the graph the run would have given had it gone on, pose for pose and arc for arc; a
+// node cut short is expanded again without duplicating what it had added; a graph that does not fit
+// the scene is refused, naming the state.
+#include <gtest/gtest.h>
+
+#include "graph/generator.h"
+#include "io/graph_json.h"
+#include "test_helpers.h"
+
+namespace catlas {
+namespace {
+
+struct SphereOnSlab {
+  Scene s = test::loadSample("sphere_on_slab");
+  ContactModel model{s.a, s.b, s.tolerance};
+  std::vector<SeedState> seeds{{parseContactFormation(s.seeds[0].cf, s.a, s.b), poseFromVector(*s.seeds[0].pose)}};
+
+  // Stops once `nodes` nodes are expanded (the progress report comes after each expansion).
+  static void stopAfter(GenerationControl& control, int nodes) {
+    control.progress = [&control, nodes](const GenerationProgress& p, const ContactGraph&) {
+      if (p.states - p.queue >= nodes) control.cancel = true;
+    };
+  }
+
+  ContactGraph grow(int nodes) {
+    GenerationControl control;
+    stopAfter(control, nodes);
+    return generateGraph(model, seeds, GenerationParameters{}, &control);
+  }
+
+  ContactGraph resume(const ContactGraph& partial, int nodes) {
+    GenerationControl control;
+    stopAfter(control, nodes);
+    return resumeGraph(model, partial, seeds, partial.parameters, &control);
+  }
+
+  ContactGraph throughJson(const ContactGraph& g) { return graphFromJson(graphToJson(g, s.name, s.a, s.b), s.a, s.b, "partial"); }
+};
+
+// Same states and arcs, bit for bit; with sameCounts, the same hypothesis and expansion counts too.
+void expectSameGraph(const ContactGraph& got, const ContactGraph& want, bool sameCounts = true) {
+  ASSERT_EQ(got.states.size(), want.states.size());
+  for (size_t i = 0; i < want.states.size(); ++i) {
+    SCOPED_TRACE("state " + std::to_string(i));
+    EXPECT_TRUE(got.states[i].cf == want.states[i].cf);
+    EXPECT_EQ(got.states[i].pose.matrix(), want.states[i].pose.matrix()) << "bit for bit";
+    EXPECT_EQ(got.states[i].dof, want.states[i].dof);
+    EXPECT_EQ(got.states[i].seed, want.states[i].seed);
+    EXPECT_EQ(got.states[i].regions.size(), want.states[i].regions.size());
+  }
+  ASSERT_EQ(got.arcs.size(), want.arcs.size());
+  for (size_t k = 0; k < want.arcs.size(); ++k) {
+    SCOPED_TRACE("arc " + std::to_string(k));
+    EXPECT_EQ(got.arcs[k].from, want.arcs[k].from);
+    EXPECT_EQ(got.arcs[k].to, want.arcs[k].to);
+    EXPECT_EQ(got.arcs[k].motion, want.arcs[k].motion);
+    EXPECT_EQ(got.arcs[k].search, want.arcs[k].search);  // through the partial's JSON, for its arcs
+    EXPECT_FALSE(want.arcs[k].search.empty());
+    ASSERT_EQ(got.arcs[k].poses.size(), want.arcs[k].poses.size());
+    for (size_t q = 0; q < want.arcs[k].poses.size(); ++q) EXPECT_EQ(got.arcs[k].poses[q].matrix(), want.arcs[k].poses[q].matrix());
+  }
+  EXPECT_EQ(got.stats.expanded, want.stats.expanded);
+  if (sameCounts) {
+    EXPECT_EQ(got.stats.hypothesized, want.stats.hypothesized);
+  }
+}
+
+TEST(Resume, ARunStoppedAfterTwoNodesResumesToTheGraphOfARunStoppedAfterFive) {
+  SphereOnSlab t;
+  const ContactGraph reference = t.grow(5);
+  ASSERT_EQ(reference.stats.expanded, 5);
+  const ContactGraph early = t.grow(2);
+  ASSERT_EQ(early.stats.expanded, 2);
+  ASSERT_LT(early.states.size(), reference.states.size());
+  const ContactGraph resumed = t.resume(t.throughJson(early), 5);
+  expectSameGraph(resumed, reference);
+  EXPECT_EQ(resumed.notes.back(), "resumed with 2 of " + std::to_string(early.states.size()) + " nodes expanded");
+}
+
+// A time limit can stop a node halfway: the node is expanded again, and what it had already added
+// (its arcs, the states they reached) is found again rather than added twice.
+TEST(Resume, ANodeCutShortIsExpandedAgainWithoutDuplicates) {
+  SphereOnSlab t;
+  const ContactGraph reference = t.grow(3);
+  ContactGraph cutShort = t.throughJson(t.grow(3));
+  cutShort.stats.expanded = 2;  // as if node 2's expansion had been interrupted at its end
+  cutShort.stats.hypothesized = t.grow(2).stats.hypothesized;
+  expectSameGraph(t.resume(cutShort, 3), reference);
+}
+
+// Files written before stats.expanded was recorded: the last node with an arc out is taken as cut
+// short, and the graph is the same (its hypotheses are counted twice when it was in fact done).
+TEST(Resume, WithoutTheExpandedCountTheLastExpandingNodeIsRedone) {
+  SphereOnSlab t;
+  const ContactGraph early = t.grow(2);
+  nlohmann::json j = graphToJson(early, t.s.name, t.s.a, t.s.b);
+  j["stats"].erase("expanded");
+  const ContactGraph old = graphFromJson(j, t.s.a, t.s.b, "old.json");
+  EXPECT_EQ(old.stats.expanded, -1);
+  const ContactGraph resumed = t.resume(old, 4);
+  expectSameGraph(resumed, t.grow(4), false);
+}
+
+TEST(Resume, AStateWhosePoseDoesNotHoldItsCfIsRefusedByName) {
+  SphereOnSlab t;
+  ContactGraph early = t.throughJson(t.grow(1));
+  ASSERT_GE(early.states.size(), 2u);
+  early.states[1].pose.translation().z() += 0.1;  // lifted off: the empty CF there
+  try {
+    t.resume(early, 2);
+    FAIL() << "a state off its CF was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("state 1 " + early.states[1].cf.text(t.s.a, t.s.b)), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace catlas
