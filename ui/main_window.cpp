@@ -1006,13 +1006,18 @@ bool MainWindow::startGeneration(int completionSamples) {
   run.completionSamples = std::max(0, completionSamples);
   if (!runner_->start(doc_, generatorSeeds(seeds_), run)) return false;
   graph_.reset();
+  refreshPlanStates();
+  showRunStarted();
+  return true;
+}
+
+// A run has started: the shown graph is no longer a file's, and its live growth takes over the view.
+void MainWindow::showRunStarted() {
   graphPath_.clear();
   motionDock_->clear();
-  refreshPlanStates();
   setGenerating(true);
   updateProgressLabel({});
   updateTitle();
-  return true;
 }
 
 bool MainWindow::continueGeneration() {
@@ -1023,11 +1028,7 @@ bool MainWindow::continueGeneration() {
   GenerationParameters run = graph_->parameters;  // the states were found with these
   run.threads = parameters_.threads;
   if (!runner_->start(doc_, generatorSeeds(seeds_), run, graph_)) return false;
-  graphPath_.clear();
-  motionDock_->clear();
-  setGenerating(true);
-  updateProgressLabel({});
-  updateTitle();
+  showRunStarted();
   return true;
 }
 

@@ -149,6 +149,7 @@ class MainWindow : public QMainWindow {
  private:
   void createActions();
   void showGenerationSettings();
+  void showRunStarted();
   void createMenus();
   void createToolBar();
   void createDocks();
