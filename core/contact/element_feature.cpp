@@ -64,7 +64,7 @@ Vec3 Feature::point(const double* x) const {
   return pose_ * object_->patches[patch].point(uv);
 }
 
-FeatureEval Feature::eval(const double* x) const {
+FeatureEval Feature::eval(const double* x, bool withNormal) const {
   FeatureEval e;
   if (dim_ == 0) {
     e.p = point(x);
@@ -82,7 +82,7 @@ FeatureEval Feature::eval(const double* x) const {
   if (dim_ == 2) {
     e.d[0] = R * su;
     e.d[1] = R * sv;
-    e.n = R * p.normal(su, sv, uv.x(), uv.y());
+    if (withNormal) e.n = R * p.normal(su, sv, uv.x(), uv.y());
   } else {
     e.d[0] = R * ((side_ == Side::V0 || side_ == Side::V1) ? su : sv);
     e.d[1] = Vec3::Zero();
@@ -121,7 +121,11 @@ bool Feature::jet(const double* x, FeatureJet& j) const {
   const Vec3 c = s.su.cross(s.sv);
   const double scale = std::max({s.su.norm(), s.sv.norm(), 1e-300});
   const double cn = c.norm();
-  if (!(cn > 1e-9 * scale * scale)) return false;
+  if (!(cn > 1e-9 * scale * scale)) {
+    if (!object_->faces[element_.index].planar) return false;
+    j.n = R * p.normal(s, uv.x(), uv.y());
+    return true;
+  }
   const Vec3 n = p.orientation() * c / cn;
   j.n = R * n;
   const Vec3 dc[2] = {s.suu.cross(s.sv) + s.su.cross(s.suv), s.suv.cross(s.sv) + s.su.cross(s.svv)};

@@ -37,9 +37,11 @@ class Feature {
   Interval range(int k) const { return range_[k]; }
 
   Vec3 point(const double* x) const;
-  FeatureEval eval(const double* x) const;  // point and derivatives (B frame)
+  // Point and derivatives (B frame); withNormal = false leaves n zero (closest-point searches need none).
+  FeatureEval eval(const double* x, bool withNormal = true) const;
   // The same with second derivatives and the normal's derivatives; false where the normal has none of
-  // its own (at a pole, where s_u x s_v vanishes and the normal comes from a limit).
+  // its own (at a pole of a curved face, where s_u x s_v vanishes and the normal comes from a limit). A
+  // planar face's normal is constant, so there it is the limit with zero derivatives.
   bool jet(const double* x, FeatureJet& j) const;
   Vec3 faceNormal(const double* x) const;   // outward normal of a face feature (B frame)
   // Patch and (u, v) of the feature point at x (for faces and edges); a vertex returns false.

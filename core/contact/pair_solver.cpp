@@ -34,7 +34,7 @@ struct Problem {
   VecX residual(const VecX& x) const {
     double xa[2] = {0, 0}, xb[2] = {0, 0};
     split(x, xa, xb);
-    const FeatureEval ea = a.eval(xa), eb = b.eval(xb);
+    const FeatureEval ea = a.eval(xa, !distanceOnly), eb = b.eval(xb, !distanceOnly);
     const Vec3 r = ea.p - eb.p;
     VecX F(rows());
     int k = 0;
@@ -71,18 +71,21 @@ struct Problem {
   bool jacobian(const VecX& x, MatX& J) const {
     double xa[2] = {0, 0}, xb[2] = {0, 0};
     split(x, xa, xb);
+    const int m = da + db;
+    if (distanceOnly) {
+      // d(pa - pb): first derivatives only, which exist at poles too (one of them is zero there).
+      const FeatureEval ea = a.eval(xa, false), eb = b.eval(xb, false);
+      J.resize(3, m);
+      for (int k = 0; k < m; ++k) J.col(k) = k < da ? ea.d[k] : Vec3(-eb.d[k - da]);
+      return true;
+    }
     FeatureJet ja, jb;
     if (!a.jet(xa, ja) || !b.jet(xb, jb)) return false;
-    const int m = da + db;
     J.setZero(rows(), m);
     const Vec3 r = ja.p - jb.p;
     auto dr = [&](int k) -> Vec3 { return k < da ? ja.d[k] : Vec3(-jb.d[k - da]); };
     int row = 0;
     auto put3 = [&](int k, const Vec3& v) { J(row, k) = v.x(), J(row + 1, k) = v.y(), J(row + 2, k) = v.z(); };
-    if (distanceOnly) {
-      for (int k = 0; k < m; ++k) put3(k, dr(k));
-      return true;
-    }
     // d(v.u)/dx_k for u the unit tangent of a 1-parameter element whose parameter is column c.
     auto alongDerivative = [&](const FeatureJet& e, int c, const Vec3& v, int k, const Vec3& dv) {
       const double len = e.d[0].norm();

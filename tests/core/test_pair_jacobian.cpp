@@ -84,8 +84,9 @@ TEST(PairJacobian, SphereAgainstTheSlabAndItsEdges) {
     expectAgree(Feature::vertex(s.b, vb, Pose::Identity()), sphere, {0, 0}, xa, "vB-sphere (B as A)");
 }
 
-// At a pole the normal is a limit with no derivative: the solver must fall back to differences.
-TEST(PairJacobian, NoneAtTheSpheresPole) {
+// At a pole of a curved face the normal is a limit with no derivative: the gap phase must fall back to
+// differences. The closest-point phase needs points and first derivatives only, which the pole has.
+TEST(PairJacobian, AtTheSpheresPoleOnlyTheClosestPointPhaseIsAnalytic) {
   const Scene s = test::loadSample("sphere_on_slab");
   const Feature sphere = Feature::face(s.a, 0, Pose::Identity());
   const Feature floor = Feature::face(s.b, 0, Pose::Identity());
@@ -95,9 +96,35 @@ TEST(PairJacobian, NoneAtTheSpheresPole) {
     if (!sphere.atPole(xa.data(), across)) continue;
     const std::array<double, 2> xb{floor.range(0).mid(), floor.range(1).mid()};
     EXPECT_EQ(pairJacobians(sphere, floor, xa.data(), xb.data(), false).analytic.size(), 0);
+    const PairJacobians closest = pairJacobians(sphere, floor, xa.data(), xb.data(), true);
+    ASSERT_EQ(closest.analytic.rows(), 3);
+    EXPECT_LE((closest.analytic - closest.differenced).cwiseAbs().maxCoeff(), 1e-6);
     return;
   }
   GTEST_SKIP() << "the sphere's parametrisation has no pole on a v side";
+}
+
+// Example 3's quarter discs are polar patches with a pole at the centre, where the corner contacts
+// are. A planar face's normal is constant, so its derivatives there are zero and the Jacobian is
+// analytic. (Central differences straddle the pole, where s_u x s_v and so the normal flip sign:
+// only the tangential-gap rows, which do not change with the normal's sign, can be compared.)
+TEST(PairJacobian, APlanarDiscAtItsPoleHasAnAnalyticJacobianWithAConstantNormal) {
+  const Scene s = test::loadSample("example3");
+  const Pose pose = tiltedPose();
+  const int discA = s.a.faces[faceNamed(s.a, "fA3")].patches.front();
+  const int discB = s.b.faces[faceNamed(s.b, "fB3")].patches.front();
+  const Feature fa = Feature::face(s.a, discA, pose), fb = Feature::face(s.b, discB, Pose::Identity());
+  const std::array<double, 2> pole{fa.range(0).mid(), 0.0};  // v = 0: the disc's centre
+  int across = -1;
+  ASSERT_TRUE(fa.atPole(pole.data(), across));
+  const std::array<double, 2> xb{0.4, 1.3};
+  const PairJacobians j = pairJacobians(fa, fb, pole.data(), xb.data(), false);
+  ASSERT_EQ(j.analytic.rows(), 6);
+  EXPECT_LE((j.analytic.topRows(3) - j.differenced.topRows(3)).cwiseAbs().maxCoeff(), 1e-6)
+      << "analytic\n" << j.analytic << "\ndifferenced\n" << j.differenced;
+  EXPECT_EQ(j.analytic.bottomRows(3).cwiseAbs().maxCoeff(), 0.0);
+  const PairJacobians closest = pairJacobians(fa, fb, pole.data(), xb.data(), true);
+  EXPECT_LE((closest.analytic - closest.differenced).cwiseAbs().maxCoeff(), 1e-6);
 }
 
 }  // namespace
