@@ -80,7 +80,41 @@ std::vector<int> rulingsOf(const Object& o) {
 
 }  // namespace
 
-void ContactModel::buildGridB() {
+// Which of B's samples the lookup grid holds. Near a pole (a disc's centre, a sphere's apex) a
+// parametric grid crowds whole rows of samples into a few spacings: Example 3's quarter discs put ~170
+// samples within the candidate radius of their centre, where its corner contacts are, against ~15 on
+// open surface, and every lookup there visited them all. Along each row (then, on patches whose rows
+// were all kept, each column) a sample is dropped when its two neighbours in the kept sequence are
+// still within `spacing` of each other, so kept neighbours stay within one spacing and every point of B
+// keeps a lookup sample within one spacing of it, as the candidate radius assumes. Rows sampled at the
+// nominal spacing lose nothing.
+namespace {
+std::vector<char> lookupSamples(const std::vector<SurfaceSample>& samples, const std::vector<PatchGrid>& grids,
+                                double spacing) {
+  std::vector<char> keep(samples.size(), 1);
+  auto thin = [&](int count, auto at) {  // one line of the grid: at(k) is the k-th sample's index
+    bool thinned = false;
+    int last = at(0);
+    for (int k = 1; k < count; ++k) {
+      if ((samples[size_t(at(k + 1))].p - samples[size_t(last)].p).norm() <= spacing) {
+        keep[size_t(at(k))] = 0, thinned = true;
+      } else {
+        last = at(k);
+      }
+    }
+    return thinned;
+  };
+  for (const PatchGrid& g : grids) {
+    bool rows = false;
+    for (int j = 0; j <= g.nv; ++j) rows |= thin(g.nu, [&](int i) { return g.at(i, j); });
+    if (!rows)
+      for (int i = 0; i <= g.nu; ++i) thin(g.nv, [&](int j) { return g.at(i, j); });
+  }
+  return keep;
+}
+}  // namespace
+
+void ContactModel::buildGridB(double spacingB) {
   Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
   for (const SurfaceSample& s : samplesB_) lo = lo.cwiseMin(s.p), hi = hi.cwiseMax(s.p);
   // Cells no smaller than the radius, and at most ~2M of them. (Cells of half the radius visit half as
@@ -95,12 +129,15 @@ void ContactModel::buildGridB() {
     return (idx[2] * gridDims_[1] + idx[1]) * gridDims_[0] + idx[0];
   };
   const int cells = gridDims_[0] * gridDims_[1] * gridDims_[2];
+  const std::vector<char> keep = lookupSamples(samplesB_, gridsB_, spacingB);
   cellStart_.assign(cells + 1, 0);
-  for (const SurfaceSample& s : samplesB_) ++cellStart_[cellOf(s.p) + 1];
+  for (size_t s = 0; s < samplesB_.size(); ++s)
+    if (keep[s]) ++cellStart_[cellOf(samplesB_[s].p) + 1];
   for (int c = 0; c < cells; ++c) cellStart_[c + 1] += cellStart_[c];
-  cellEntries_.resize(samplesB_.size());
+  cellEntries_.resize(size_t(cellStart_[cells]));
   std::vector<int> fill(cellStart_.begin(), cellStart_.end() - 1);
-  for (int s = 0; s < int(samplesB_.size()); ++s) cellEntries_[fill[cellOf(samplesB_[s].p)]++] = {samplesB_[s].p, samplesB_[s].patch, s};
+  for (int s = 0; s < int(samplesB_.size()); ++s)
+    if (keep[size_t(s)]) cellEntries_[fill[cellOf(samplesB_[s].p)]++] = {samplesB_[s].p, samplesB_[s].patch, s};
 }
 
 ContactModel::ContactModel(const Object& a, const Object& b, double relTol) : a_(&a), b_(&b) {
@@ -121,7 +158,7 @@ ContactModel::ContactModel(const Object& a, const Object& b, double relTol) : a_
   }
   // Any contact point has an A sample and a B sample within one spacing each of it.
   radius_ = 1.5 * (usedA + usedB);
-  buildGridB();
+  buildGridB(usedB);
   starsA_ = vertexStars(a);
   starsB_ = vertexStars(b);
   patchEdgesA_ = edgesByPatch(a);

@@ -84,7 +84,7 @@ class ContactModel {
   std::uint64_t serial() const { return serial_; }
 
  private:
-  void buildGridB();
+  void buildGridB(double spacingB);
   const Object* a_;
   const Object* b_;
   std::uint64_t serial_;
@@ -94,7 +94,8 @@ class ContactModel {
   std::vector<std::vector<Vec3>> starsA_, starsB_;
   std::vector<std::vector<EdgePieceRef>> patchEdgesA_, patchEdgesB_;
   std::vector<int> rulingsA_, rulingsB_;
-  // B's samples in a dense grid of cells (at least the candidate radius) over B's box, compressed rows:
+  // B's lookup samples (all but those crowded at poles: lookupSamples in the .cpp) in a dense grid of
+  // cells (at least the candidate radius) over B's box, compressed rows:
   // cellStart_ indexes cellEntries_, so a lookup is a few contiguous runs and no hashing.
   Vec3 gridOrigin_ = Vec3::Zero();
   double cellSize_ = 1;
