@@ -35,6 +35,7 @@ class Feature {
   const Object& object() const { return *object_; }
   const Pose& pose() const { return pose_; }
   Interval range(int k) const { return range_[k]; }
+  bool periodic(int k) const { return periodic_[k]; }  // a seam: the two sides across k are one
 
   Vec3 point(const double* x) const;
   // Point and derivatives (B frame); withNormal = false leaves n zero (closest-point searches need none).

@@ -122,6 +122,18 @@ struct Problem {
     return true;
   }
 
+  // Is parameter k held at a side of its box, with the descent direction -g pointing out of it? The
+  // step then leaves it there (clamp() would put it back): solving for it anyway wastes the step on a
+  // move that clamping undoes, and the solver crawled along the side (tens of iterations per pair).
+  bool heldAtSide(const VecX& x, int k, double gk) const {
+    const Feature& f = k < da ? a : b;
+    const int i = k < da ? k : k - da;
+    if (f.periodic(i)) return false;
+    const Interval r = f.range(i);
+    const double e = 1e-12 * std::max(r.length(), 1e-300);
+    return (x[k] <= r.lo + e && gk > 0) || (x[k] >= r.hi - e && gk < 0);
+  }
+
   double rangeOf(int k) const { return k < da ? a.range(k).length() : b.range(k - da).length(); }
 
   void clamp(VecX& x) const {
@@ -159,11 +171,20 @@ double levenbergMarquardt(const Problem& P, VecX& x, int iterations, double tolF
     MatX J(P.rows(), m);
     if (!P.jacobian(x, J)) differencedJacobian(P, x, 1e-7, J);
     const MatX JtJ = J.transpose() * J;
-    const VecX g = J.transpose() * F;
+    VecX g = J.transpose() * F;
+    // In the closest-point phase (a minimisation, where this is the usual active set of a
+    // bound-constrained problem) parameters held at a side take no part in the step: their rows and
+    // columns become the identity. Not in the gap phase, a root search, where a pole's side is no
+    // boundary of the surface: holding the parameter there kept some pairs from converging.
+    MatX H = JtJ;
+    for (int k = 0; k < m && P.distanceOnly; ++k)
+      if (P.heldAtSide(x, k, g[k])) {
+        H.row(k).setZero(), H.col(k).setZero(), H(k, k) = 1, g[k] = 0;
+      }
     bool improved = false;
     for (int tries = 0; tries < 12 && !improved; ++tries) {
-      MatX A = JtJ;
-      for (int k = 0; k < m; ++k) A(k, k) += lambda * (JtJ(k, k) + 1e-12);
+      MatX A = H;
+      for (int k = 0; k < m; ++k) A(k, k) += lambda * (H(k, k) + 1e-12);
       VecX xn = x - A.ldlt().solve(g);
       P.clamp(xn);
       const VecX Fn = P.residual(xn);
