@@ -4,6 +4,8 @@
 # it is missing, builds catlas_analyse_instructions in the given build directory.
 #
 # Usage: bench/instructions.sh [BUILD_DIR] [N]   (default: build, 3 analyses per scene)
+# CATLAS_NO_BUILD=1 uses BUILD_DIR/bench/catlas_analyse_instructions as it is (an older commit's
+# driver built by hand, for an A/B comparison; docs/PERFORMANCE.md).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${1:-$root/build}"
@@ -15,7 +17,7 @@ if ! command -v valgrind >/dev/null || [ ! -f /usr/include/valgrind/callgrind.h 
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends valgrind
   cmake "$build" >/dev/null  # re-configure: the target exists only where the header does
 fi
-cmake --build "$build" --target catlas_analyse_instructions >/dev/null
+[ -n "${CATLAS_NO_BUILD:-}" ] || cmake --build "$build" --target catlas_analyse_instructions >/dev/null
 out="$(mktemp -d)"
 trap 'rm -rf "$out"' EXIT
 for scene in example1 example2 example3; do

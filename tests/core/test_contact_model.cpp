@@ -29,7 +29,7 @@ TEST(ContactModelLookup, ThePolesOfBsQuarterDiscsAreNotCrowded) {
   int samples = 0, lookup = 0;
   for (const SurfaceSample& b : m.samples(false)) samples += (b.p - centre).norm() <= r;
   m.forSamplesNearB(centre, [&](const ContactModel::CellEntry& e) { lookup += (e.p - centre).norm() <= r; });
-  EXPECT_GT(samples, 300);  // three discs' rows of 56 samples at radii 0.086, 0.171, 0.257
+  EXPECT_GT(samples, 600);  // 672: per disc four rows of 56 (radii 0, 0.086, 0.171, 0.257)
   EXPECT_LT(lookup, 60);
   EXPECT_GT(lookup, 3 * 3);  // still a few per disc and ring
 }
