@@ -27,6 +27,7 @@ constexpr int kSeedKey = 1;
 constexpr int kArcKey = 2;
 constexpr double kPadding = 6;
 constexpr double kArcPickWidth = 9;  // a 1 px line is too thin to hit with the mouse
+constexpr int kNeighbourFilter = -2;  // the filter box's data for "Neighbours of selected" (-1: all)
 const QColor kNodeFill(255, 255, 255);
 const QColor kConfirmedFill(178, 230, 170);
 const QColor kRejectedFill(245, 165, 160);
@@ -114,6 +115,7 @@ GraphView::GraphView(QWidget* parent)
   statusBox_->addItem(tr("All states"), -1);
   for (ReviewStatus st : {ReviewStatus::Unreviewed, ReviewStatus::Confirmed, ReviewStatus::Rejected})
     statusBox_->addItem(reviewStatusName(st), int(st));
+  statusBox_->addItem(tr("Neighbours of selected"), kNeighbourFilter);
   engineBox_->setToolTip(tr("Graphviz layout engine"));
   searchBox_->setPlaceholderText(tr("Search element, e.g. fB0"));
   searchBox_->setClearButtonEnabled(true);
@@ -245,6 +247,24 @@ std::optional<ReviewStatus> GraphView::statusFilter() const {
   return v < 0 ? std::nullopt : std::optional<ReviewStatus>(ReviewStatus(v));
 }
 
+void GraphView::setNeighbourFilter(bool on) {
+  statusBox_->setCurrentIndex(on ? statusBox_->findData(kNeighbourFilter) : 0);
+}
+
+bool GraphView::neighbourFilter() const { return statusBox_->currentData().toInt() == kNeighbourFilter; }
+
+// The selected state and the states an arc joins it to (in either direction).
+std::set<int> GraphView::neighbourhood() const {
+  std::set<int> ids;
+  if (selectedState_ < 0 || !graph_) return ids;
+  ids.insert(selectedState_);
+  for (const GraphArc& a : graph_->arcs) {
+    if (a.from == selectedState_) ids.insert(a.to);
+    if (a.to == selectedState_) ids.insert(a.from);
+  }
+  return ids;
+}
+
 void GraphView::setStatusFilter(std::optional<ReviewStatus> status) {
   statusBox_->setCurrentIndex(std::max(0, statusBox_->findData(status ? int(*status) : -1)));
 }
@@ -273,6 +293,8 @@ void GraphView::styleNodes() {
   const bool searching = !searchBox_->text().trimmed().isEmpty();
   const std::vector<int> matches = matchingStates();
   const auto filter = statusFilter();
+  const bool byNeighbours = neighbourFilter() && selectedState_ >= 0;
+  const std::set<int> near = byNeighbours ? neighbourhood() : std::set<int>{};
   for (const auto& [id, box] : nodes_) {
     const bool match = std::find(matches.begin(), matches.end(), id) != matches.end();
     const bool seed = box->data(kSeedKey).toBool();
@@ -284,10 +306,13 @@ void GraphView::styleNodes() {
     box->setPen(QPen(pen, seed || id == selectedState_ || onPath ? 3.2 : 1.1));
     box->setBrush((searching && match) ? kMatchFill : statusFill(status));
     box->setOpacity(searching && !match ? 0.3 : 1.0);
-    box->setVisible(!filter || *filter == status);
+    box->setVisible(byNeighbours ? near.count(id) > 0 : (!filter || *filter == status));
   }
   styleArcs();
-  if (filter) {
+  if (neighbourFilter()) {
+    infoLabel_->setText(byNeighbours ? tr("state %1 and its %2 neighbours").arg(selectedState_).arg(near.size() - 1)
+                                     : tr("select a state to show its neighbours"));
+  } else if (filter) {
     int shown = 0;
     for (const auto& [id, box] : nodes_) shown += box->isVisible() ? 1 : 0;
     infoLabel_->setText(tr("%1 of %2 states %3").arg(shown).arg(nodes_.size()).arg(reviewStatusName(*filter)));

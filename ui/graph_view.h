@@ -4,11 +4,13 @@
 // pan, a search box that highlights the states whose CF names the typed element and dims the rest.
 // Clicking a state emits stateSelected(id), clicking an arc arcSelected(index); a state's context
 // menu sets it as the start or goal of planning. Nodes are filled by review status (confirmed green,
-// rejected red, unreviewed white) and can be filtered by it; a planned path is drawn in orange.
+// rejected red, unreviewed white) and can be filtered by it, or to the selected state's neighbours; a
+// planned path is drawn in orange.
 #include <QGraphicsView>
 #include <QWidget>
 #include <map>
 #include <memory>
+#include <set>
 
 #include "graph/contact_graph.h"
 #include "review_marks.h"
@@ -61,6 +63,10 @@ class GraphView : public QWidget {
   // Shows only the states with this status (and the arcs between them); nullopt shows all.
   void setStatusFilter(std::optional<ReviewStatus> status);
   std::optional<ReviewStatus> statusFilter() const;
+  // Shows only the selected state and the states one arc away (all states while none is selected):
+  // the same box's last entry, so it replaces a status filter.
+  void setNeighbourFilter(bool on);
+  bool neighbourFilter() const;
   bool isStateShown(int stateId) const;
   QColor nodeFill(int stateId) const;
   QColor arcColour(int arcIndex) const;
@@ -94,6 +100,7 @@ class GraphView : public QWidget {
   std::vector<QSizeF> labelSizes() const;
   void styleNodes();
   void styleArcs();
+  std::set<int> neighbourhood() const;
   void onNodeClicked(int stateId);
   void onArcClicked(int arcIndex);
   void showNodeMenu(int stateId, const QPoint& globalPosition);

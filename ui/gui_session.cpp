@@ -7,6 +7,7 @@
 #include <QTimer>
 #include <iostream>
 
+#include "graph_view.h"
 #include "main_window.h"
 #include "window_capture.h"
 
@@ -22,6 +23,8 @@ std::optional<GuiOptions> parseGuiOptions(const QStringList& arguments, QString*
                                  QStringLiteral("GRAPH.json"));
   const QCommandLineOption generate(QStringLiteral("generate"), QStringLiteral("Generate the graph after opening"));
   const QCommandLineOption select(QStringLiteral("select"), QStringLiteral("Show this state of the graph"), QStringLiteral("STATE_ID"));
+  const QCommandLineOption neighbours(QStringLiteral("neighbours"),
+                                      QStringLiteral("Show only the selected state and its neighbours in the graph"));
   const QCommandLineOption screenshot(QStringLiteral("screenshot"), QStringLiteral("Write the window to OUT.png and exit"),
                                       QStringLiteral("OUT.png"));
   const QCommandLineOption timeLimit(QStringLiteral("time-limit"),
@@ -31,7 +34,7 @@ std::optional<GuiOptions> parseGuiOptions(const QStringList& arguments, QString*
                                    QStringLiteral("Open the project a crashed session autosaved (instead of SCENE)"));
   const QCommandLineOption noRecover(QStringLiteral("no-recover"),
                                      QStringLiteral("Delete the autosave a crashed session left, without asking"));
-  parser.addOptions({graph, generate, select, screenshot, timeLimit, recover, noRecover});
+  parser.addOptions({graph, generate, select, neighbours, screenshot, timeLimit, recover, noRecover});
   parser.process(arguments);  // --help / --version print and exit; unknown options print and exit(1)
   GuiOptions o;
   const QStringList positional = parser.positionalArguments();
@@ -71,6 +74,7 @@ std::optional<GuiOptions> parseGuiOptions(const QStringList& arguments, QString*
       return std::nullopt;
     }
   }
+  o.neighbours = parser.isSet(neighbours);
   if (parser.isSet(select)) {
     bool ok = false;
     o.select = parser.value(select).toInt(&ok);
@@ -127,6 +131,7 @@ int applyGuiOptions(MainWindow& window, const GuiOptions& o) {
   }
   if (o.select && !window.selectState(*o.select))
     std::cerr << "contact-atlas: no state " << *o.select << " in the graph (use --generate)\n";
+  if (o.neighbours) window.graphView()->setNeighbourFilter(true);
   if (!batch) return 0;
   if (!saveWindowScreenshot(window, o.screenshot)) {
     std::cerr << "contact-atlas: cannot write " << o.screenshot.toStdString() << "\n";

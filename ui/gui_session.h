@@ -1,5 +1,5 @@
 #pragma once
-// The command line of contact-atlas: [SCENE|BUNDLE.catlas] [--graph GRAPH.json] [--generate] [--select STATE_ID] [--screenshot OUT.png]
+// The command line of contact-atlas: [SCENE|BUNDLE.catlas] [--graph GRAPH.json] [--generate] [--select STATE_ID [--neighbours]] [--screenshot OUT.png]
 // [--time-limit SECONDS] [--recover | --no-recover].
 // With --screenshot the window opens the scene, optionally generates (waiting for the worker),
 // selects the state, writes the whole window to OUT.png and the process exits.
@@ -16,6 +16,7 @@ struct GuiOptions {
   QString graph;  // a graph JSON file of SCENE to show (instead of generating one)
   bool generate = false;
   std::optional<int> select;
+  bool neighbours = false;  // the graph view shows only the selected state and its neighbours
   QString screenshot;
   double timeLimitSeconds = 0;  // > 0: cancel a generation running longer (its graph is then partial)
   // The autosave a crashed session left: --recover opens it (instead of SCENE), --no-recover deletes

@@ -255,10 +255,11 @@ void MainWindowTests::orbitZoomAndFitChangeThe3DView() {
 void MainWindowTests::commandLineIsParsed() {
   QString error;
   const auto o = parseGuiOptions({QStringLiteral("contact-atlas"), QStringLiteral("scene.yaml"), QStringLiteral("--generate"),
-                                  QStringLiteral("--select"), QStringLiteral("3"), QStringLiteral("--screenshot"),
-                                  QStringLiteral("out.png")},
+                                  QStringLiteral("--select"), QStringLiteral("3"), QStringLiteral("--neighbours"),
+                                  QStringLiteral("--screenshot"), QStringLiteral("out.png")},
                                  &error);
   QVERIFY2(o, qPrintable(error));
+  QVERIFY(o->neighbours);
   QCOMPARE(o->scene, QStringLiteral("scene.yaml"));
   QVERIFY(o->generate);
   QCOMPARE(o->select.value_or(-1), 3);
@@ -713,6 +714,22 @@ void MainWindowTests::handCheckMarksColourCountFilterAndPersist() {
   view->setStatusFilter(ReviewStatus::Unreviewed);
   QVERIFY(view->isStateShown(0) && !view->isStateShown(2) && !view->isStateShown(5));
   view->setStatusFilter(std::nullopt);
+  for (int id = 0; id < 9; ++id) QVERIFY(view->isStateShown(id));
+  // The neighbours filter: the selected state and the states an arc joins it to, in either direction.
+  QVERIFY(window_->selectState(2));
+  view->setNeighbourFilter(true);
+  QVERIFY(view->neighbourFilter() && !view->statusFilter());
+  std::set<int> near{2};
+  for (const GraphArc& a : window_->graph()->arcs) {
+    if (a.from == 2) near.insert(a.to);
+    if (a.to == 2) near.insert(a.from);
+  }
+  QVERIFY(near.size() > 1 && near.size() < 9);
+  for (int id = 0; id < 9; ++id) QCOMPARE(view->isStateShown(id), near.count(id) > 0);
+  QVERIFY(window_->selectState(0));  // follows the selection
+  for (const GraphArc& a : window_->graph()->arcs)
+    if (a.from == 0 || a.to == 0) QVERIFY(view->isStateShown(a.from) && view->isStateShown(a.to));
+  view->setNeighbourFilter(false);
   for (int id = 0; id < 9; ++id) QVERIFY(view->isStateShown(id));
   // Saved beside the graph at once, and read back when the graph is opened again.
   const QString sidecar = dir.filePath(QStringLiteral("graph.review.json"));
