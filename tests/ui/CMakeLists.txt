@@ -22,7 +22,10 @@ else()
   set_tests_properties(catlas_ui_tests PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
                        SKIP_REGULAR_EXPRESSION "SKIP   : MainWindowTests::initTestCase")
 endif()
-math(EXPR ui_timeout "120 * ${CATLAS_TEST_TIMEOUT_SCALE}")
+# The whole Qt suite (three test classes, several real generations) takes about 110 s alone on the
+# 2-core reference machine of 2026-12-17 (a 2.0 GHz EPYC) and more beside ctest's other job; 120 s
+# timed out there. The limit only catches a hung suite.
+math(EXPR ui_timeout "360 * ${CATLAS_TEST_TIMEOUT_SCALE}")
 set_tests_properties(catlas_ui_tests PROPERTIES TIMEOUT ${ui_timeout})
 
 # Hostile bundles: no window needed (readBundle only), so a plain gtest without a display. QuaZip::QuaZip
