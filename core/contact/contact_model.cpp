@@ -83,11 +83,11 @@ std::vector<int> rulingsOf(const Object& o) {
 // Which of B's samples the lookup grid holds. Near a pole (a disc's centre, a sphere's apex) a
 // parametric grid crowds whole rows of samples into a few spacings: each of Example 3's quarter discs
 // puts 224 samples within the candidate radius of its centre, where the corner contacts are, against
-// ~15 on open surface, and every lookup there visited them all (672 for the three discs; now 48). Along each row (then, on patches whose rows
-// were all kept, each column) a sample is dropped when its two neighbours in the kept sequence are
-// still within `spacing` of each other, so kept neighbours stay within one spacing and every point of B
-// keeps a lookup sample within one spacing of it, as the candidate radius assumes. Rows sampled at the
-// nominal spacing lose nothing.
+// ~15 on open surface, and every lookup there visited them all (672 for the three discs; now 48).
+// Along each row (then, on patches whose rows were all kept, each column) a sample is dropped when
+// its two neighbours in the kept sequence are still within `spacing` of each other, so kept
+// neighbours stay within one spacing and every point of B keeps a lookup sample within one spacing
+// of it, as the candidate radius assumes. Rows sampled at the nominal spacing lose nothing.
 namespace {
 std::vector<char> lookupSamples(const std::vector<SurfaceSample>& samples, const std::vector<PatchGrid>& grids,
                                 double spacing) {
