@@ -40,12 +40,14 @@ constexpr const char* kUsage =
     "  generate SCENE [--seed CF]... [--out graph.json] [--graphml F] [--dot F]\n"
     "           [--angular-step X] [--parametric-step X] [--M m] [--N n] [--threads t] [--auto-seeds K]\n"
     "           [--complete SAMPLES] [--complete-rounds R] [--time-limit SECONDS]\n"
-    "           [--multi-change-motions] [--resume PARTIAL.json]\n"
+    "           [--multi-change-motions] [--resume PARTIAL.json [--drop-stale]]\n"
     "                            grow the contact state graph from the seeds (Alg. 1), merged;\n"
     "                            --complete: then seed every CF that SAMPLES random contacts find\n"
     "                            missing, up to R rounds (default 3); --multi-change-motions: search\n"
     "                            finite motions for changes of several PCs at once too; --resume: go on\n"
-    "                            with a partial graph (a time-limited run's; its parameters)\n"
+    "                            with a partial graph (a time-limited run's; its parameters);\n"
+    "                            --drop-stale: drop its states and arcs verify would fail (an older\n"
+    "                            build's reading) and expand again the nodes they came from\n"
     "  verify SCENE graph.json   re-analyse every state, replay every arc (exit 1 on any failure)\n"
     "  audit SCENE graph.json [--samples N] [--seed S]\n"
     "                            random contact configurations: list every CF the graph lacks\n";
@@ -309,6 +311,9 @@ int generateCommand(std::vector<std::string> args) {
   const bool verbose = hasFlag(args, "--verbose");
   const double timeLimit = numberOption(args, "--time-limit", 0);
   const std::string resumeFrom = takeOption(args, "--resume");
+  catlas::ResumeOptions resumeOptions;
+  resumeOptions.dropStale = hasFlag(args, "--drop-stale");
+  if (resumeOptions.dropStale && resumeFrom.empty()) return usage("--drop-stale is for --resume");
   if (args.empty()) return usage("generate needs SCENE");
   const std::string scenePath = args.front();
   args.erase(args.begin());
@@ -356,7 +361,7 @@ int generateCommand(std::vector<std::string> args) {
   };
   catlas::ContactGraph g;
   try {
-    g = partial ? catlas::resumeGraph(model, *partial, seeds, params, &control) : catlas::generateGraph(model, seeds, params, &control);
+    g = partial ? catlas::resumeGraph(model, *partial, seeds, params, &control, resumeOptions) : catlas::generateGraph(model, seeds, params, &control);
   } catch (const std::invalid_argument& e) {
     stopWatchdog();
     throw catlas::InputError({resumeFrom, 0, "graph", ""}, e.what());

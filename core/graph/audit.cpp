@@ -9,30 +9,37 @@
 
 namespace catlas {
 
+std::string stateFailure(const ContactModel& m, const GraphState& s) {
+  const Analysis an = analyse(m, s.pose);
+  const std::string head = "state " + std::to_string(s.id) + " " + s.cf.text(m.a(), m.b()) + ": ";
+  if (an.penetration) return head + "penetration (depth " + std::to_string(an.depth) + ")";
+  if (!(an.cf == s.cf)) return head + "analyse finds " + an.cf.text(m.a(), m.b());
+  return {};
+}
+
+std::string arcFailure(const ContactModel& m, const ContactGraph& g, const GraphArc& arc, int* posesChecked) {
+  const ContactFormation& ca = g.states[arc.from].cf;
+  const ContactFormation& cb = g.states[arc.to].cf;
+  for (size_t k = 0; k < arc.poses.size(); ++k) {
+    if (posesChecked) ++*posesChecked;
+    const Analysis an = analyse(m, arc.poses[k]);
+    if (!an.penetration && (an.cf == ca || an.cf == cb)) continue;
+    return "arc " + std::to_string(arc.from) + "-" + std::to_string(arc.to) + " pose " + std::to_string(k) + ": " +
+           (an.penetration ? std::string("penetration") : an.cf.text(m.a(), m.b())) + " is neither " + ca.text(m.a(), m.b()) +
+           " nor " + cb.text(m.a(), m.b());
+  }
+  return {};
+}
+
 VerifyReport verifyGraph(const ContactModel& m, const ContactGraph& g) {
   VerifyReport r;
   for (const GraphState& s : g.states) {
     ++r.statesChecked;
-    const Analysis an = analyse(m, s.pose);
-    if (an.penetration)
-      r.failures.push_back("state " + std::to_string(s.id) + " " + s.cf.text(m.a(), m.b()) + ": penetration (depth " +
-                           std::to_string(an.depth) + ")");
-    else if (!(an.cf == s.cf))
-      r.failures.push_back("state " + std::to_string(s.id) + " " + s.cf.text(m.a(), m.b()) + ": analyse finds " + an.cf.text(m.a(), m.b()));
+    if (std::string why = stateFailure(m, s); !why.empty()) r.failures.push_back(why);
   }
   for (const GraphArc& arc : g.arcs) {
     ++r.arcsChecked;
-    const ContactFormation& ca = g.states[arc.from].cf;
-    const ContactFormation& cb = g.states[arc.to].cf;
-    for (size_t k = 0; k < arc.poses.size(); ++k) {
-      ++r.posesChecked;
-      const Analysis an = analyse(m, arc.poses[k]);
-      if (!an.penetration && (an.cf == ca || an.cf == cb)) continue;
-      r.failures.push_back("arc " + std::to_string(arc.from) + "-" + std::to_string(arc.to) + " pose " + std::to_string(k) + ": " +
-                           (an.penetration ? std::string("penetration") : an.cf.text(m.a(), m.b())) + " is neither " +
-                           ca.text(m.a(), m.b()) + " nor " + cb.text(m.a(), m.b()));
-      break;
-    }
+    if (std::string why = arcFailure(m, g, arc, &r.posesChecked); !why.empty()) r.failures.push_back(why);
   }
   return r;
 }

@@ -16,6 +16,10 @@ struct VerifyReport {
   std::vector<std::string> failures;
 };
 VerifyReport verifyGraph(const ContactModel& m, const ContactGraph& g);
+// verify's two checks one by one: why the state's pose does not hold its CF, or why one of the arc's
+// poses is compliant with neither end's CF (empty when it holds); posesChecked counts the poses analysed.
+std::string stateFailure(const ContactModel& m, const GraphState& s);
+std::string arcFailure(const ContactModel& m, const ContactGraph& g, const GraphArc& arc, int* posesChecked = nullptr);
 
 // A random orientation, pushed along a random direction into first contact (bisection on the
 // translation between overlapping and clear, to a third of the tolerance).

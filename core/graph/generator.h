@@ -43,8 +43,17 @@ ContactGraph generateGraph(const ContactModel& model, const std::vector<SeedStat
 // the same model, seeds and parameters (the partial graph's own) and the same code, a run cancelled
 // before completion sampling resumes to the graph an uninterrupted run gives, stats and notes aside
 // (they add up both runs' work); completion rounds start afresh. Throws
-// std::invalid_argument naming the state when a state's pose does not hold its CF on this model.
+// std::invalid_argument naming the state when a state's pose does not hold its CF on this model,
+// unless options.dropStale.
+struct ResumeOptions {
+  // Drop the states whose poses do not hold their CFs here and the arcs one of whose poses holds
+  // neither end's CF (as `catlas verify` finds them), each named in the notes, and expand again the
+  // expanded nodes those arcs came from. For a graph written by an older build whose analyse() reads
+  // a contact within the tolerance differently; not for a graph of another scene.
+  bool dropStale = false;
+};
 ContactGraph resumeGraph(const ContactModel& model, const ContactGraph& partial, const std::vector<SeedState>& seeds,
-                         const GenerationParameters& parameters, GenerationControl* control = nullptr);
+                         const GenerationParameters& parameters, GenerationControl* control = nullptr,
+                         const ResumeOptions& options = {});
 
 }  // namespace catlas

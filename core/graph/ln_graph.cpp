@@ -211,32 +211,91 @@ struct Generation {
     return last;
   }
 
+  // Expanded nodes of a resumed graph to expand again, first: they lost an arc to a dropped state, or
+  // an arc that does not hold on this build (restore with dropStale).
+  std::vector<int> redo = {};
+
   // A partial graph's states and arcs, with its unexpanded nodes queued again in id order, as they
-  // were. Each state's regions and DOF come from analyse() at its pose (pure, so as first computed);
-  // a pose that no longer holds its CF (another scene, or changed geometry) is refused.
-  void restore(const ContactGraph& partial) {
+  // were. Each state's regions and DOF come from analyse() at its pose (pure, so as first computed).
+  // A pose that no longer holds its CF (another scene, changed geometry, or an oracle that now reads
+  // a contact within the tolerance differently) is refused; with dropStale such a state is dropped
+  // with its arcs, as is every arc one of whose poses holds neither end's CF, and the expanded nodes
+  // they came from are expanded again, so that what the dropped part held is searched for afresh.
+  void restore(const ContactGraph& partial, const ResumeOptions& options) {
     const long done = std::clamp(partial.stats.expanded >= 0 ? partial.stats.expanded : inferredExpanded(partial), 0L,
                                  long(partial.states.size()));
-    g.arcs = partial.arcs;
     g.notes = partial.notes;
     g.stats.hypothesized = partial.stats.hypothesized;
+    std::vector<int> newId(partial.states.size(), -1);
+    long kept = 0, keptDone = 0;
     for (const GraphState& saved : partial.states) {
       const Analysis an = analyse(m, saved.pose);
-      if (an.penetration || !(an.cf == saved.cf))
-        throw std::invalid_argument("state " + std::to_string(saved.id) + " " + saved.cf.text(m.a(), m.b()) + ": its pose " +
-                                    (an.penetration ? "penetrates" : "holds " + an.cf.text(m.a(), m.b())) +
-                                    " here; resume only with the scene and code that wrote the graph");
+      if (an.penetration || !(an.cf == saved.cf)) {
+        const std::string why = "state " + std::to_string(saved.id) + " " + saved.cf.text(m.a(), m.b()) + ": its pose " +
+                                (an.penetration ? "penetrates" : "holds " + an.cf.text(m.a(), m.b())) + " here";
+        if (!options.dropStale)
+          throw std::invalid_argument(why + "; resume only with the scene and code that wrote the graph, or drop such states (--drop-stale)");
+        g.notes.push_back("resume dropped " + why);
+        continue;
+      }
       GraphState s = saved;
       s.id = int(g.states.size());
       s.regions = an.regions;
       s.dof = manifoldDof(m, s.cf, s.pose, &an);
+      newId[saved.id] = s.id;
       g.states.push_back(s);
-      queue.push_back(s.id);
-      if (s.id >= done) pool->submit(s, hypothesiseLN(s.cf, m.a(), m.b()));
+      ++kept;
+      if (saved.id < done) ++keptDone;
     }
-    head = size_t(done);
-    g.stats.expanded = done;
-    g.notes.push_back("resumed with " + std::to_string(done) + " of " + std::to_string(partial.states.size()) + " nodes expanded");
+    auto expandAgain = [&](int oldFrom) {
+      if (oldFrom < done && newId[oldFrom] >= 0 && std::find(redo.begin(), redo.end(), newId[oldFrom]) == redo.end())
+        redo.push_back(newId[oldFrom]);
+    };
+    for (const GraphArc& saved : partial.arcs) {
+      GraphArc arc = saved;
+      arc.from = newId[saved.from], arc.to = newId[saved.to];
+      if (arc.from < 0 || arc.to < 0) {
+        expandAgain(saved.from);
+        continue;
+      }
+      if (options.dropStale) {
+        if (const std::string why = arcFailure(m, g, arc); !why.empty()) {
+          g.notes.push_back("resume dropped " + why + " (ids as saved: " + std::to_string(saved.from) + "-" + std::to_string(saved.to) + ")");
+          expandAgain(saved.from);
+          continue;
+        }
+      }
+      g.arcs.push_back(std::move(arc));
+    }
+    std::sort(redo.begin(), redo.end());
+    for (int i : redo) pool->submit(g.states[i], hypothesiseLN(g.states[i].cf, m.a(), m.b()));
+    for (GraphState& s : g.states) {
+      queue.push_back(s.id);
+      if (s.id >= keptDone) pool->submit(s, hypothesiseLN(s.cf, m.a(), m.b()));
+    }
+    head = size_t(keptDone);
+    g.stats.expanded = keptDone;
+    std::string note = "resumed with " + std::to_string(done) + " of " + std::to_string(partial.states.size()) + " nodes expanded";
+    if (kept < long(partial.states.size()) || g.arcs.size() < partial.arcs.size()) {
+      note += "; dropped " + std::to_string(partial.states.size() - kept) + " states and " +
+              std::to_string(partial.arcs.size() - g.arcs.size()) + " arcs that do not hold here";
+      std::string nodes;
+      for (int i : redo) nodes += (nodes.empty() ? "" : ", ") + std::to_string(i);
+      if (!redo.empty()) note += "; expanding again node(s) " + nodes + " (new ids)";
+    }
+    g.notes.push_back(note);
+  }
+
+  // The nodes restore chose to expand again, before the queue goes on. A cancel cuts this short with
+  // a note: those nodes count as expanded, so a later resume would not redo them.
+  void expandAgain() {
+    for (int i : redo) {
+      if (!expand(i, g.states[i].graph)) {
+        g.notes.push_back("resume: node " + std::to_string(i) + "'s second expansion was cut short");
+        return;
+      }
+      report();
+    }
   }
 
   ContactGraph finish(int nextGraphIndex, long priorCalls, double priorSeconds) {
@@ -261,9 +320,10 @@ struct Generation {
 
   // The queue first, as the interrupted run would have gone on (its states' LN graph index), then the
   // seeds in turn (each already grown from merges into its node), then completion.
-  ContactGraph resume(const ContactGraph& partial, const std::vector<SeedState>& seeds) {
+  ContactGraph resume(const ContactGraph& partial, const std::vector<SeedState>& seeds, const ResumeOptions& options) {
     prepare();
-    restore(partial);
+    restore(partial, options);
+    expandAgain();
     runQueue(partial.states.empty() ? 0 : partial.states.back().graph);
     for (size_t k = 0; k < seeds.size() && !cancelled(); ++k) growFrom(seeds[k], int(k));
     int nextGraphIndex = int(seeds.size());
@@ -281,9 +341,9 @@ ContactGraph generateGraph(const ContactModel& model, const std::vector<SeedStat
 }
 
 ContactGraph resumeGraph(const ContactModel& model, const ContactGraph& partial, const std::vector<SeedState>& seeds,
-                         const GenerationParameters& params, GenerationControl* control) {
+                         const GenerationParameters& params, GenerationControl* control, const ResumeOptions& options) {
   Generation gen{model, params, control, {}, {}, {}, {}};
-  return gen.resume(partial, seeds);
+  return gen.resume(partial, seeds, options);
 }
 
 }  // namespace catlas

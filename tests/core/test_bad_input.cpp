@@ -152,6 +152,9 @@ TEST(BadInput, ResumeRefusesNewGenerationParametersAndNamesAMissingGraph) {
   const CliResult missing = runCatlas("generate " + scene + " --resume no_such_partial.json");
   EXPECT_EQ(missing.exitCode, 2) << missing.output;
   EXPECT_NE(missing.output.find("no_such_partial.json"), std::string::npos) << missing.output;
+  const CliResult alone = runCatlas("generate " + scene + " --drop-stale");
+  EXPECT_EQ(alone.exitCode, 2) << alone.output;
+  EXPECT_NE(alone.output.find("--drop-stale is for --resume"), std::string::npos) << alone.output;
 }
 
 TEST(BadInput, MissingFile) {

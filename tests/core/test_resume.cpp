@@ -4,6 +4,7 @@
 // the scene is refused, naming the state.
 #include <gtest/gtest.h>
 
+#include "graph/audit.h"
 #include "graph/generator.h"
 #include "io/graph_json.h"
 #include "test_helpers.h"
@@ -29,10 +30,14 @@ struct SphereOnSlab {
     return generateGraph(model, seeds, GenerationParameters{}, &control);
   }
 
-  ContactGraph resume(const ContactGraph& partial, int nodes) {
+  ContactGraph resume(const ContactGraph& partial, int nodes, ResumeOptions options = {}) {
     GenerationControl control;
     stopAfter(control, nodes);
-    return resumeGraph(model, partial, seeds, partial.parameters, &control);
+    return resumeGraph(model, partial, seeds, partial.parameters, &control, options);
+  }
+
+  ContactGraph resumeToTheEnd(const ContactGraph& partial, ResumeOptions options) {
+    return resumeGraph(model, partial, seeds, partial.parameters, nullptr, options);
   }
 
   ContactGraph throughJson(const ContactGraph& g) { return graphFromJson(graphToJson(g, s.name, s.a, s.b), s.a, s.b, "partial"); }
@@ -113,6 +118,65 @@ TEST(Resume, AStateWhosePoseDoesNotHoldItsCfIsRefusedByName) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("state 1 " + early.states[1].cf.text(t.s.a, t.s.b)), std::string::npos) << e.what();
   }
+}
+
+bool hasNote(const ContactGraph& g, const std::string& part) {
+  for (const std::string& n : g.notes)
+    if (n.find(part) != std::string::npos) return true;
+  return false;
+}
+
+// The CFs of the states node's arcs lead to, sorted.
+std::vector<std::string> neighbourCfs(const ContactGraph& g, int node, const Scene& s) {
+  std::vector<std::string> out;
+  for (const GraphArc& arc : g.arcs)
+    if (arc.from == node) out.push_back(g.states[arc.to].cf.text(s.a, s.b));
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// --drop-stale: a state whose pose no longer holds its CF (here lifted off, as an older build's
+// oracle reading a contact within the tolerance differently would leave it) is dropped with its arcs,
+// named in the notes; the node its arc came from is expanded again, first, and finds the CF anew: it
+// has the neighbours it had, and verify passes.
+TEST(Resume, DropStaleDropsAStateOffItsCfAndTheNodeThatReachedItFindsItAgain) {
+  SphereOnSlab t;
+  ContactGraph early = t.throughJson(t.grow(1));
+  ASSERT_GE(early.states.size(), 2u);
+  ASSERT_EQ(early.stats.expanded, 1);
+  const std::string lost = early.states[1].cf.text(t.s.a, t.s.b);
+  early.states[1].pose.translation().z() += 0.1;
+  const ContactGraph resumed = t.resume(early, 1, {true});  // stops after node 0's second expansion
+  EXPECT_TRUE(hasNote(resumed, "resume dropped state 1 " + lost + ": its pose holds {}")) << resumed.notes.front();
+  EXPECT_TRUE(hasNote(resumed, "dropped 1 states and 1 arcs that do not hold here; expanding again node(s) 0"));
+  const int found = resumed.findState(early.states[1].cf);
+  ASSERT_GE(found, 0) << lost << " not found again";
+  EXPECT_TRUE(resumed.hasArc(0, found));
+  EXPECT_EQ(neighbourCfs(resumed, 0, t.s), neighbourCfs(early, 0, t.s));
+  EXPECT_EQ(resumed.states.size(), early.states.size());
+  const VerifyReport v = verifyGraph(t.model, resumed);
+  EXPECT_TRUE(v.failures.empty()) << v.failures.front();
+}
+
+// An arc one of whose poses holds neither end's CF is dropped and searched for again; without
+// --drop-stale arcs are taken as they are (only the states are re-analysed).
+TEST(Resume, DropStaleReplacesAnArcThatDoesNotHoldHere) {
+  SphereOnSlab t;
+  ContactGraph early = t.throughJson(t.grow(1));
+  ASSERT_FALSE(early.arcs.empty());
+  GraphArc& bad = early.arcs.front();
+  ASSERT_GE(bad.poses.size(), 2u);
+  bad.poses[bad.poses.size() / 2].translation().z() -= 0.5;  // into the slab
+  const int from = bad.from, to = bad.to;
+  const size_t middle = bad.poses.size() / 2;
+  const ContactGraph kept = t.resume(early, 1);
+  EXPECT_EQ(kept.arcs.front().poses[middle].matrix(), early.arcs.front().poses[middle].matrix());
+  const ContactGraph resumed = t.resume(early, 1, {true});
+  EXPECT_TRUE(hasNote(resumed, "resume dropped arc " + std::to_string(from) + "-" + std::to_string(to)));
+  EXPECT_TRUE(hasNote(resumed, "dropped 0 states and 1 arcs"));
+  EXPECT_TRUE(resumed.hasArc(from, to)) << "found again by the second expansion";
+  const VerifyReport v = verifyGraph(t.model, resumed);
+  EXPECT_TRUE(v.failures.empty()) << v.failures.front();
 }
 
 }  // namespace
