@@ -138,6 +138,17 @@ void ContactModel::buildGridB(double spacingB) {
   std::vector<int> fill(cellStart_.begin(), cellStart_.end() - 1);
   for (int s = 0; s < int(samplesB_.size()); ++s)
     if (keep[size_t(s)]) cellEntries_[fill[cellOf(samplesB_[s].p)]++] = {samplesB_[s].p, samplesB_[s].patch, s};
+  cellChunkStart_.assign(cells + 1, 0);
+  chunks_.clear();
+  for (int c = 0; c < cells; ++c) {
+    cellChunkStart_[c] = int(chunks_.size());
+    for (int begin = cellStart_[c]; begin < cellStart_[c + 1]; begin += kChunk) {
+      Chunk ch{Vec3::Constant(1e300), Vec3::Constant(-1e300), std::min(begin + kChunk, cellStart_[c + 1])};
+      for (int e = begin; e < ch.end; ++e) ch.lo = ch.lo.cwiseMin(cellEntries_[size_t(e)].p), ch.hi = ch.hi.cwiseMax(cellEntries_[size_t(e)].p);
+      chunks_.push_back(ch);
+    }
+  }
+  cellChunkStart_[cells] = int(chunks_.size());
 }
 
 ContactModel::ContactModel(const Object& a, const Object& b, double relTol) : a_(&a), b_(&b) {

@@ -102,13 +102,24 @@ class ContactModel {
   int gridDims_[3] = {1, 1, 1};
   std::vector<int> cellStart_;
   std::vector<CellEntry> cellEntries_;  // B's samples, cell by cell
+  // Each cell's entries in runs of up to kChunk (in the cell's order) with their bounding box: a lookup
+  // skips a run whose box is beyond the radius. Cells are no smaller than the radius, so without this
+  // about three in four entries a lookup visits lie beyond it (Examples 1 and 3, measured); skipping
+  // whole runs keeps the order the entries are visited in, which callers' first-found ties rely on.
+  struct Chunk {
+    Vec3 lo, hi;
+    int end;  // one past its last entry; it begins where the one before ends (or at its cell's start)
+  };
+  static constexpr int kChunk = 4;
+  std::vector<int> cellChunkStart_;  // per cell, its first chunk in chunks_
+  std::vector<Chunk> chunks_;
   ObjectTessellation meshA_, meshB_;
 };
 
 template <typename F>
 void ContactModel::forSamplesNearB(const Vec3& p, F&& f) const {
   // The cells meeting the ball of the candidate radius about p (in cell units below), row by row: each
-  // row's cells along x are one contiguous run of entries.
+  // row's cells along x are one contiguous run of chunks, each skipped whole when its box is beyond.
   const Vec3 c = (p - gridOrigin_) / cellSize_;
   const double rc = radius_ / cellSize_;
   int lo[3], hi[3];
@@ -127,7 +138,16 @@ void ContactModel::forSamplesNearB(const Vec3& p, F&& f) const {
       const int x0 = std::max(int(std::floor(c[0] - dx)), lo[0]), x1 = std::min(int(std::floor(c[0] + dx)), hi[0]);
       if (x0 > x1) continue;
       const int row = (z * gridDims_[1] + y) * gridDims_[0];
-      for (int s = cellStart_[row + x0], end = cellStart_[row + x1 + 1]; s < end; ++s) f(cellEntries_[s]);
+      int s = cellStart_[row + x0];
+      for (int k = cellChunkStart_[row + x0], end = cellChunkStart_[row + x1 + 1]; k < end; ++k) {
+        const Chunk& ch = chunks_[size_t(k)];
+        const double gap2 = (ch.lo - p).cwiseMax(p - ch.hi).cwiseMax(0.0).squaredNorm();
+        if (gap2 > radius_ * radius_) {
+          s = ch.end;
+          continue;
+        }
+        for (; s < ch.end; ++s) f(cellEntries_[size_t(s)]);
+      }
     }
   }
 }
