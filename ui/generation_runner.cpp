@@ -18,6 +18,7 @@ struct GenerationRunner::Job {
   std::vector<SeedState> seeds;
   GenerationParameters parameters;
   std::shared_ptr<const ContactGraph> resumeFrom;
+  ResumeOptions resumeOptions;
   GenerationControl control;
   std::chrono::steady_clock::time_point lastSnapshot{};
   GenerationProgress lastProgress;
@@ -34,13 +35,15 @@ GenerationRunner::~GenerationRunner() {
 }
 
 bool GenerationRunner::start(std::shared_ptr<const SceneDocument> doc, std::vector<SeedState> seeds,
-                             GenerationParameters parameters, std::shared_ptr<const ContactGraph> resumeFrom) {
+                             GenerationParameters parameters, std::shared_ptr<const ContactGraph> resumeFrom,
+                             ResumeOptions resumeOptions) {
   if (isRunning() || !doc) return false;
   auto job = std::make_shared<Job>();
   job->doc = std::move(doc);
   job->seeds = std::move(seeds);
   job->parameters = std::move(parameters);
   job->resumeFrom = std::move(resumeFrom);
+  job->resumeOptions = resumeOptions;
   job->control.progress = [this, raw = job.get()](const GenerationProgress& p, const ContactGraph& g) {
     reportProgress(*raw, p, g);
   };
@@ -54,7 +57,7 @@ GenerationRunner::Outcome GenerationRunner::run(const std::shared_ptr<Job>& job)
     job->scene = std::make_unique<Scene>(job->doc->scene());
     job->model = std::make_unique<ContactModel>(job->scene->a, job->scene->b, job->scene->tolerance);
     auto graph = std::make_shared<ContactGraph>(
-        job->resumeFrom ? resumeGraph(*job->model, *job->resumeFrom, job->seeds, job->parameters, &job->control)
+        job->resumeFrom ? resumeGraph(*job->model, *job->resumeFrom, job->seeds, job->parameters, &job->control, job->resumeOptions)
                         : generateGraph(*job->model, job->seeds, job->parameters, &job->control));
     GenerationProgress p = job->lastProgress;
     p.states = int(graph->states.size());

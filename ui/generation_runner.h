@@ -29,7 +29,7 @@ class GenerationRunner : public QObject {
   // False when a job is already running. With resumeFrom (a partial graph of this scene), the job goes
   // on with it (resumeGraph) instead of starting afresh.
   bool start(std::shared_ptr<const SceneDocument> doc, std::vector<SeedState> seeds, GenerationParameters parameters,
-             std::shared_ptr<const ContactGraph> resumeFrom = nullptr);
+             std::shared_ptr<const ContactGraph> resumeFrom = nullptr, ResumeOptions resumeOptions = {});
   void cancel();
   bool isRunning() const;
   void waitForFinished();  // blocks; for shutdown and batch use

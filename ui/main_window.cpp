@@ -228,6 +228,12 @@ void MainWindow::createActions() {
   continueAction_->setToolTip(tr("Go on with the shown partial graph (a cancelled run's), with its own parameters"));
   continueAction_->setEnabled(false);
   connect(continueAction_, &QAction::triggered, this, [this] { continueGeneration(); });
+  continueDroppingStaleAction_ = new QAction(tr("Continue, &dropping stale states"), this);
+  continueDroppingStaleAction_->setToolTip(
+      tr("Go on with the shown partial graph, first dropping the states and arcs this build no longer confirms "
+         "(a graph an older build wrote) and expanding again the nodes they came from"));
+  continueDroppingStaleAction_->setEnabled(false);
+  connect(continueDroppingStaleAction_, &QAction::triggered, this, [this] { continueGeneration(true); });
   multiChangeAction_ = new QAction(tr("Search finite motions for &several-PC changes"), this);
   multiChangeAction_->setCheckable(true);
   multiChangeAction_->setToolTip(tr("Also search guided motions and obstacle tracing for hypotheses that change two or "
@@ -300,6 +306,7 @@ void MainWindow::createMenus() {
   graph->addAction(generateAction_);
   graph->addAction(completeAction_);
   graph->addAction(continueAction_);
+  graph->addAction(continueDroppingStaleAction_);
   graph->addAction(cancelAction_);
   graph->addSeparator();
   graph->addAction(multiChangeAction_);
@@ -1020,14 +1027,16 @@ void MainWindow::showRunStarted() {
   updateTitle();
 }
 
-bool MainWindow::continueGeneration() {
+bool MainWindow::continueGeneration(bool dropStale) {
   if (!doc_ || !graph_ || !graph_->partial) {
     reportError(tr("Cannot continue"), tr("no partial graph is shown: continue goes on with a cancelled run's graph"));
     return false;
   }
   GenerationParameters run = graph_->parameters;  // the states were found with these
   run.threads = parameters_.threads;
-  if (!runner_->start(doc_, generatorSeeds(seeds_), run, graph_)) return false;
+  ResumeOptions options;
+  options.dropStale = dropStale;
+  if (!runner_->start(doc_, generatorSeeds(seeds_), run, graph_, options)) return false;
   showRunStarted();
   return true;
 }
@@ -1043,6 +1052,7 @@ void MainWindow::setGenerating(bool running) {
   completeAction_->setEnabled(!running);
   cancelAction_->setEnabled(running);
   continueAction_->setEnabled(!running && graph_ && graph_->partial);
+  continueDroppingStaleAction_->setEnabled(continueAction_->isEnabled());
   progressBar_->setVisible(running);
   cancelButton_->setVisible(running);
   cancelButton_->setEnabled(running);
@@ -1070,6 +1080,7 @@ void MainWindow::refreshLiveGraph() {
 void MainWindow::showGraph(std::shared_ptr<const ContactGraph> graph) {
   graph_ = std::move(graph);
   continueAction_->setEnabled(!runner_->isRunning() && graph_ && graph_->partial);
+  continueDroppingStaleAction_->setEnabled(continueAction_->isEnabled());
   graphView_->setGraph(graph_);
   motionDock_->clear();
   refreshPlanStates();
@@ -1096,7 +1107,10 @@ void MainWindow::onGenerationFinished(const GraphSnapshot& snapshot) {
 
 void MainWindow::onGenerationFailed(const QString& message) {
   setGenerating(false);
-  reportError(tr("Generation failed"), message);
+  // Core names the command-line option for a stale partial graph; here it is a menu entry.
+  QString shown = message;
+  shown.replace(QStringLiteral("(--drop-stale)"), tr("(Graph > Continue, dropping stale states)"));
+  reportError(tr("Generation failed"), shown);
   Q_EMIT generationFinished();
 }
 

@@ -75,7 +75,10 @@ class MainWindow : public QMainWindow {
   void startCompletedGenerationDialog();
   // Graph > Continue generation: goes on with the shown partial graph (a cancelled run's, or one
   // opened from a file), with its own parameters (generate --resume); false when there is none.
-  bool continueGeneration();
+  // dropStale (Graph > Continue, dropping stale states; generate --resume --drop-stale): first drop
+  // the states and arcs this build's analyse() no longer confirms (a graph an older build wrote), and
+  // expand again the nodes they came from. Without it such a graph is refused, naming the state.
+  bool continueGeneration(bool dropStale = false);
   void cancelGeneration();
   bool isGenerating() const { return runner_->isRunning(); }
   bool selectState(int stateId);
@@ -239,6 +242,7 @@ class MainWindow : public QMainWindow {
   QAction* completeAction_ = nullptr;
   QAction* cancelAction_ = nullptr;
   QAction* continueAction_ = nullptr;
+  QAction* continueDroppingStaleAction_ = nullptr;
   QAction* multiChangeAction_ = nullptr;
   QAction* fitAction_ = nullptr;
   QAction* fitGraphAction_ = nullptr;

@@ -115,6 +115,7 @@ class MainWindowTests : public QObject {
   void generationRunsOnWorkerAndCancels();
   void completedGenerationRecordsItsSampling();
   void continueGoesOnWithACancelledRun();
+  void continueDroppingStaleGoesOnWhereContinueRefuses();
   void severalPcChangeSettingIsUndoableAndRecorded();
   void screenshotWritesNonUniformPng();
   void openGraphFileShowsItsStates();
@@ -392,6 +393,41 @@ void MainWindowTests::continueGoesOnWithACancelledRun() {
   bool noted = false;
   for (const std::string& n : resumed->notes) noted |= n.rfind("resumed with", 0) == 0;
   QVERIFY(noted);
+}
+
+// A partial graph one of whose states this build no longer confirms (here lifted off its contact,
+// as an older build's reading within the tolerance would leave it): Continue refuses it, naming the
+// state and the menu entry that goes on; Continue, dropping stale states, drops it and goes on.
+void MainWindowTests::continueDroppingStaleGoesOnWhereContinueRefuses() {
+  QVERIFY(window_->openScene(samplePath(QStringLiteral("sphere_on_slab"))));
+  window_->setErrorReporting(MainWindow::ErrorReporting::StandardError);
+  QSignalSpy finished(window_.get(), &MainWindow::generationFinished);
+  const auto firstSnapshot = connect(window_->generationRunner(), &GenerationRunner::progressed, this,
+                                     [&](const GraphSnapshot&) { window_->cancelGeneration(); });
+  QVERIFY(window_->startGeneration());
+  QVERIFY(finished.count() == 1 || finished.wait(60000));
+  disconnect(firstSnapshot);
+  QVERIFY(window_->graph() && window_->graph()->partial && window_->graph()->states.size() >= 2);
+  auto stale = std::make_shared<ContactGraph>(*window_->graph());
+  stale->states[1].pose.translation().z() += 0.1;
+  window_->showGraph(stale);
+  QVERIFY(window_->continueGeneration());
+  QVERIFY(finished.count() == 2 || finished.wait(60000));
+  QVERIFY2(window_->lastError().contains(QStringLiteral("state 1 ")), qPrintable(window_->lastError()));
+  QVERIFY2(window_->lastError().contains(QStringLiteral("Graph > Continue, dropping stale states")), qPrintable(window_->lastError()));
+  QCOMPARE(window_->graph().get(), stale.get());  // the refused graph stays shown
+  const auto secondSnapshot = connect(window_->generationRunner(), &GenerationRunner::progressed, this,
+                                      [&](const GraphSnapshot&) { window_->cancelGeneration(); });
+  QVERIFY(window_->continueGeneration(true));
+  QVERIFY(finished.count() == 3 || finished.wait(120000));
+  disconnect(secondSnapshot);
+  const auto resumed = window_->graph();
+  QVERIFY(resumed && resumed.get() != stale.get());
+  bool noted = false;
+  for (const std::string& n : resumed->notes) noted |= n.rfind("resume dropped state 1 ", 0) == 0;
+  QVERIFY(noted);
+  QVERIFY(resumed->findState(stale->states[1].cf) >= 0);  // found again from the node that reached it
+  window_->setErrorReporting(MainWindow::ErrorReporting::Dialog);
 }
 
 // Graph > Search finite motions for several-PC changes: an undoable setting the next run records.
