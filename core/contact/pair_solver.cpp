@@ -32,9 +32,8 @@ struct Problem {
   // Parametrisation-free where a face is involved (the paper's surfaces have poles, where per-parameter
   // conditions degenerate): the gap vector's part tangent to the face, and opposite normals.
   VecX residual(const VecX& x) const {
-    double xa[2] = {0, 0}, xb[2] = {0, 0};
-    split(x, xa, xb);
-    const FeatureEval ea = a.eval(xa, !distanceOnly), eb = b.eval(xb, !distanceOnly);
+    FeatureEval ea, eb;
+    evalBoth(x, ea, eb);
     const Vec3 r = ea.p - eb.p;
     VecX F(rows());
     int k = 0;
@@ -57,6 +56,26 @@ struct Problem {
     return F;
   }
 
+  // Both elements at x: points and first derivatives, and the normals outside the closest-point phase.
+  // In that phase each accepted step's residual evaluates both at the new x, and the next Jacobian
+  // needs them at the same x again: the last evaluation is kept and handed on (the same numbers).
+  void evalBoth(const VecX& x, FeatureEval& ea, FeatureEval& eb) const {
+    if (distanceOnly && last.valid && last.x.size() == x.size() && (last.x.array() == x.array()).all()) {
+      ea = last.a, eb = last.b;
+      return;
+    }
+    double xa[2] = {0, 0}, xb[2] = {0, 0};
+    split(x, xa, xb);
+    ea = a.eval(xa, !distanceOnly), eb = b.eval(xb, !distanceOnly);
+    if (distanceOnly) last = {x, ea, eb, true};
+  }
+  struct Evaluated {
+    VecX x;
+    FeatureEval a, b;
+    bool valid = false;
+  };
+  mutable Evaluated last = {};
+
   int rows() const {
     if (distanceOnly) return 3;
     if (db == 2) return 3 + (da == 2 ? 3 : da);
@@ -74,7 +93,8 @@ struct Problem {
     const int m = da + db;
     if (distanceOnly) {
       // d(pa - pb): first derivatives only, which exist at poles too (one of them is zero there).
-      const FeatureEval ea = a.eval(xa, false), eb = b.eval(xb, false);
+      FeatureEval ea, eb;
+      evalBoth(x, ea, eb);
       J.resize(3, m);
       for (int k = 0; k < m; ++k) J.col(k) = k < da ? ea.d[k] : Vec3(-eb.d[k - da]);
       return true;
