@@ -65,6 +65,9 @@ struct GenerationStats {
   // (a run cancelled inside an expansion leaves that node out). -1: not recorded (files written before
   // it was); a resumed run then infers it from the arcs (resumeGraph).
   long expanded = -1;
+  // The completion round that was running when the run was cancelled (0: none had begun, or all were
+  // done): a resumed run's completion starts there instead of at round 1.
+  int completionRound = 0;
 };
 
 struct ContactGraph {

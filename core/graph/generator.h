@@ -42,7 +42,8 @@ ContactGraph generateGraph(const ContactModel& model, const std::vector<SeedStat
 // grown from as generateGraph does (a seed already grown from joins its node), then completion. With
 // the same model, seeds and parameters (the partial graph's own) and the same code, a run cancelled
 // before completion sampling resumes to the graph an uninterrupted run gives, stats and notes aside
-// (they add up both runs' work); completion rounds start afresh. Throws
+// (they add up both runs' work); completion starts at the round the partial run was cancelled in
+// (stats.completionRound), which then goes on as it would have. Throws
 // std::invalid_argument naming the state when a state's pose does not hold its CF on this model,
 // unless options.dropStale.
 struct ResumeOptions {

@@ -158,10 +158,13 @@ struct Generation {
   // hypotheses never do; or a search miss) are found by sampling, as the audit does, and grown from in
   // turn, most often sampled first. Each round samples afresh (random seed 1000 + round, so that
   // `catlas audit`'s default seed 1 stays an independent check) until one finds nothing new.
-  // Deterministic: the sampling depends only on the round and on which CFs the graph has.
-  void completeFromAudit(int nextGraphIndex) {
+  // Deterministic: the sampling depends only on the round and on which CFs the graph has. So a run
+  // cancelled in round k resumes at round k (firstRound): its sampling finds the CFs of that round's
+  // list not yet reached, in the same order and with the same poses, and the rounds go on as they would have.
+  void completeFromAudit(int nextGraphIndex, int firstRound) {
     if (params.completionSamples <= 0) return;
-    for (int round = 1; round <= params.completionRounds && !cancelled(); ++round) {
+    for (int round = firstRound; round <= params.completionRounds && !cancelled(); ++round) {
+      g.stats.completionRound = round;
       report("completion round " + std::to_string(round) + ": sampling " + std::to_string(params.completionSamples) +
              " contact configurations");
       const std::vector<SampledCF> missing = completionSeeds(m, g, params.completionSamples, unsigned(1000 + round), settings.cancel);
@@ -178,6 +181,7 @@ struct Generation {
                         " samples, " + std::to_string(missing.size()) + " CFs missing" + (added.empty() ? "" : "; seeded " + added));
       if (missing.empty()) break;
     }
+    if (!cancelled()) g.stats.completionRound = 0;
   }
 
   void report(const std::string& phase = {}) {
@@ -226,6 +230,7 @@ struct Generation {
                                  long(partial.states.size()));
     g.notes = partial.notes;
     g.stats.hypothesized = partial.stats.hypothesized;
+    g.stats.completionRound = partial.stats.completionRound;  // kept should this run stop before completion
     std::vector<int> newId(partial.states.size(), -1);
     long kept = 0, keptDone = 0;
     for (const GraphState& saved : partial.states) {
@@ -298,8 +303,8 @@ struct Generation {
     }
   }
 
-  ContactGraph finish(int nextGraphIndex, long priorCalls, double priorSeconds) {
-    completeFromAudit(nextGraphIndex);
+  ContactGraph finish(int nextGraphIndex, long priorCalls, double priorSeconds, int firstCompletionRound = 1) {
+    completeFromAudit(nextGraphIndex, firstCompletionRound);
     g.partial = cancelled();
     g.stats.cancelled = cancelled();
     g.stats.valid = long(g.states.size());
@@ -328,7 +333,10 @@ struct Generation {
     for (size_t k = 0; k < seeds.size() && !cancelled(); ++k) growFrom(seeds[k], int(k));
     int nextGraphIndex = int(seeds.size());
     for (const GraphState& s : g.states) nextGraphIndex = std::max(nextGraphIndex, s.graph + 1);
-    return finish(nextGraphIndex, partial.stats.analyseCalls, partial.stats.seconds);
+    const int firstRound = std::max(1, partial.stats.completionRound);
+    if (firstRound > 1 && params.completionSamples > 0)
+      g.notes.push_back("completion resumed at round " + std::to_string(firstRound));
+    return finish(nextGraphIndex, partial.stats.analyseCalls, partial.stats.seconds, firstRound);
   }
 };
 

@@ -72,7 +72,8 @@ nlohmann::json graphToJson(const ContactGraph& g, const std::string& sceneName, 
   return {{"scene", sceneName},
           {"parameters", params},
           {"stats", {{"hypothesized", g.stats.hypothesized}, {"valid", g.stats.valid}, {"analyse_calls", g.stats.analyseCalls},
-                     {"seconds", g.stats.seconds}, {"cancelled", g.stats.cancelled}, {"expanded", g.stats.expanded}}},
+                     {"seconds", g.stats.seconds}, {"cancelled", g.stats.cancelled}, {"expanded", g.stats.expanded},
+                     {"completion_round", g.stats.completionRound}}},
           {"partial", g.partial},
           {"notes", g.notes},
           {"states", states},
@@ -133,6 +134,7 @@ ContactGraph graphFromJson(const nlohmann::json& j, const Object& a, const Objec
   g.stats.seconds = st.value("seconds", 0.0);
   g.stats.cancelled = st.value("cancelled", false);
   g.stats.expanded = st.value("expanded", -1L);
+  g.stats.completionRound = st.value("completion_round", 0);
   return g;
 }
 

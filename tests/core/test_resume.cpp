@@ -135,6 +135,30 @@ std::vector<std::string> neighbourCfs(const ContactGraph& g, int node, const Sce
   return out;
 }
 
+// A run cancelled in completion round k resumes at round k (the sampling of a round depends only on
+// the round and the graph's CFs, so it goes on where it stopped), not at round 1; the round is kept
+// in the graph file. Here every node counts as expanded, so completion starts at once, and the run is
+// cancelled as the round begins.
+TEST(Resume, ARunCancelledInACompletionRoundResumesAtThatRound) {
+  SphereOnSlab t;
+  ContactGraph partial = t.throughJson(t.grow(1));
+  partial.stats.expanded = long(partial.states.size());
+  partial.stats.completionRound = 2;
+  partial = t.throughJson(partial);
+  EXPECT_EQ(partial.stats.completionRound, 2) << "kept in the graph file";
+  GenerationParameters params = partial.parameters;
+  params.completionSamples = 20;
+  GenerationControl control;
+  std::string firstPhase;
+  control.progress = [&](const GenerationProgress& p, const ContactGraph&) {
+    if (firstPhase.empty() && !p.phase.empty()) firstPhase = p.phase, control.cancel = true;
+  };
+  const ContactGraph resumed = resumeGraph(t.model, partial, t.seeds, params, &control);
+  EXPECT_EQ(firstPhase, "completion round 2: sampling 20 contact configurations");
+  EXPECT_TRUE(hasNote(resumed, "completion resumed at round 2"));
+  EXPECT_EQ(resumed.stats.completionRound, 2) << "cancelled in round 2 again";
+}
+
 // --drop-stale: a state whose pose no longer holds its CF (here lifted off, as an older build's
 // oracle reading a contact within the tolerance differently would leave it) is dropped with its arcs,
 // named in the notes; the node its arc came from is expanded again, first, and finds the CF anew: it
