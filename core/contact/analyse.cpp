@@ -1,6 +1,9 @@
 #include "contact/analyse.h"
 
 #include <algorithm>
+#include <array>
+#include <compare>
+#include <cstdint>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -203,6 +206,25 @@ std::vector<ElementStart> elementsNear(const ContactModel& m, bool ofA, const Su
   for (int v : vertices) out.push_back({Feature::vertex(o, v, pose), {0, 0}});
   return out;
 }
+
+// One pair solve's inputs besides the pose: the two features (element and patch or piece) and the
+// starts, bit for bit.
+struct SolveKey {
+  ElementRef a, b;
+  int featureA = 0, featureB = 0;
+  std::array<std::uint64_t, 4> starts{};
+  auto operator<=>(const SolveKey&) const = default;
+
+  static int featureOf(const Feature& f) {
+    return f.element().kind == ElementKind::Face ? f.patch() : f.element().kind == ElementKind::Edge ? f.piece() : 0;
+  }
+  static SolveKey of(const ElementStart& ea, const ElementStart& eb) {
+    SolveKey k{ea.f.element(), eb.f.element(), featureOf(ea.f), featureOf(eb.f), {}};
+    const double xs[4] = {ea.x[0], ea.x[1], eb.x[0], eb.x[1]};
+    for (int i = 0; i < 4; ++i) std::memcpy(&k.starts[size_t(i)], &xs[i], sizeof(double));
+    return k;
+  }
+};
 
 // ---------- a solved element pair and its region ----------
 
@@ -527,13 +549,21 @@ struct Analyser {
       }
       return out;
     }
+    // Neighbouring seeds list the same element pairs from the same starts (a vertex has no start at
+    // all): at Example 3's poses 95 of 262 solves per call were repeats. solvePair is pure, so each
+    // is solved once and its solution handed to every seed that asks (the candidates stay as they were).
+    std::map<SolveKey, PairSolution> solved;
     for (const Seed& seed : seeds) {
       const std::vector<ElementStart> as = elementsNear(m, true, m.samples(true)[seed.sa], pose);
       const std::vector<ElementStart> bs = elementsNear(m, false, m.samples(false)[seed.sb], Pose::Identity());
       for (const ElementStart& ea : as)
         for (const ElementStart& eb : bs) {
-          const Vec3 ref = coneAt(eb.f, eb.x.data(), m.stars(false)).mean();
-          const PairSolution sol = solvePair(ea.f, eb.f, ea.x.data(), eb.x.data(), ref, L);
+          const auto [at, fresh] = solved.try_emplace(SolveKey::of(ea, eb));
+          if (fresh) {
+            const Vec3 ref = coneAt(eb.f, eb.x.data(), m.stars(false)).mean();
+            at->second = solvePair(ea.f, eb.f, ea.x.data(), eb.x.data(), ref, L);
+          }
+          const PairSolution& sol = at->second;
           if (debugAnalyse())
             std::cerr << m.a().elementName(ea.f.element()) << "-" << m.b().elementName(eb.f.element()) << " conv " << sol.converged
                       << " gap " << sol.gap << " res " << sol.residual << " xa " << sol.xa[0] << "," << sol.xa[1] << " xb " << sol.xb[0] << "," << sol.xb[1] << " at " << sol.pb.transpose() << " from "
