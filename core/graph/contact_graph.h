@@ -65,9 +65,12 @@ struct GenerationStats {
   // (a run cancelled inside an expansion leaves that node out). -1: not recorded (files written before
   // it was); a resumed run then infers it from the arcs (resumeGraph).
   long expanded = -1;
-  // The completion round that was running when the run was cancelled (0: none had begun, or all were
-  // done): a resumed run's completion starts there instead of at round 1.
+  // The last completion round whose sampling found CFs missing, when the run was cancelled before
+  // completion ended (0: none, or a finished run): a resumed run's completion starts there.
   int completionRound = 0;
+  // Expanded nodes a resume was to expand again (restore with dropStale) that a cancel left undone:
+  // the next resume expands them first.
+  std::vector<int> expandAgain;
 };
 
 struct ContactGraph {

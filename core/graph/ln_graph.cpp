@@ -159,16 +159,19 @@ struct Generation {
   // turn, most often sampled first. Each round samples afresh (random seed 1000 + round, so that
   // `catlas audit`'s default seed 1 stays an independent check) until one finds nothing new.
   // Deterministic: the sampling depends only on the round and on which CFs the graph has. So a run
-  // cancelled in round k resumes at round k (firstRound): its sampling finds the CFs of that round's
-  // list not yet reached, in the same order and with the same poses, and the rounds go on as they would have.
-  void completeFromAudit(int nextGraphIndex, int firstRound) {
+  // cancelled while growing round k's seeds resumes at round k (resumeRound; stats.completionRound
+  // records the last round whose list was not empty): its sampling then finds the CFs of that round's
+  // list not yet reached, in the same order and with the same poses. That round is not the last even
+  // when it finds nothing more: its first sampling, in the interrupted run, did find some.
+  void completeFromAudit(int nextGraphIndex, int resumeRound) {
     if (params.completionSamples <= 0) return;
-    for (int round = firstRound; round <= params.completionRounds && !cancelled(); ++round) {
-      g.stats.completionRound = round;
+    for (int round = std::max(1, resumeRound); round <= params.completionRounds && !cancelled(); ++round) {
+      if (round == resumeRound) g.notes.push_back("completion resumed at round " + std::to_string(round));
       report("completion round " + std::to_string(round) + ": sampling " + std::to_string(params.completionSamples) +
              " contact configurations");
       const std::vector<SampledCF> missing = completionSeeds(m, g, params.completionSamples, unsigned(1000 + round), settings.cancel);
       if (cancelled()) return;  // an interrupted sampling proves nothing
+      if (!missing.empty()) g.stats.completionRound = round;
       std::string added;
       for (const SampledCF& s : missing) {
         if (cancelled()) break;
@@ -179,9 +182,8 @@ struct Generation {
       }
       g.notes.push_back("completion round " + std::to_string(round) + ": " + std::to_string(params.completionSamples) +
                         " samples, " + std::to_string(missing.size()) + " CFs missing" + (added.empty() ? "" : "; seeded " + added));
-      if (missing.empty()) break;
+      if (missing.empty() && round != resumeRound) break;
     }
-    if (!cancelled()) g.stats.completionRound = 0;
   }
 
   void report(const std::string& phase = {}) {
@@ -216,7 +218,7 @@ struct Generation {
   }
 
   // Expanded nodes of a resumed graph to expand again, first: they lost an arc to a dropped state, or
-  // an arc that does not hold on this build (restore with dropStale).
+  // an arc that does not hold on this build (restore with dropStale), or a run cut them short before.
   std::vector<int> redo = {};
 
   // A partial graph's states and arcs, with its unexpanded nodes queued again in id order, as they
@@ -252,21 +254,29 @@ struct Generation {
       ++kept;
       if (saved.id < done) ++keptDone;
     }
-    auto expandAgain = [&](int oldFrom) {
-      if (oldFrom < done && newId[oldFrom] >= 0 && std::find(redo.begin(), redo.end(), newId[oldFrom]) == redo.end())
-        redo.push_back(newId[oldFrom]);
+    // Both ends of a lost arc: an arc is stored once (from the node that found it) though either
+    // end's expansion may have found it, and the search from one end can fail where the other's works.
+    auto queueAgain = [&](int savedId) {
+      if (savedId < done && newId[savedId] >= 0 && std::find(redo.begin(), redo.end(), newId[savedId]) == redo.end())
+        redo.push_back(newId[savedId]);
     };
+    for (int savedId : partial.stats.expandAgain) queueAgain(savedId);  // an earlier resume's, cut short
+    long withDroppedEnd = 0, notHolding = 0;
     for (const GraphArc& saved : partial.arcs) {
       GraphArc arc = saved;
       arc.from = newId[saved.from], arc.to = newId[saved.to];
       if (arc.from < 0 || arc.to < 0) {
-        expandAgain(saved.from);
+        ++withDroppedEnd;
+        queueAgain(saved.from), queueAgain(saved.to);
         continue;
       }
       if (options.dropStale) {
         if (const std::string why = arcFailure(m, g, arc); !why.empty()) {
-          g.notes.push_back("resume dropped " + why + " (ids as saved: " + std::to_string(saved.from) + "-" + std::to_string(saved.to) + ")");
-          expandAgain(saved.from);
+          // arcFailure names the new ids; the notes name states as saved.
+          const std::string ids = "arc " + std::to_string(saved.from) + "-" + std::to_string(saved.to);
+          g.notes.push_back("resume dropped " + ids + why.substr(why.find(" pose")));
+          ++notHolding;
+          queueAgain(saved.from), queueAgain(saved.to);
           continue;
         }
       }
@@ -281,30 +291,32 @@ struct Generation {
     head = size_t(keptDone);
     g.stats.expanded = keptDone;
     std::string note = "resumed with " + std::to_string(done) + " of " + std::to_string(partial.states.size()) + " nodes expanded";
-    if (kept < long(partial.states.size()) || g.arcs.size() < partial.arcs.size()) {
-      note += "; dropped " + std::to_string(partial.states.size() - kept) + " states and " +
-              std::to_string(partial.arcs.size() - g.arcs.size()) + " arcs that do not hold here";
+    if (kept < long(partial.states.size()) || withDroppedEnd + notHolding > 0)
+      note += "; dropped " + std::to_string(partial.states.size() - kept) + " states that do not hold here, the " +
+              std::to_string(withDroppedEnd) + " arcs to them, and " + std::to_string(notHolding) + " arcs that do not hold here";
+    if (!redo.empty()) {
       std::string nodes;
       for (int i : redo) nodes += (nodes.empty() ? "" : ", ") + std::to_string(i);
-      if (!redo.empty()) note += "; expanding again node(s) " + nodes + " (new ids)";
+      note += "; expanding again node(s) " + nodes + " (new ids)";
     }
     g.notes.push_back(note);
   }
 
-  // The nodes restore chose to expand again, before the queue goes on. A cancel cuts this short with
-  // a note: those nodes count as expanded, so a later resume would not redo them.
+  // The nodes restore chose to expand again, before the queue goes on. A cancel leaves the ones not
+  // done in stats.expandAgain, so that a later resume expands them first.
   void expandAgain() {
-    for (int i : redo) {
-      if (!expand(i, g.states[i].graph)) {
-        g.notes.push_back("resume: node " + std::to_string(i) + "'s second expansion was cut short");
+    for (size_t k = 0; k < redo.size(); ++k) {
+      if (!expand(redo[k], g.states[size_t(redo[k])].graph)) {
+        g.stats.expandAgain.assign(redo.begin() + long(k), redo.end());
         return;
       }
       report();
     }
   }
 
-  ContactGraph finish(int nextGraphIndex, long priorCalls, double priorSeconds, int firstCompletionRound = 1) {
-    completeFromAudit(nextGraphIndex, firstCompletionRound);
+  ContactGraph finish(int nextGraphIndex, long priorCalls, double priorSeconds, int resumeRound = 0) {
+    completeFromAudit(nextGraphIndex, resumeRound);
+    if (!cancelled()) g.stats.completionRound = 0;
     g.partial = cancelled();
     g.stats.cancelled = cancelled();
     g.stats.valid = long(g.states.size());
@@ -329,14 +341,11 @@ struct Generation {
     prepare();
     restore(partial, options);
     expandAgain();
-    runQueue(partial.states.empty() ? 0 : partial.states.back().graph);
+    runQueue(g.states.empty() ? 0 : g.states.back().graph);
     for (size_t k = 0; k < seeds.size() && !cancelled(); ++k) growFrom(seeds[k], int(k));
     int nextGraphIndex = int(seeds.size());
     for (const GraphState& s : g.states) nextGraphIndex = std::max(nextGraphIndex, s.graph + 1);
-    const int firstRound = std::max(1, partial.stats.completionRound);
-    if (firstRound > 1 && params.completionSamples > 0)
-      g.notes.push_back("completion resumed at round " + std::to_string(firstRound));
-    return finish(nextGraphIndex, partial.stats.analyseCalls, partial.stats.seconds, firstRound);
+    return finish(nextGraphIndex, partial.stats.analyseCalls, partial.stats.seconds, partial.stats.completionRound);
   }
 };
 

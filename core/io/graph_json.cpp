@@ -73,7 +73,7 @@ nlohmann::json graphToJson(const ContactGraph& g, const std::string& sceneName, 
           {"parameters", params},
           {"stats", {{"hypothesized", g.stats.hypothesized}, {"valid", g.stats.valid}, {"analyse_calls", g.stats.analyseCalls},
                      {"seconds", g.stats.seconds}, {"cancelled", g.stats.cancelled}, {"expanded", g.stats.expanded},
-                     {"completion_round", g.stats.completionRound}}},
+                     {"completion_round", g.stats.completionRound}, {"expand_again", g.stats.expandAgain}}},
           {"partial", g.partial},
           {"notes", g.notes},
           {"states", states},
@@ -135,6 +135,9 @@ ContactGraph graphFromJson(const nlohmann::json& j, const Object& a, const Objec
   g.stats.cancelled = st.value("cancelled", false);
   g.stats.expanded = st.value("expanded", -1L);
   g.stats.completionRound = st.value("completion_round", 0);
+  g.stats.expandAgain = st.value("expand_again", std::vector<int>{});
+  for (int id : g.stats.expandAgain)
+    if (id < 0 || id >= int(g.states.size())) throw InputError({file, 0, "stats.expand_again", ""}, "no state " + std::to_string(id));
   return g;
 }
 

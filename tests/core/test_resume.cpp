@@ -135,10 +135,10 @@ std::vector<std::string> neighbourCfs(const ContactGraph& g, int node, const Sce
   return out;
 }
 
-// A run cancelled in completion round k resumes at round k (the sampling of a round depends only on
-// the round and the graph's CFs, so it goes on where it stopped), not at round 1; the round is kept
-// in the graph file. Here every node counts as expanded, so completion starts at once, and the run is
-// cancelled as the round begins.
+// A run cancelled while growing completion round k's seeds resumes at round k (the sampling of a
+// round depends only on the round and the graph's CFs, so it goes on where it stopped), not at round
+// 1; the round is kept in the graph file. Here every node counts as expanded, so completion starts
+// at once, and the run is cancelled as the round begins, which leaves the round as it was.
 TEST(Resume, ARunCancelledInACompletionRoundResumesAtThatRound) {
   SphereOnSlab t;
   ContactGraph partial = t.throughJson(t.grow(1));
@@ -157,6 +157,11 @@ TEST(Resume, ARunCancelledInACompletionRoundResumesAtThatRound) {
   EXPECT_EQ(firstPhase, "completion round 2: sampling 20 contact configurations");
   EXPECT_TRUE(hasNote(resumed, "completion resumed at round 2"));
   EXPECT_EQ(resumed.stats.completionRound, 2) << "cancelled in round 2 again";
+  // Run to its end, the resumed round finds nothing more and round 3 still runs (the interrupted
+  // run's round 2 had found CFs missing); a finished graph records no round.
+  const ContactGraph finished = resumeGraph(t.model, partial, t.seeds, params);
+  EXPECT_TRUE(hasNote(finished, "completion round 3: 20 samples")) << finished.notes.back();
+  EXPECT_EQ(finished.stats.completionRound, 0);
 }
 
 // --drop-stale: a state whose pose no longer holds its CF (here lifted off, as an older build's
@@ -172,7 +177,8 @@ TEST(Resume, DropStaleDropsAStateOffItsCfAndTheNodeThatReachedItFindsItAgain) {
   early.states[1].pose.translation().z() += 0.1;
   const ContactGraph resumed = t.resume(early, 1, {true});  // stops after node 0's second expansion
   EXPECT_TRUE(hasNote(resumed, "resume dropped state 1 " + lost + ": its pose holds {}")) << resumed.notes.front();
-  EXPECT_TRUE(hasNote(resumed, "dropped 1 states and 1 arcs that do not hold here; expanding again node(s) 0"));
+  EXPECT_TRUE(hasNote(resumed, "dropped 1 states that do not hold here, the 1 arcs to them, and 0 arcs that do not hold here; "
+                               "expanding again node(s) 0"));
   const int found = resumed.findState(early.states[1].cf);
   ASSERT_GE(found, 0) << lost << " not found again";
   EXPECT_TRUE(resumed.hasArc(0, found));
@@ -197,8 +203,30 @@ TEST(Resume, DropStaleReplacesAnArcThatDoesNotHoldHere) {
   EXPECT_EQ(kept.arcs.front().poses[middle].matrix(), early.arcs.front().poses[middle].matrix());
   const ContactGraph resumed = t.resume(early, 1, {true});
   EXPECT_TRUE(hasNote(resumed, "resume dropped arc " + std::to_string(from) + "-" + std::to_string(to)));
-  EXPECT_TRUE(hasNote(resumed, "dropped 0 states and 1 arcs"));
+  EXPECT_TRUE(hasNote(resumed, "dropped 0 states that do not hold here, the 0 arcs to them, and 1 arcs that do not hold here"));
   EXPECT_TRUE(resumed.hasArc(from, to)) << "found again by the second expansion";
+  const VerifyReport v = verifyGraph(t.model, resumed);
+  EXPECT_TRUE(v.failures.empty()) << v.failures.front();
+}
+
+// A dropped state that was itself expanded takes its arcs out with it; both ends of each, where
+// expanded and kept, are expanded again. A cancel before they are done leaves them in
+// stats.expand_again (kept in the file), and the next resume expands them first, without --drop-stale.
+TEST(Resume, ExpansionsAgainLeftUndoneByACancelAreDoneByTheNextResume) {
+  SphereOnSlab t;
+  ContactGraph early = t.throughJson(t.grow(2));
+  ASSERT_EQ(early.stats.expanded, 2);
+  early.states[1].pose.translation().z() += 0.1;  // state 1 was expanded: its arcs out go too
+  GenerationControl stopAtOnce;
+  stopAtOnce.cancel = true;
+  const ContactGraph cut = t.throughJson(resumeGraph(t.model, early, t.seeds, early.parameters, &stopAtOnce, {true}));
+  EXPECT_EQ(cut.stats.expanded, 1) << "node 0 expanded; node 1 dropped";
+  EXPECT_EQ(cut.stats.expandAgain, std::vector<int>{0});
+  EXPECT_EQ(cut.states.size(), early.states.size() - 1);
+  const ContactGraph resumed = t.resume(cut, 1);  // stops after the second expansion
+  EXPECT_TRUE(resumed.stats.expandAgain.empty());
+  EXPECT_TRUE(hasNote(resumed, "expanding again node(s) 0"));
+  EXPECT_GE(resumed.findState(early.states[1].cf), 0) << "found again from node 0";
   const VerifyReport v = verifyGraph(t.model, resumed);
   EXPECT_TRUE(v.failures.empty()) << v.failures.front();
 }
