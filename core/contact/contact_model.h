@@ -142,7 +142,7 @@ void ContactModel::forSamplesNearB(const Vec3& p, F&& f) const {
       for (int k = cellChunkStart_[row + x0], end = cellChunkStart_[row + x1 + 1]; k < end; ++k) {
         const Chunk& ch = chunks_[size_t(k)];
         const double gap2 = (ch.lo - p).cwiseMax(p - ch.hi).cwiseMax(0.0).squaredNorm();
-        if (gap2 > radius_ * radius_) {
+        if (gap2 > radius_ * radius_ * (1 + 1e-12)) {  // a hair over: callers compare norms, not squares
           s = ch.end;
           continue;
         }
