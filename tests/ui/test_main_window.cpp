@@ -139,6 +139,8 @@ class MainWindowTests : public QObject {
   void hostileBundleIsRefused();
 
  private:
+  // Starts a run and cancels it at its first snapshot (after the seed's node); true once it finished.
+  bool generateAndCancelAtFirstSnapshot(QSignalSpy& finished);
   std::unique_ptr<MainWindow> window_;
 };
 
@@ -364,6 +366,15 @@ void MainWindowTests::completedGenerationRecordsItsSampling() {
   }
 }
 
+bool MainWindowTests::generateAndCancelAtFirstSnapshot(QSignalSpy& finished) {
+  const int before = int(finished.count());
+  const auto firstSnapshot = connect(window_->generationRunner(), &GenerationRunner::progressed, this,
+                                     [this](const GraphSnapshot&) { window_->cancelGeneration(); });
+  const bool done = window_->startGeneration() && (finished.count() > before || finished.wait(60000));
+  disconnect(firstSnapshot);
+  return done;
+}
+
 // Graph > Continue generation: a run cancelled after its first node goes on from that graph (its
 // states kept as they were, in order) to more; the graph notes the resumption.
 void MainWindowTests::continueGoesOnWithACancelledRun() {
@@ -372,11 +383,7 @@ void MainWindowTests::continueGoesOnWithACancelledRun() {
   QVERIFY(!window_->continueGeneration());  // nothing to continue yet
   window_->setErrorReporting(MainWindow::ErrorReporting::Dialog);
   QSignalSpy finished(window_.get(), &MainWindow::generationFinished);
-  const auto firstSnapshot = connect(window_->generationRunner(), &GenerationRunner::progressed, this,
-                                     [&](const GraphSnapshot&) { window_->cancelGeneration(); });
-  QVERIFY(window_->startGeneration());
-  QVERIFY(finished.count() == 1 || finished.wait(60000));
-  disconnect(firstSnapshot);
+  QVERIFY(generateAndCancelAtFirstSnapshot(finished));
   const auto partial = window_->graph();
   QVERIFY(partial && partial->partial);
   QVERIFY(window_->continueGeneration());
@@ -402,11 +409,7 @@ void MainWindowTests::continueDroppingStaleGoesOnWhereContinueRefuses() {
   QVERIFY(window_->openScene(samplePath(QStringLiteral("sphere_on_slab"))));
   window_->setErrorReporting(MainWindow::ErrorReporting::StandardError);
   QSignalSpy finished(window_.get(), &MainWindow::generationFinished);
-  const auto firstSnapshot = connect(window_->generationRunner(), &GenerationRunner::progressed, this,
-                                     [&](const GraphSnapshot&) { window_->cancelGeneration(); });
-  QVERIFY(window_->startGeneration());
-  QVERIFY(finished.count() == 1 || finished.wait(60000));
-  disconnect(firstSnapshot);
+  QVERIFY(generateAndCancelAtFirstSnapshot(finished));
   QVERIFY(window_->graph() && window_->graph()->partial && window_->graph()->states.size() >= 2);
   auto stale = std::make_shared<ContactGraph>(*window_->graph());
   stale->states[1].pose.translation().z() += 0.1;
