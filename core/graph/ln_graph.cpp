@@ -226,7 +226,8 @@ struct Generation {
   // A pose that no longer holds its CF (another scene, changed geometry, or an oracle that now reads
   // a contact within the tolerance differently) is refused; with dropStale such a state is dropped
   // with its arcs, as is every arc one of whose poses holds neither end's CF, and the expanded nodes
-  // they came from are expanded again, so that what the dropped part held is searched for afresh.
+  // at either end of those arcs are expanded again, so that what the dropped part held is searched
+  // for afresh.
   void restore(const ContactGraph& partial, const ResumeOptions& options) {
     const long done = std::clamp(partial.stats.expanded >= 0 ? partial.stats.expanded : inferredExpanded(partial), 0L,
                                  long(partial.states.size()));
