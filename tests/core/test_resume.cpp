@@ -231,5 +231,20 @@ TEST(Resume, ExpansionsAgainLeftUndoneByACancelAreDoneByTheNextResume) {
   EXPECT_TRUE(v.failures.empty()) << v.failures.front();
 }
 
+// stats.expand_again names states of the file; one it lacks is refused, naming the field.
+TEST(Resume, AnExpandAgainIdTheGraphLacksIsRefusedNamingTheField) {
+  SphereOnSlab t;
+  nlohmann::json j = graphToJson(t.grow(1), t.s.name, t.s.a, t.s.b);
+  j["stats"]["expand_again"] = {999};
+  try {
+    (void)graphFromJson(j, t.s.a, t.s.b, "partial.json");
+    FAIL() << "an expand_again id past the states was accepted";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("stats.expand_again"), std::string::npos) << what;
+    EXPECT_NE(what.find("no state 999"), std::string::npos) << what;
+  }
+}
+
 }  // namespace
 }  // namespace catlas
