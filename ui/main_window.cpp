@@ -231,7 +231,7 @@ void MainWindow::createActions() {
   continueDroppingStaleAction_ = new QAction(tr("Continue, &dropping stale states"), this);
   continueDroppingStaleAction_->setToolTip(
       tr("Go on with the shown partial graph, first dropping the states and arcs this build no longer confirms "
-         "(a graph an older build wrote) and expanding again the nodes they came from"));
+         "(a graph an older build wrote) and expanding again the nodes at either end of the arcs dropped"));
   continueDroppingStaleAction_->setEnabled(false);
   connect(continueDroppingStaleAction_, &QAction::triggered, this, [this] { continueGeneration(true); });
   multiChangeAction_ = new QAction(tr("Search finite motions for &several-PC changes"), this);
