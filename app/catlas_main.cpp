@@ -47,7 +47,8 @@ constexpr const char* kUsage =
     "                            finite motions for changes of several PCs at once too; --resume: go on\n"
     "                            with a partial graph (a time-limited run's; its parameters);\n"
     "                            --drop-stale: drop its states and arcs verify would fail (an older\n"
-    "                            build's reading) and expand again the nodes they came from\n"
+    "                            build's reading) and expand again the nodes at both ends of each\n"
+    "                            dropped arc\n"
     "  verify SCENE graph.json   re-analyse every state, replay every arc (exit 1 on any failure)\n"
     "  audit SCENE graph.json [--samples N] [--seed S]\n"
     "                            random contact configurations: list every CF the graph lacks\n";

@@ -77,7 +77,7 @@ class MainWindow : public QMainWindow {
   // opened from a file), with its own parameters (generate --resume); false when there is none.
   // dropStale (Graph > Continue, dropping stale states; generate --resume --drop-stale): first drop
   // the states and arcs this build's analyse() no longer confirms (a graph an older build wrote), and
-  // expand again the nodes they came from. Without it such a graph is refused, naming the state.
+  // expand again the nodes at both ends of each dropped arc. Without it such a graph is refused, naming the state.
   bool continueGeneration(bool dropStale = false);
   void cancelGeneration();
   bool isGenerating() const { return runner_->isRunning(); }

@@ -18,6 +18,11 @@
 namespace catlas {
 namespace {
 
+// Two edges whose tangents' angle has a sine below this touch as parallel ones do (tangentEdgesNormal).
+// Tilting a contact normal by 1e-3 moves a point 0.02 along the edge (about the length over which two
+// such curved edges stay within eps of each other in the examples) by 2e-5, below any scene's eps.
+constexpr double kTangentEdgesSine = 1e-3;
+
 // ---------- candidates: A samples with a B sample near them, grouped into connected patches ----------
 
 struct NearPair {
@@ -311,6 +316,32 @@ struct Analyser {
     return onBounding(true, ea, sol.pa) || onBounding(false, eb, sol.pb);
   }
 
+  // Two edges touching with (nearly) parallel tangents: their common normal, the cross product of the
+  // tangents, is no contact normal there; it points anywhere (Example 1's lens rim tangent to the
+  // dish's rim: 3e-6 apart, it pointed outside both edges' cones, and the touch read as the two caps
+  // touching B's rim at one point). Any direction normal to the tangent and in both cones is one: the
+  // cones' bounding normals and their bisectors are tried, and *n gets the first both cones admit.
+  // Only where the points coincide within eps, so that the normal decides no gap's sign.
+  bool tangentEdgesNormal(const Feature& fa, const Feature& fb, const PairSolution& sol, const LocalCone& ca,
+                          const LocalCone& cb, Vec3& n) const {
+    if (fa.element().kind != ElementKind::Edge || fb.element().kind != ElementKind::Edge) return false;
+    if ((sol.pa - sol.pb).norm() > eps) return false;
+    const Vec3 ta = fa.eval(sol.xa.data(), false).d[0].normalized(), tb = fb.eval(sol.xb.data(), false).d[0].normalized();
+    if (ta.cross(tb).norm() > kTangentEdgesSine) return false;
+    std::vector<Vec3> tries(cb.faceNormals);
+    for (const Vec3& na : ca.faceNormals) tries.push_back(-na);
+    const size_t bounding = tries.size();
+    for (size_t i = 0; i < bounding; ++i)
+      for (size_t j = i + 1; j < bounding; ++j)
+        if ((tries[i] + tries[j]).norm() > 1e-9) tries.push_back((tries[i] + tries[j]).normalized());
+    for (const Vec3& d : tries)
+      if (conesCompatible(ca, cb, d, 1e-6)) {
+        n = d;
+        return true;
+      }
+    return false;
+  }
+
   // Follows the line through c along d while it stays on both elements and within eps: true when the
   // contact runs all the way to the elements' ends (a line contact), with the segment's ends.
   bool followLine(const Candidate& c, const Vec3& d, Vec3& end0, Vec3& end1) const {
@@ -573,11 +604,13 @@ struct Analyser {
             continue;
           if ((sol.pa - sol.pb).norm() > 2 * m.candidateRadius() + std::abs(sol.gap)) continue;
           const LocalCone ca = coneAt(ea.f, sol.xa.data(), m.stars(true)), cb = coneAt(eb.f, sol.xb.data(), m.stars(false));
-          if (!conesCompatible(ca, cb, sol.normal, 1e-6)) continue;
+          Vec3 normal = sol.normal;
+          if (!conesCompatible(ca, cb, normal, 1e-6) && !tangentEdgesNormal(ea.f, eb.f, sol, ca, cb, normal)) continue;
           if (debugAnalyse())
             std::cerr << "candidate " << m.a().elementName(ea.f.element()) << "-" << m.b().elementName(eb.f.element()) << " gap " << sol.gap
                       << " inside " << sol.inside << " at " << sol.pa.transpose() << " / " << sol.pb.transpose() << "\n";
           cands.push_back({ea.f, eb.f, sol, ContactType::Point, false, {}, 0, false});
+          cands.back().sol.normal = normal;
         }
     }
     out.depth = crossingDepth;

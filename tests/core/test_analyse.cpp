@@ -84,6 +84,30 @@ TEST(Analyse, CrossingStraightEdges) {
   EXPECT_LT((an.regions[0].points[0] - Vec3(5, 0, 0)).norm(), 1e-6);
 }
 
+// Two circular rims tangent at one point, end to end (samples/cylinder_rims): the contact is the rims'
+// own (Def. 3.1), a touch. Their tangents are parallel there, so the edges' common normal is no
+// contact normal; with A turned by 1e-5..1e-3 about an axis through the point the tangents differ by
+// that much and their cross product points anywhere, also outside both edges' normal cones. That read
+// as A's lateral face fA0 touching B's rim, or A's rim touching B's lateral face fB0 (Example 1's
+// completion met the same, the lens's rim tangent to the dish's, as two cap contacts at one point).
+TEST(Analyse, TangentRimsTouchAtTheirCommonPoint) {
+  expectCase({"cylinder_rims", pose6(-4, 3, 0, 0, 0, 0), Vec3(1, -1, 0).normalized(), "{(eA1-P-eB0,1)}", 1e-3 / std::sqrt(2.0)});
+  const Scene s = test::loadSample("cylinder_rims");
+  const ContactModel model(s.a, s.b, s.tolerance);
+  const Vec3 touch(-2, 2, 0);
+  for (double angle : {1e-5, 1e-4, 1e-3})
+    for (const Vec3& axis : {Vec3(1, 1, 0), Vec3(1, -1, 0), Vec3(-1, -1, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)}) {
+      // A turned about the line through the touching point along axis.
+      Pose p = Pose::Identity();
+      p.linear() = Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix();
+      p.translation() = p.linear() * (Vec3(-4, 3, 0) - touch) + touch;
+      const Analysis an = analyse(model, p);
+      EXPECT_FALSE(an.penetration) << angle << " about " << axis.transpose();
+      EXPECT_EQ(an.cf.text(s.a, s.b), "{(eA1-P-eB0,1)}") << angle << " about " << axis.transpose();
+      if (an.regions.size() == 1) EXPECT_LT((an.regions[0].points[0] - touch).norm(), 1e-6);
+    }
+}
+
 TEST(Analyse, SphereInAConcaveCornerTouchesAllThreeFaces) {
   expectCase({"sphere_in_corner", pose6(1, 1, 1, 0, 0, 0), -Vec3(1, 1, 1).normalized(),
               "{(fA0-P-fB0,1),(fA0-P-fB1,1),(fA0-P-fB2,1)}", 1e-3 / std::sqrt(3.0)});
