@@ -97,6 +97,13 @@ ContactGraph graphFromJson(const nlohmann::json& j, const Object& a, const Objec
   g.parameters.faceParametric = params.value("face_parametric_steps", g.parameters.faceParametric);
   g.parameters.faceAngular = params.value("face_angular_steps", g.parameters.faceAngular);
   g.partial = j.value("partial", false);
+  // Kept so that a resumed graph still says what earlier runs did (completion rounds, dropped states).
+  const nlohmann::json& notes = j.value("notes", nlohmann::json::array());
+  if (!notes.is_array()) throw InputError({file, 0, "notes", ""}, "notes must be a list of texts");
+  for (const nlohmann::json& n : notes) {
+    if (!n.is_string()) throw InputError({file, 0, "notes", ""}, "notes must be a list of texts");
+    g.notes.push_back(n.get<std::string>());
+  }
   for (const nlohmann::json& s : j["states"]) {
     GraphState st;
     st.id = s.value("id", int(g.states.size()));

@@ -77,6 +77,7 @@ TEST(GraphFile, JsonRoundTrip) {
   g.states = {a, b};
   g.arcs.push_back({0, 1, "rotation", {a.pose, b.pose}, {}});
   g.stats.hypothesized = 12;
+  g.notes = {"completion round 1: 40 samples, 0 CFs missing"};
   const nlohmann::json j = graphToJson(g, s.name, s.a, s.b);
   EXPECT_EQ(j["states"][0]["cf"], "{(fA1-PL-fB0,1)}");
   EXPECT_EQ(j["states"][0]["pcs"][0]["type"], "PL");
@@ -88,6 +89,15 @@ TEST(GraphFile, JsonRoundTrip) {
   ASSERT_EQ(back.arcs.size(), 1u);
   EXPECT_EQ(back.arcs[0].motion, "rotation");
   EXPECT_EQ(back.stats.hypothesized, 12);
+  EXPECT_EQ(back.notes, g.notes) << "a resumed graph keeps what earlier runs noted";
+  nlohmann::json bad = j;
+  bad["notes"] = {1, 2};
+  try {
+    graphFromJson(bad, s.a, s.b, "g.json");
+    ADD_FAILURE() << "notes that are no texts must be refused";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("notes"), std::string::npos) << e.what();
+  }
   EXPECT_NE(graphToDot(g, s.a, s.b).find("n0 -- n1"), std::string::npos);
   EXPECT_NE(graphToGraphML(g, s.a, s.b).find("<edge id=\"e0\" source=\"n0\" target=\"n1\">"), std::string::npos);
 }
