@@ -321,11 +321,14 @@ struct Analyser {
   // dish's rim: 3e-6 apart, it pointed outside both edges' cones, and the touch read as the two caps
   // touching B's rim at one point). Any direction normal to the tangent and in both cones is one: the
   // cones' bounding normals and their bisectors are tried, and *n gets the first both cones admit.
-  // Only where the points coincide within eps, so that the normal decides no gap's sign.
+  // Only where the points coincide within eps, so that the normal decides no gap's sign, and away
+  // from both edges' end vertices: a point there is the vertex's (Def. 3.1), whose own pair decides
+  // (Example 3's arc eA4 ending at vA2 beside B's vertex vB3 read as eA4-P-eB3 without this). A closed
+  // edge's seam is no end: the solution's parameter may be pinned there (samples/cylinder_rims).
   bool tangentEdgesNormal(const Feature& fa, const Feature& fb, const PairSolution& sol, const LocalCone& ca,
                           const LocalCone& cb, Vec3& n) const {
     if (fa.element().kind != ElementKind::Edge || fb.element().kind != ElementKind::Edge) return false;
-    if ((sol.pa - sol.pb).norm() > eps) return false;
+    if ((sol.pa - sol.pb).norm() > eps || onBoundaryOf(fa.element(), fb.element(), sol)) return false;
     const Vec3 ta = fa.eval(sol.xa.data(), false).d[0].normalized(), tb = fb.eval(sol.xb.data(), false).d[0].normalized();
     if (ta.cross(tb).norm() > kTangentEdgesSine) return false;
     std::vector<Vec3> tries(cb.faceNormals);

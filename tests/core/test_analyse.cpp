@@ -104,8 +104,23 @@ TEST(Analyse, TangentRimsTouchAtTheirCommonPoint) {
       const Analysis an = analyse(model, p);
       EXPECT_FALSE(an.penetration) << angle << " about " << axis.transpose();
       EXPECT_EQ(an.cf.text(s.a, s.b), "{(eA1-P-eB0,1)}") << angle << " about " << axis.transpose();
-      if (an.regions.size() == 1) EXPECT_LT((an.regions[0].points[0] - touch).norm(), 1e-6);
+      if (an.regions.size() == 1) {
+        EXPECT_LT((an.regions[0].points[0] - touch).norm(), 1e-6);
+      }
     }
+}
+
+// The same normal search must leave edges' ends to their vertices: on a motion of Example 3's graph A's
+// arc eA4 ends at vA2 on the notch face fB1, right beside B's vertex vB3 where the rim eB3 ends, the
+// two arcs nearly parallel there. That is the vertex contact vA2-P-fB1 (with the plane contact), not
+// eA4-P-eB3 (the pose is arc 167-339's 7th of docs/results/example3.partial.graph.json).
+TEST(Analyse, AnEdgeTouchAtAnEdgesEndIsTheVertexContact) {
+  const Scene s = test::loadSample("example3");
+  const ContactModel model(s.a, s.b, s.tolerance);
+  const Analysis an = analyse(model, parsePose("3.2681490503380923e-16 -1.9999999786549425 3.0002803824144779 "
+                                               "-0.00011474626348266378 1.5707963237489759 -0.00011474626348239313"));
+  EXPECT_FALSE(an.penetration);
+  EXPECT_EQ(an.cf.text(s.a, s.b), "{(fA3-PL-fB2,1),(vA2-P-fB1,1)}");
 }
 
 TEST(Analyse, SphereInAConcaveCornerTouchesAllThreeFaces) {
