@@ -68,6 +68,13 @@ struct GenerationStats {
   // The last completion round whose sampling found CFs missing, when the run was cancelled before
   // completion ended (0: none, or a finished run): a resumed run's completion starts there.
   int completionRound = 0;
+  // Completion rounds whose sampling and seeding finished (the last one's number), with the
+  // completion samples they took, and whether the last of them found nothing missing (completion
+  // converged). A resume of a finished graph with the same completion samples goes on after them
+  // (or runs none when converged) instead of sampling the same rounds again.
+  int completionRoundsDone = 0;
+  int completionRoundsSamples = 0;
+  bool completionConverged = false;
   // Expanded nodes a resume was to expand again (restore with dropStale) that a cancel left undone:
   // the next resume expands them first.
   std::vector<int> expandAgain;

@@ -163,9 +163,12 @@ struct Generation {
   // records the last round whose list was not empty): its sampling then finds the CFs of that round's
   // list not yet reached, in the same order and with the same poses. That round is not the last even
   // when it finds nothing more: its first sampling, in the interrupted run, did find some.
-  void completeFromAudit(int nextGraphIndex, int resumeRound) {
+  // firstRound: where a resumed finished graph's completion goes on (the rounds before it ran in
+  // the earlier run); past completionRounds, none runs.
+  void completeFromAudit(int nextGraphIndex, int resumeRound, int firstRound = 1) {
     if (params.completionSamples <= 0) return;
-    for (int round = std::max(1, resumeRound); round <= params.completionRounds && !cancelled(); ++round) {
+    const int start = resumeRound > 0 ? resumeRound : std::max(1, firstRound);
+    for (int round = start; round <= params.completionRounds && !cancelled(); ++round) {
       if (round == resumeRound) g.notes.push_back("completion resumed at round " + std::to_string(round));
       report("completion round " + std::to_string(round) + ": sampling " + std::to_string(params.completionSamples) +
              " contact configurations");
@@ -182,7 +185,12 @@ struct Generation {
       }
       g.notes.push_back("completion round " + std::to_string(round) + ": " + std::to_string(params.completionSamples) +
                         " samples, " + std::to_string(missing.size()) + " CFs missing" + (added.empty() ? "" : "; seeded " + added));
-      if (missing.empty() && round != resumeRound) break;
+      if (cancelled()) return;  // its seeds not all grown from: the round is not done
+      const bool converged = missing.empty() && round != resumeRound;
+      g.stats.completionRoundsDone = round;
+      g.stats.completionRoundsSamples = params.completionSamples;
+      g.stats.completionConverged = converged;
+      if (converged) break;
     }
   }
 
@@ -220,6 +228,7 @@ struct Generation {
   // Expanded nodes of a resumed graph to expand again, first: they lost an arc to a dropped state, or
   // an arc that does not hold on this build (restore with dropStale), or a run cut them short before.
   std::vector<int> redo = {};
+  size_t droppedStates = 0;  // by restore (dropStale)
 
   // A partial graph's states and arcs, with its unexpanded nodes queued again in id order, as they
   // were. Each state's regions and DOF come from analyse() at its pose (pure, so as first computed).
@@ -234,6 +243,9 @@ struct Generation {
     g.notes = partial.notes;
     g.stats.hypothesized = partial.stats.hypothesized;
     g.stats.completionRound = partial.stats.completionRound;  // kept should this run stop before completion
+    g.stats.completionRoundsDone = partial.stats.completionRoundsDone;
+    g.stats.completionRoundsSamples = partial.stats.completionRoundsSamples;
+    g.stats.completionConverged = partial.stats.completionConverged;
     std::vector<int> newId(partial.states.size(), -1);
     long kept = 0, keptDone = 0;
     for (const GraphState& saved : partial.states) {
@@ -283,6 +295,7 @@ struct Generation {
       }
       g.arcs.push_back(std::move(arc));
     }
+    droppedStates = partial.states.size() - size_t(kept);
     std::sort(redo.begin(), redo.end());
     for (int i : redo) pool->submit(g.states[i], hypothesiseLN(g.states[i].cf, m.a(), m.b()));
     for (GraphState& s : g.states) {
@@ -315,8 +328,8 @@ struct Generation {
     }
   }
 
-  ContactGraph finish(int nextGraphIndex, long priorCalls, double priorSeconds, int resumeRound = 0) {
-    completeFromAudit(nextGraphIndex, resumeRound);
+  ContactGraph finish(int nextGraphIndex, long priorCalls, double priorSeconds, int resumeRound = 0, int firstRound = 1) {
+    completeFromAudit(nextGraphIndex, resumeRound, firstRound);
     if (!cancelled()) g.stats.completionRound = 0;
     g.partial = cancelled();
     g.stats.cancelled = cancelled();
@@ -346,7 +359,28 @@ struct Generation {
     for (size_t k = 0; k < seeds.size() && !cancelled(); ++k) growFrom(seeds[k], int(k));
     int nextGraphIndex = int(seeds.size());
     for (const GraphState& s : g.states) nextGraphIndex = std::max(nextGraphIndex, s.graph + 1);
-    return finish(nextGraphIndex, partial.stats.analyseCalls, partial.stats.seconds, partial.stats.completionRound);
+    return finish(nextGraphIndex, partial.stats.analyseCalls, partial.stats.seconds, partial.stats.completionRound,
+                  firstCompletionRound(partial));
+  }
+
+  // Where a resumed graph's completion goes on. A finished graph whose completion rounds ran with
+  // these completion samples goes on after them (their samples would find what they found: seeded
+  // already), or runs none when the last found nothing; a graph that lost states here (dropStale),
+  // or was completed with other samples or not at all, starts at round 1.
+  int firstCompletionRound(const ContactGraph& partial) {
+    if (partial.partial || params.completionSamples <= 0 || partial.stats.completionRoundsDone <= 0) return 1;
+    if (droppedStates > 0 || partial.stats.completionRoundsSamples != params.completionSamples) {
+      g.notes.push_back("completion starts again at round 1: the resumed graph's rounds " +
+                        std::string(droppedStates > 0 ? "had states dropped here" : "took other completion samples"));
+      return 1;
+    }
+    const int done = partial.stats.completionRoundsDone;
+    if (partial.stats.completionConverged) {
+      g.notes.push_back("completion not run again: the resumed graph's round " + std::to_string(done) + " found nothing missing");
+      return params.completionRounds + 1;
+    }
+    if (done < params.completionRounds) g.notes.push_back("completion goes on at round " + std::to_string(done + 1));
+    return done + 1;
   }
 };
 

@@ -73,7 +73,9 @@ nlohmann::json graphToJson(const ContactGraph& g, const std::string& sceneName, 
           {"parameters", params},
           {"stats", {{"hypothesized", g.stats.hypothesized}, {"valid", g.stats.valid}, {"analyse_calls", g.stats.analyseCalls},
                      {"seconds", g.stats.seconds}, {"cancelled", g.stats.cancelled}, {"expanded", g.stats.expanded},
-                     {"completion_round", g.stats.completionRound}, {"expand_again", g.stats.expandAgain}}},
+                     {"completion_round", g.stats.completionRound}, {"completion_rounds_done", g.stats.completionRoundsDone},
+                     {"completion_rounds_samples", g.stats.completionRoundsSamples},
+                     {"completion_converged", g.stats.completionConverged}, {"expand_again", g.stats.expandAgain}}},
           {"partial", g.partial},
           {"notes", g.notes},
           {"states", states},
@@ -142,6 +144,9 @@ ContactGraph graphFromJson(const nlohmann::json& j, const Object& a, const Objec
   g.stats.cancelled = st.value("cancelled", false);
   g.stats.expanded = st.value("expanded", -1L);
   g.stats.completionRound = st.value("completion_round", 0);
+  g.stats.completionRoundsDone = st.value("completion_rounds_done", 0);
+  g.stats.completionRoundsSamples = st.value("completion_rounds_samples", 0);
+  g.stats.completionConverged = st.value("completion_converged", false);
   g.stats.expandAgain = st.value("expand_again", std::vector<int>{});
   for (int id : g.stats.expandAgain)
     if (id < 0 || id >= int(g.states.size())) throw InputError({file, 0, "stats.expand_again", ""}, "no state " + std::to_string(id));

@@ -164,6 +164,54 @@ TEST(Resume, ARunCancelledInACompletionRoundResumesAtThatRound) {
   EXPECT_EQ(finished.stats.completionRound, 0);
 }
 
+// A finished graph keeps in its file which completion rounds ran and whether the last found nothing
+// missing: resumed with the same completion samples, its completion is not sampled again from round
+// 1 (that would find what it found, at the cost of the whole completion), but goes on after the
+// rounds done, or runs none when they converged; other samples start afresh at round 1.
+TEST(Resume, AFinishedGraphsCompletionGoesOnAfterTheRoundsItRan) {
+  SphereOnSlab t;
+  GenerationParameters params;
+  params.completionSamples = 20;
+  params.completionRounds = 2;
+  const ContactGraph generated = generateGraph(t.model, t.seeds, params);
+  const ContactGraph done = t.throughJson(generated);
+  ASSERT_FALSE(done.partial);
+  EXPECT_EQ(done.stats.completionRoundsDone, 1) << "the sphere's LN graph is complete: round 1 finds nothing";
+  EXPECT_EQ(done.stats.completionRoundsSamples, 20);
+  EXPECT_TRUE(done.stats.completionConverged) << "kept in the graph file";
+
+  auto phasesOf = [&](const ContactGraph& g, const GenerationParameters& p, ContactGraph* out) {
+    std::vector<std::string> phases;
+    GenerationControl control;
+    control.progress = [&](const GenerationProgress& pr, const ContactGraph&) {
+      if (!pr.phase.empty()) phases.push_back(pr.phase);
+    };
+    *out = resumeGraph(t.model, g, t.seeds, p, &control);
+    return phases;
+  };
+  ContactGraph again;
+  EXPECT_TRUE(phasesOf(done, params, &again).empty()) << "converged: no round sampled again";
+  EXPECT_TRUE(hasNote(again, "completion not run again: the resumed graph's round 1 found nothing missing"));
+  expectSameGraph(again, generated, false);
+  EXPECT_EQ(again.stats.completionRoundsDone, 1);
+
+  // Had round 1 found CFs (not converged), the resume goes on with round 2.
+  ContactGraph unfinished = done;
+  unfinished.stats.completionConverged = false;
+  EXPECT_EQ(phasesOf(unfinished, params, &again),
+            std::vector<std::string>{"completion round 2: sampling 20 contact configurations"});
+  EXPECT_TRUE(hasNote(again, "completion goes on at round 2"));
+  EXPECT_EQ(again.stats.completionRoundsDone, 2);
+  EXPECT_TRUE(again.stats.completionConverged);
+
+  // Other completion samples: round 1 again.
+  GenerationParameters more = params;
+  more.completionSamples = 30;
+  EXPECT_EQ(phasesOf(done, more, &again), std::vector<std::string>{"completion round 1: sampling 30 contact configurations"});
+  EXPECT_TRUE(hasNote(again, "completion starts again at round 1: the resumed graph's rounds took other completion samples"));
+  EXPECT_EQ(again.stats.completionRoundsSamples, 30);
+}
+
 // --drop-stale: a state whose pose no longer holds its CF (here lifted off, as an older build's
 // oracle reading a contact within the tolerance differently would leave it) is dropped with its arcs,
 // named in the notes; the node its arc came from is expanded again, first, and finds the CF anew: it
