@@ -36,6 +36,11 @@ Feature Feature::edgePiece(const Object& o, int edge, int piece, const Pose& pos
   f.piece_ = piece;
   f.side_ = ep.span.side;
   f.range_ = {ep.span.t, Interval{0, 0}};
+  // A closed edge of one piece runs once round its patch's side: its two ends are one point, a seam
+  // like a face's, so a contact point sliding along it wraps round instead of stopping there.
+  const Edge& e = o.edges[edge];
+  if (e.closed && e.pieces.size() == 1 && ep.span.t.length() >= 0.999 * o.patches[ep.span.patch].sideRange(ep.span.side).length())
+    f.periodic_[0] = true;
   return f;
 }
 

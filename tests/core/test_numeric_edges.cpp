@@ -8,6 +8,10 @@
 #include <sstream>
 
 #include "contact/analyse.h"
+#include "graph/contact_graph.h"
+#include "motion/compliant_motion.h"
+#include "motion/step_size.h"
+#include "motion/transition_motion.h"
 #include "test_helpers.h"
 
 namespace catlas {
@@ -30,6 +34,41 @@ TEST(NumericEdges, SphereTouchingAtItsPolesAndSeam) {
   EXPECT_EQ(cfAt(s, pose6(0, 0, 1, 0, M_PI / 2, 0)), "{(fA0-P-fB0,1)}");            // seam u = 0, v = pi/2
   EXPECT_EQ(cfAt(s, pose6(0, 0, 1, 0, -M_PI / 2, 0)), "{(fA0-P-fB0,1)}");           // u = pi, v = pi/2
   EXPECT_EQ(cfAt(s, pose6(0, 0, 1 - 1e-3, 0, M_PI / 2, 0)), "penetration");
+}
+
+// A closed edge of one piece (the cylinder's rim: the side u = 0 .. 2 pi of its disc) has a seam where
+// its parameter wraps round, as a face's does. The cylinder tipped onto its rim eA1 and spun about its
+// own axis by theta touches the slab at the rim's point u = theta. A motion from theta = 0.3 to
+// -0.3 slides that point through u = 0: every step must keep the rim contact. It used to stop at the
+// seam (the parameter clamped at 0, the projection onto the CF failing), so the two poses read as two
+// CF-connected regions, and a cylinder rolling on its rim as two states.
+TEST(NumericEdges, ARimContactSlidesThroughTheClosedEdgesSeam) {
+  const Scene s = test::loadSample("cylinder_on_slab");
+  const ContactModel model(s.a, s.b, s.tolerance);
+  const double tilt = 0.3;
+  auto rolled = [&](double theta) {
+    // Local y down (x about -pi/2), the +x end tipped down by `tilt`, then spun by theta about local x.
+    Pose p = Pose::Identity();
+    p.linear() = (Eigen::AngleAxisd(tilt, Vec3::UnitY()) * Eigen::AngleAxisd(-M_PI / 2, Vec3::UnitX()) *
+                  Eigen::AngleAxisd(theta, Vec3::UnitX())).toRotationMatrix();
+    p.translation() = Vec3(0, 0, 2 * std::sin(tilt) + std::cos(tilt));  // the rim's lowest point at z = 0
+    return p;
+  };
+  const ContactFormation rim = parseContactFormation("{(eA1-P-fB0,1)}", s.a, s.b);
+  const Pose from = rolled(0.3), to = rolled(-0.3);
+  for (const Pose& p : {from, rolled(0.0), to}) {
+    const Analysis an = analyse(model, p);
+    ASSERT_FALSE(an.penetration);
+    ASSERT_EQ(an.cf, rim) << an.cf.text(s.a, s.b);
+  }
+  TransitionSettings settings;
+  settings.step = stepSizeFor(model, GenerationParameters{});
+  for (const auto& [a, b] : {std::pair{from, to}, std::pair{to, from}}) {
+    std::vector<Pose> path;
+    ASSERT_TRUE(cfConnected(model, rim, a, analyse(model, a), b, settings, &path));
+    ASSERT_FALSE(path.empty());
+    for (const Pose& q : path) EXPECT_EQ(analyse(model, q).cf, rim);
+  }
 }
 
 // Def. 3.1: a contact exactly at a point of an edge belongs to the edge, exactly at a vertex to the
