@@ -329,6 +329,81 @@ void setFreeParameters(std::vector<PCCondition>& conds, const std::vector<double
     }
 }
 
+namespace {
+
+// x (on patch `patch` of o's face) held at a side of the patch's rectangle where a smooth join inside
+// the face (not an edge) continues onto another patch: the same point on that patch, by the join's
+// running parameter (linear along both sides: a start for the solve, which then corrects it).
+bool acrossFaceJoin(const Object& o, int& patch, std::array<double, 2>& x) {
+  const Feature f = Feature::face(o, patch, Pose::Identity());
+  for (int k = 0; k < 2; ++k) {
+    if (f.periodic(k)) continue;
+    const Interval r = f.range(k);
+    const double e = 1e-9 * r.length();
+    const bool atLo = x[k] <= r.lo + e, atHi = x[k] >= r.hi - e;
+    if (!atLo && !atHi) continue;
+    const Side side = k == 0 ? (atLo ? Side::U0 : Side::U1) : (atLo ? Side::V0 : Side::V1);
+    const double t = x[1 - k];
+    for (const SideJoin& j : o.joins) {
+      if (!j.smooth || j.edge >= 0) continue;
+      for (int end = 0; end < 2; ++end) {
+        const SideSpan& here = end ? j.b : j.a;
+        const SideSpan& there = end ? j.a : j.b;
+        if (here.patch != patch || here.side != side || there.patch == patch || !here.t.contains(t, e)) continue;
+        if (o.patchFace[there.patch] != o.patchFace[patch]) continue;
+        double frac = (t - here.t.lo) / std::max(here.t.length(), 1e-300);
+        if (j.reversed) frac = 1 - frac;
+        const Vec2 uv = o.patches[there.patch].sidePoint(there.side, there.t.lo + frac * there.t.length());
+        patch = there.patch;
+        x = {uv.x(), uv.y()};
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+// x on piece `piece` of o's edge, at the piece's end where the next (or previous) piece of the edge
+// begins: the same point on that piece. A closed edge's last piece goes on with its first.
+bool acrossEdgePieces(const Object& o, int edge, int& piece, std::array<double, 2>& x) {
+  const Edge& ed = o.edges[edge];
+  const int n = int(ed.pieces.size());
+  if (n < 2) return false;
+  const EdgePiece& p = ed.pieces[piece];
+  const double e = 1e-9 * p.span.t.length();
+  const bool atLo = x[0] <= p.span.t.lo + e, atHi = x[0] >= p.span.t.hi - e;
+  if (!atLo && !atHi) return false;
+  // Along the edge a piece runs from lo to hi, or from hi to lo when reversed.
+  const bool atEnd = atHi != p.reversed;
+  const int next = atEnd ? piece + 1 : piece - 1;
+  if ((next < 0 || next >= n) && !ed.closed) return false;
+  const int to = (next + n) % n;
+  const EdgePiece& q = ed.pieces[to];
+  // Entering `to` from its start (when going forward) or its end (going back).
+  const bool atStartOfTo = atEnd;
+  x[0] = (atStartOfTo != q.reversed) ? q.span.t.lo : q.span.t.hi;
+  piece = to;
+  return true;
+}
+
+}  // namespace
+
+bool crossJoins(const ContactModel& m, std::vector<PCCondition>& conds) {
+  bool moved = false;
+  auto cross = [&](const Object& o, const ElementRef& e, int& feature, std::array<double, 2>& x, const std::array<bool, 2>& fixed) {
+    if (fixed[0] || fixed[1] || feature < 0) return;
+    if (e.kind == ElementKind::Face) moved |= acrossFaceJoin(o, feature, x);
+    else if (e.kind == ElementKind::Edge) moved |= acrossEdgePieces(o, e.index, feature, x);
+  };
+  for (PCCondition& c : conds)
+    for (PointPair& pp : c.pairs) {
+      if (pp.sameRulingAs >= 0) continue;
+      cross(m.a(), c.pc.a, pp.featureA, pp.xa, pp.fixedA);
+      cross(m.b(), c.pc.b, pp.featureB, pp.xb, pp.fixedB);
+    }
+  return moved;
+}
+
 void clampParameters(const ContactModel& m, std::vector<PCCondition>& conds) {
   for (PCCondition& c : conds)
     for (PointPair& pp : c.pairs) {

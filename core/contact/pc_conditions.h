@@ -46,5 +46,10 @@ std::vector<double> freeParameters(const std::vector<PCCondition>& conds);
 void setFreeParameters(std::vector<PCCondition>& conds, const std::vector<double>& x);
 // Clamps every parameter into its element's domain.
 void clampParameters(const ContactModel& m, std::vector<PCCondition>& conds);
+// Moves every point held at a side of its patch (or at the end of its edge piece) where the element
+// goes on, across a smooth join inside a face or onto the edge's next piece, to the same point on the
+// other patch or piece: a contact sliding over the join then goes on instead of stopping there.
+// True when one moved.
+bool crossJoins(const ContactModel& m, std::vector<PCCondition>& conds);
 
 }  // namespace catlas

@@ -87,6 +87,13 @@ struct Solve {
           z = zn, F = Fn, cost = Fn.squaredNorm();
           lambda = std::max(lambda / 5, 1e-12);
           improved = true;
+          // A point held at a patch's side or an edge piece's end where its element goes on: on the
+          // next patch or piece, the next step can carry it further (the residual is the same).
+          if (crossJoins(m, conds)) {
+            const std::vector<double> moved = freeParameters(conds);
+            for (size_t i = 0; i < moved.size(); ++i) z[6 + Eigen::Index(i)] = moved[i];
+            F = residual(z), cost = F.squaredNorm();
+          }
         } else {
           lambda *= 8;
           residual(z);

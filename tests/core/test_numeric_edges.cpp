@@ -36,14 +36,12 @@ TEST(NumericEdges, SphereTouchingAtItsPolesAndSeam) {
   EXPECT_EQ(cfAt(s, pose6(0, 0, 1 - 1e-3, 0, M_PI / 2, 0)), "penetration");
 }
 
-// A closed edge of one piece (the cylinder's rim: the side u = 0 .. 2 pi of its disc) has a seam where
-// its parameter wraps round, as a face's does. The cylinder tipped onto its rim eA1 and spun about its
-// own axis by theta touches the slab at the rim's point u = theta. A motion from theta = 0.3 to
-// -0.3 slides that point through u = 0: every step must keep the rim contact. It used to stop at the
-// seam (the parameter clamped at 0, the projection onto the CF failing), so the two poses read as two
-// CF-connected regions, and a cylinder rolling on its rim as two states.
-TEST(NumericEdges, ARimContactSlidesThroughTheClosedEdgesSeam) {
-  const Scene s = test::loadSample("cylinder_on_slab");
+// The cylinder tipped onto its rim eA1 and spun about its own axis by theta touches the slab at the
+// rim's point u = theta. The motion from theta0 - 0.3 to theta0 + 0.3, and back, must keep the rim
+// contact at every step.
+void expectRimRollsThrough(const std::string& sample, double theta0) {
+  SCOPED_TRACE(sample + " at u = " + std::to_string(theta0));
+  const Scene s = test::loadSample(sample);
   const ContactModel model(s.a, s.b, s.tolerance);
   const double tilt = 0.3;
   auto rolled = [&](double theta) {
@@ -55,8 +53,8 @@ TEST(NumericEdges, ARimContactSlidesThroughTheClosedEdgesSeam) {
     return p;
   };
   const ContactFormation rim = parseContactFormation("{(eA1-P-fB0,1)}", s.a, s.b);
-  const Pose from = rolled(0.3), to = rolled(-0.3);
-  for (const Pose& p : {from, rolled(0.0), to}) {
+  const Pose from = rolled(theta0 - 0.3), to = rolled(theta0 + 0.3);
+  for (const Pose& p : {from, rolled(theta0), to}) {
     const Analysis an = analyse(model, p);
     ASSERT_FALSE(an.penetration);
     ASSERT_EQ(an.cf, rim) << an.cf.text(s.a, s.b);
@@ -68,6 +66,49 @@ TEST(NumericEdges, ARimContactSlidesThroughTheClosedEdgesSeam) {
     ASSERT_TRUE(cfConnected(model, rim, a, analyse(model, a), b, settings, &path));
     ASSERT_FALSE(path.empty());
     for (const Pose& q : path) EXPECT_EQ(analyse(model, q).cf, rim);
+  }
+}
+
+// A closed edge of one piece (the cylinder's rim: the side u = 0 .. 2 pi of its disc) has a seam where
+// its parameter wraps round, as a face's does. Rolling through u = 0 used to stop at the seam (the
+// parameter clamped at 0, the projection onto the CF failing), so the two poses read as two
+// CF-connected regions, and a cylinder rolling on its rim as two states.
+TEST(NumericEdges, ARimContactSlidesThroughTheClosedEdgesSeam) { expectRimRollsThrough("cylinder_on_slab", 0); }
+
+// The same rim made of two pieces (the lateral face of two half-cylinder patches): the contact passes
+// from one piece to the other at u = pi, and from the last back to the first at u = 0.
+TEST(NumericEdges, ARimContactSlidesFromOneEdgePieceToTheNext) {
+  const Scene s = test::loadSample("two_patch_cylinder");
+  ASSERT_EQ(s.a.edges[s.a.findElement("eA1")->index].pieces.size(), 2u);
+  expectRimRollsThrough("two_patch_cylinder", M_PI);
+  expectRimRollsThrough("two_patch_cylinder", 0);
+}
+
+// A face of two patches (a sphere's upper and lower hemispheres, joined smoothly along the equator,
+// as Example 3's f_B0 is): a contact point rolling across the join passes from one patch to the other.
+// The sphere turned about y by theta about its centre touches the slab at its point (sin theta, 0,
+// -cos theta): on the lower patch for theta < pi/2, on the upper one beyond. A motion from
+// pi/2 - 0.3 to pi/2 + 0.3 must keep the contact at every step. It used to stop at the join (the
+// parameter clamped at the patch's side, the projection onto the CF failing).
+TEST(NumericEdges, AContactRollsAcrossTheJoinOfTwoPatches) {
+  const Scene s = test::loadSample("two_patch_sphere");
+  const ContactModel model(s.a, s.b, s.tolerance);
+  auto turned = [](double theta) { return pose6(0, 0, 1, 0, theta, 0); };
+  const ContactFormation point = parseContactFormation("{(fA0-P-fB0,1)}", s.a, s.b);
+  const Pose from = turned(M_PI / 2 - 0.3), to = turned(M_PI / 2 + 0.3);
+  for (const Pose& p : {from, turned(M_PI / 2), to}) {
+    const Analysis an = analyse(model, p);
+    ASSERT_FALSE(an.penetration);
+    ASSERT_EQ(an.cf, point) << an.cf.text(s.a, s.b);
+  }
+  EXPECT_NE(analyse(model, from).regions[0].featureA, analyse(model, to).regions[0].featureA) << "two patches";
+  TransitionSettings settings;
+  settings.step = stepSizeFor(model, GenerationParameters{});
+  for (const auto& [a, b] : {std::pair{from, to}, std::pair{to, from}}) {
+    std::vector<Pose> path;
+    ASSERT_TRUE(cfConnected(model, point, a, analyse(model, a), b, settings, &path));
+    ASSERT_FALSE(path.empty());
+    for (const Pose& q : path) EXPECT_EQ(analyse(model, q).cf, point);
   }
 }
 
