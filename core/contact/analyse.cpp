@@ -451,32 +451,13 @@ struct Analyser {
     const Edge& edge = fe.object().edges[fe.element().index];
     for (int k = 0; k < int(edge.pieces.size()); ++k) {
       const Feature piece = Feature::edgePiece(fe.object(), fe.element().index, k, fe.pose());
-      // A closed edge of one piece ends where it starts: that point once.
-      const int last = edge.closed && edge.pieces.size() == 1 ? 63 : 64;
-      for (int i = 0; i <= last; ++i) {
+      for (int i = 0; i <= 64; ++i) {
         const double t = piece.range(0).lo + piece.range(0).length() * i / 64;
         const Vec3 q = piece.point(&t);
         if (onElement(!edgeOfA, face, q, eps)) on.push_back(q);
       }
     }
     return on;
-  }
-
-  // Do the points span a plane: some point lies farther than tol from the line through the two
-  // farthest apart? A planar curved edge lies in the other's plane (a plane contact) only then; a
-  // short stretch of it within the tolerance of the plane, where it touches almost tangentially,
-  // is one point of the curve, nearly collinear, and the contact there is a point contact.
-  static bool spansAPlane(const std::vector<Vec3>& pts, double tol) {
-    if (pts.size() < 3) return false;
-    size_t i0 = 0, i1 = 0;
-    double far = -1;
-    for (size_t i = 0; i < pts.size(); ++i)
-      for (size_t j = i + 1; j < pts.size(); ++j)
-        if (const double d = (pts[i] - pts[j]).squaredNorm(); d > far) far = d, i0 = i, i1 = j;
-    const Vec3 a = pts[i0], u = (pts[i1] - a).normalized();
-    for (const Vec3& q : pts)
-      if (((q - a) - (q - a).dot(u) * u).norm() > tol) return true;
-    return false;
   }
 
   static std::vector<Vec3> convexOutline(std::vector<Vec3> pts, const Vec3& n) {
@@ -540,7 +521,7 @@ struct Analyser {
       const int ei = curvedEdgeA ? ea.index : eb.index;
       if (eo.edges[ei].planarCurve) {
         const std::vector<Vec3> on = edgeOnPlane(c);
-        if (spansAPlane(on, 1e-3 * L)) {
+        if (on.size() >= 3 && (on.front() - on.back()).norm() + (on[on.size() / 2] - on.front()).norm() > 1e-3 * L) {
           c.type = ContactType::Plane, c.regionDim = 2, c.points = on;
           return true;
         }

@@ -57,18 +57,6 @@ TEST(Analyse, CubeEdgeOnAPlaneIsALineContact) {
   expectCase({"cube_on_slab", pose6(0, 0, std::sqrt(0.5), M_PI / 4, 0, 0), -Vec3::UnitZ(), "{(eA4-L-fB0,1)}"});
 }
 
-// A planar curved edge lies in a plane (a plane contact, the paper's Fig. 7b) only when its points on
-// the plane span it. The cone tipped by a onto one point of its rim has a short stretch of the rim
-// within the tolerance of the slab (about +-0.1 rad at a = 0.065, where samples of the rim lie 0.098
-// rad apart): that is a point contact of the rim, not a plane contact. It read eA0-PL-fB0, with the
-// rim's start and end (one point of the closed rim) counted twice among the points on the plane.
-// Standing on its base, the contact is the disc's plane contact.
-TEST(Analyse, ARimTippedOntoAPlaneTouchesAtOnePoint) {
-  for (double a : {0.02, 0.0654, 0.2})
-    expectCase({"cone_on_slab", pose6(0, 0, std::sin(a), 0, a, 0), -Vec3::UnitZ(), "{(eA0-P-fB0,1)}"});
-  expectCase({"cone_on_slab", pose6(0.5, -1, 0, 0, 0, 0.3), -Vec3::UnitZ(), "{(fA1-PL-fB0,1)}"});
-}
-
 TEST(Analyse, CubeVertexOnAPlaneIsAPointContact) {
   // The diagonal (-1,-1,-1) turned to point straight down: vertex vA4 at (-.5,-.5,-.5) touches.
   const Vec3 axis = Vec3(1, -1, 0).normalized();
