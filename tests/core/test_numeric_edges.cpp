@@ -36,6 +36,25 @@ TEST(NumericEdges, SphereTouchingAtItsPolesAndSeam) {
   EXPECT_EQ(cfAt(s, pose6(0, 0, 1 - 1e-3, 0, M_PI / 2, 0)), "penetration");
 }
 
+// The motion from `from` to `to` and back keeps cf: the poses between, the middle one and both ends
+// hold exactly cf, and the CF-connectivity test finds a way each way whose every pose holds it.
+void expectCompliantBothWays(const Scene& s, const ContactModel& model, const ContactFormation& cf, const Pose& from,
+                             const Pose& middle, const Pose& to) {
+  for (const Pose& p : {from, middle, to}) {
+    const Analysis an = analyse(model, p);
+    ASSERT_FALSE(an.penetration);
+    ASSERT_EQ(an.cf, cf) << an.cf.text(s.a, s.b);
+  }
+  TransitionSettings settings;
+  settings.step = stepSizeFor(model, GenerationParameters{});
+  for (const auto& [a, b] : {std::pair{from, to}, std::pair{to, from}}) {
+    std::vector<Pose> path;
+    ASSERT_TRUE(cfConnected(model, cf, a, analyse(model, a), b, settings, &path));
+    ASSERT_FALSE(path.empty());
+    for (const Pose& q : path) EXPECT_EQ(analyse(model, q).cf, cf);
+  }
+}
+
 // The cylinder tipped onto its rim eA1 and spun about its own axis by theta touches the slab at the
 // rim's point u = theta. The motion from theta0 - 0.3 to theta0 + 0.3, and back, must keep the rim
 // contact at every step.
@@ -53,20 +72,7 @@ void expectRimRollsThrough(const std::string& sample, double theta0) {
     return p;
   };
   const ContactFormation rim = parseContactFormation("{(eA1-P-fB0,1)}", s.a, s.b);
-  const Pose from = rolled(theta0 - 0.3), to = rolled(theta0 + 0.3);
-  for (const Pose& p : {from, rolled(theta0), to}) {
-    const Analysis an = analyse(model, p);
-    ASSERT_FALSE(an.penetration);
-    ASSERT_EQ(an.cf, rim) << an.cf.text(s.a, s.b);
-  }
-  TransitionSettings settings;
-  settings.step = stepSizeFor(model, GenerationParameters{});
-  for (const auto& [a, b] : {std::pair{from, to}, std::pair{to, from}}) {
-    std::vector<Pose> path;
-    ASSERT_TRUE(cfConnected(model, rim, a, analyse(model, a), b, settings, &path));
-    ASSERT_FALSE(path.empty());
-    for (const Pose& q : path) EXPECT_EQ(analyse(model, q).cf, rim);
-  }
+  expectCompliantBothWays(s, model, rim, rolled(theta0 - 0.3), rolled(theta0), rolled(theta0 + 0.3));
 }
 
 // A closed edge of one piece (the cylinder's rim: the side u = 0 .. 2 pi of its disc) has a seam where
@@ -96,20 +102,8 @@ TEST(NumericEdges, AContactRollsAcrossTheJoinOfTwoPatches) {
   auto turned = [](double theta) { return pose6(0, 0, 1, 0, theta, 0); };
   const ContactFormation point = parseContactFormation("{(fA0-P-fB0,1)}", s.a, s.b);
   const Pose from = turned(M_PI / 2 - 0.3), to = turned(M_PI / 2 + 0.3);
-  for (const Pose& p : {from, turned(M_PI / 2), to}) {
-    const Analysis an = analyse(model, p);
-    ASSERT_FALSE(an.penetration);
-    ASSERT_EQ(an.cf, point) << an.cf.text(s.a, s.b);
-  }
+  expectCompliantBothWays(s, model, point, from, turned(M_PI / 2), to);
   EXPECT_NE(analyse(model, from).regions[0].featureA, analyse(model, to).regions[0].featureA) << "two patches";
-  TransitionSettings settings;
-  settings.step = stepSizeFor(model, GenerationParameters{});
-  for (const auto& [a, b] : {std::pair{from, to}, std::pair{to, from}}) {
-    std::vector<Pose> path;
-    ASSERT_TRUE(cfConnected(model, point, a, analyse(model, a), b, settings, &path));
-    ASSERT_FALSE(path.empty());
-    for (const Pose& q : path) EXPECT_EQ(analyse(model, q).cf, point);
-  }
 }
 
 // Def. 3.1: a contact exactly at a point of an edge belongs to the edge, exactly at a vertex to the
