@@ -324,7 +324,7 @@ struct Analyser {
   // Only where the points coincide within eps, so that the normal decides no gap's sign, and away
   // from both edges' end vertices: a point there is the vertex's (Def. 3.1), whose own pair decides
   // (Example 3's arc eA4 ending at vA2 beside B's vertex vB3 read as eA4-P-eB3 without this). A closed
-  // edge's seam is no end: the solution's parameter may be pinned there (samples/cylinder_rims).
+  // edge's seam is no end: it has no vertex, and its parameter wraps round there (samples/cylinder_rims).
   bool tangentEdgesNormal(const Feature& fa, const Feature& fb, const PairSolution& sol, const LocalCone& ca,
                           const LocalCone& cb, Vec3& n) const {
     if (fa.element().kind != ElementKind::Edge || fb.element().kind != ElementKind::Edge) return false;
