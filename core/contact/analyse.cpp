@@ -442,20 +442,36 @@ struct Analyser {
     return convexOutline(inside, c.sol.normal);
   }
 
-  // Points of a planar curved edge of one object lying on the planar face of the other.
-  std::vector<Vec3> edgeOnPlane(const Candidate& c) const {
-    const bool edgeOfA = c.fa.element().kind == ElementKind::Edge;
-    const Feature& fe = edgeOfA ? c.fa : c.fb;
-    const ElementRef face = edgeOfA ? c.fb.element() : c.fa.element();
-    std::vector<Vec3> on;
+  // Samples along a planar curved edge (B frame), each piece from end to end; a closed edge of one
+  // piece ends where it starts, so that point once.
+  static std::vector<Vec3> edgeSamples(const Feature& fe) {
+    std::vector<Vec3> pts;
     const Edge& edge = fe.object().edges[fe.element().index];
     for (int k = 0; k < int(edge.pieces.size()); ++k) {
       const Feature piece = Feature::edgePiece(fe.object(), fe.element().index, k, fe.pose());
-      for (int i = 0; i <= 64; ++i) {
+      const int last = edge.closed && edge.pieces.size() == 1 ? 63 : 64;
+      for (int i = 0; i <= last; ++i) {
         const double t = piece.range(0).lo + piece.range(0).length() * i / 64;
-        const Vec3 q = piece.point(&t);
-        if (onElement(!edgeOfA, face, q, eps)) on.push_back(q);
+        pts.push_back(piece.point(&t));
       }
+    }
+    return pts;
+  }
+
+  // The points of a planar curved edge of one object on the planar face of the other, when the whole
+  // edge lies in the face's plane (the paper's Fig. 7b); none otherwise. A planar curve that is no
+  // line lies in a plane only if its own plane is that plane: tipped ever so little, it touches at
+  // one point (a point contact), even where a stretch of it stays within eps of the plane.
+  std::vector<Vec3> edgeInPlane(const Candidate& c) const {
+    const bool edgeOfA = c.fa.element().kind == ElementKind::Edge;
+    const Feature& fe = edgeOfA ? c.fa : c.fb;
+    const Feature& ff = edgeOfA ? c.fb : c.fa;
+    const Vec3 n = ff.faceNormal(edgeOfA ? c.sol.xb.data() : c.sol.xa.data());
+    const Vec3 p = edgeOfA ? c.sol.pb : c.sol.pa;
+    std::vector<Vec3> on;
+    for (const Vec3& q : edgeSamples(fe)) {
+      if (std::abs((q - p).dot(n)) > eps) return {};
+      if (onElement(!edgeOfA, ff.element(), q, eps)) on.push_back(q);
     }
     return on;
   }
@@ -520,8 +536,8 @@ struct Analyser {
       const Object& eo = curvedEdgeA ? A : B;
       const int ei = curvedEdgeA ? ea.index : eb.index;
       if (eo.edges[ei].planarCurve) {
-        const std::vector<Vec3> on = edgeOnPlane(c);
-        if (on.size() >= 3 && (on.front() - on.back()).norm() + (on[on.size() / 2] - on.front()).norm() > 1e-3 * L) {
+        const std::vector<Vec3> on = edgeInPlane(c);
+        if (on.size() >= 2) {
           c.type = ContactType::Plane, c.regionDim = 2, c.points = on;
           return true;
         }

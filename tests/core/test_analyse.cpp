@@ -57,6 +57,28 @@ TEST(Analyse, CubeEdgeOnAPlaneIsALineContact) {
   expectCase({"cube_on_slab", pose6(0, 0, std::sqrt(0.5), M_PI / 4, 0, 0), -Vec3::UnitZ(), "{(eA4-L-fB0,1)}"});
 }
 
+// A planar curved edge lies in a plane (a plane contact, the paper's Fig. 7b) only when the whole edge
+// does: a planar curve that is no line lies in a plane only if its own plane is that one. The cone
+// tipped by a onto one point of its rim has a stretch of the rim within the tolerance of the slab
+// (about +-0.1 rad at a = 0.065, where samples of the rim lie 0.098 rad apart): that is a point
+// contact of the rim. It read eA0-PL-fB0 while three samples within eps of the face made a plane
+// contact. Standing on its base, the contact is the disc's plane contact.
+TEST(Analyse, ARimTippedOntoAPlaneTouchesAtOnePoint) {
+  for (double a : {0.002, 0.02, 0.0654, 0.2})
+    expectCase({"cone_on_slab", pose6(0, 0, std::sin(a), 0, a, 0), -Vec3::UnitZ(), "{(eA0-P-fB0,1)}"});
+  expectCase({"cone_on_slab", pose6(0.5, -1, 0, 0, 0, 0.3), -Vec3::UnitZ(), "{(fA1-PL-fB0,1)}"});
+}
+
+// The rim of the dished cone (its base hollowed into a conical dish) is the one part of it in the
+// slab's plane when it stands upright: the plane contact of the edge itself, anywhere on the slab and
+// turned any way about z, also hanging over the slab's side. Tipped, one point of the rim touches.
+TEST(Analyse, ARimStandingInAPlaneIsAPlaneContactOfTheEdge) {
+  for (const Pose& p : {pose6(0, 0, 0, 0, 0, 0), pose6(0.3, 0.2, 0, 0, 0, 0.7), pose6(4.5, 0, 0, 0, 0, 0)})
+    expectCase({"dished_cone_on_slab", p, -Vec3::UnitZ(), "{(eA0-PL-fB0,1)}"});
+  for (double a : {0.002, 0.05})
+    expectCase({"dished_cone_on_slab", pose6(0, 0, std::sin(a), 0, a, 0), -Vec3::UnitZ(), "{(eA0-P-fB0,1)}"});
+}
+
 TEST(Analyse, CubeVertexOnAPlaneIsAPointContact) {
   // The diagonal (-1,-1,-1) turned to point straight down: vertex vA4 at (-.5,-.5,-.5) touches.
   const Vec3 axis = Vec3(1, -1, 0).normalized();
