@@ -82,10 +82,13 @@ TEST_F(CfCurveTest, TheCurveRunsDownToTheCornerAndUpToTheNotchTop) {
 }
 
 // The tipped state, a 1-DOF state with three PCs: the disc fA1 flat on fB2, A turned in that plane so
-// that its edge eA1 lies on fB1 and its vertex vA1 touches fB3. Lowering A turns it back until its arc
-// eA5 comes down on fB3: that CF is where the curve ends, and the change of the vertex contact to the
-// arc's is found there, by a motion along the curve. Every hypothesis is checked with a bounded number
-// of analyse() calls (the curve is shared, not searched again per hypothesis).
+// that its edge eA1 lies on fB1 and its vertex vA1 touches fB3. Lowering A turns it back about vA1
+// until A lies in the notch. The arc eA5, which ends at vA1, comes down on fB3 tangentially there, so
+// the vertex stays A's only contact with fB3 until A comes down flat: the curve ends where more of A
+// touches B, eA1 still on fB1 and fA1 on fB2. (It ended early, at {(eA1-L-fB1,1),(eA5-PL-fB3,1),
+// (fA1-PL-fB2,1)}, while a stretch of the arc within eps of fB3 beside vA1 read as the arc lying in
+// fB3.) Every hypothesis is checked with a bounded number of analyse() calls (the curve is shared,
+// not searched again per hypothesis).
 TEST_F(CfCurveTest, ATippedStateChangesWhereItsCurveEnds) {
   const ContactFormation tipped = cf("{(eA1-L-fB1,1),(fA1-PL-fB2,1),(vA1-P-fB3,1)}");
   const RealiseResult r = realise(*model_, tipped, poseFromVector({0, 0, 0.251873, 0.099162, 0.099162, -1.568521}));
@@ -99,22 +102,27 @@ TEST_F(CfCurveTest, ATippedStateChangesWhereItsCurveEnds) {
   TransitionSettings settings;
   settings.step = stepSizeFor(*model_, GenerationParameters{});
   const CfCurve curve = traceCfCurve(*model_, from, settings);
-  const ContactFormation arcDown = cf("{(eA1-L-fB1,1),(eA5-PL-fB3,1),(fA1-PL-fB2,1)}");
-  bool endsThere = false;
-  for (const CurveBranch& b : curve.branches) endsThere |= b.beyond && b.beyond->analysis.cf == arcDown;
-  EXPECT_TRUE(endsThere) << curve.branches[0].end << "; " << curve.branches[1].end;
+  const ContactFormation arcTouchingFB3 = cf("{(eA1-L-fB1,1),(eA5-PL-fB3,1),(fA1-PL-fB2,1)}");
+  const PrincipalContact edgeOnFB1 = cf("{(eA1-L-fB1,1)}").entries()[0].first;
+  const PrincipalContact discOnFB2 = cf("{(fA1-PL-fB2,1)}").entries()[0].first;
+  bool endsWhereMoreTouches = false;
+  for (const CurveBranch& b : curve.branches) {
+    if (!b.beyond) continue;
+    const ContactFormation& end = b.beyond->analysis.cf;
+    EXPECT_NE(end, arcTouchingFB3);
+    EXPECT_FALSE(b.beyond->analysis.penetration);
+    endsWhereMoreTouches |= end.card() > tipped.card() && end.contains(edgeOnFB1) && end.contains(discOnFB2);
+  }
+  EXPECT_TRUE(endsWhereMoreTouches) << curve.branches[0].end << "; " << curve.branches[1].end;
   int tried = 0;
   for (const Hypothesis& h : hypothesiseLN(tipped, scene_->a, scene_->b)) {
-    if (h.removal || (tried++ % 120 != 0 && !(h.cf == arcDown))) continue;
+    if (h.removal || tried++ % 120 != 0) continue;
     const std::uint64_t before = model_->analyseCalls.load();
     const TransitionResult t = findTransition(*model_, from, h, settings, &curve);
     EXPECT_LT(model_->analyseCalls.load() - before, 400u) << h.cf.text(scene_->a, scene_->b);
-    if (!(h.cf == arcDown)) continue;
-    ASSERT_TRUE(t.feasible) << t.whyNot;
-    EXPECT_GE(t.motion.size(), 3u);  // C_i, along the curve, the new contact
-    const Analysis end = analyse(*model_, t.reached);
-    EXPECT_FALSE(end.penetration);
-    EXPECT_EQ(end.cf, arcDown);
+    if (t.feasible) {
+      EXPECT_EQ(analyse(*model_, t.reached).cf, h.cf);
+    }
   }
 }
 
