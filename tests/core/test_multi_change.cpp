@@ -60,7 +60,10 @@ TEST_F(MultiChangeTest, TheSeedTipsOffTwoFacesAtOnceByAPivot) {
   EXPECT_EQ(h.changedFrom.size(), 2u);
   const TransitionResult t = findTransition(*model_, seed, h, settings(false));
   expectReaches(t, tipped);
-  EXPECT_EQ(t.search, "pivot");
+  // A turn: one at the seed itself ("here") since a planar curved edge is a plane contact only when
+  // it lies wholly in the plane (2026-12-17); before, the pivot search found it.
+  EXPECT_TRUE(t.search == "here" || t.search == "pivot") << t.search;
+  EXPECT_NE(t.kind.find("rotation"), std::string::npos) << t.kind;
 }
 
 TEST_F(MultiChangeTest, FromTwoDofFiniteMotionsAreSearchedOnlyWhenAsked) {
