@@ -93,6 +93,36 @@ StepOutcome tryPossibleStepMotions(const TraceProblem& pb, const TracePoint& p, 
   return out;
 }
 
+// Where CF_h turns a plane contact of CF_i into a point or line contact of the same elements (a rim
+// lying in a plane, tipped onto one point of it), CF_h's conditions hold here already, so realise
+// stays put and analyse finds CF_i again. Start tipped by an angular step about the region's outline
+// at some of its points (the tangent there), the rest of the region rising off B.
+RealiseResult realiseTipped(const TraceProblem& pb, const TracePoint& p, const RealiseOptions& opt) {
+  RealiseResult r;
+  for (const ContactRegion& reg : p.analysis.regions) {
+    if (reg.pc.type != ContactType::Plane || reg.points.size() < 3) continue;
+    bool typeChange = false;
+    for (const auto& [pc, count] : pb.target.entries())
+      typeChange |= pc.a == reg.pc.a && pc.b == reg.pc.b && pc.type != ContactType::Plane;
+    if (!typeChange) continue;
+    Vec3 centre = Vec3::Zero();
+    for (const Vec3& q : reg.points) centre += q;
+    centre /= double(reg.points.size());
+    for (size_t k = 0; k < 4; ++k) {
+      const Vec3 q = reg.points[k * reg.points.size() / 4], radial = q - centre;
+      const Vec3 axis = reg.normal.cross(radial);
+      if (axis.norm() < 1e-9 * pb.model->lengthScale()) continue;
+      // Turning about the axis through q by +angle lifts the centre along the normal (B's, towards A).
+      Twist tip;
+      tip.rotation = pb.step.angular * axis.normalized();
+      tip.pivot = q;
+      r = realise(*pb.model, pb.target, applyTwist(p.pose, tip), opt);
+      if (r.ok) return r;
+    }
+  }
+  return r;
+}
+
 bool changeHere(const TraceProblem& pb, TracePoint& p, std::vector<Pose>& path) {
   if (pb.target == pb.keep || pb.cancelled()) return false;
   RealiseOptions opt;
@@ -111,6 +141,10 @@ bool changeHere(const TraceProblem& pb, TracePoint& p, std::vector<Pose>& path) 
       r = realise(*pb.model, pb.target, start, opt);
       if (r.ok) break;
     }
+  }
+  if (!r.ok && r.analysis.cf == pb.keep) {
+    const RealiseResult tipped = realiseTipped(pb, p, opt);
+    if (tipped.ok) r = tipped;
   }
   if (!r.ok || stepDistance(p.pose, r.pose, pb.step) > 2.0) return false;
   p = {r.pose, r.analysis};

@@ -5,9 +5,11 @@
 // the post, so every function of the tracer has a closed-form situation to be checked against.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "contact/analyse.h"
+#include "contact/realise.h"
 #include "motion/obstacle_tracing.h"
 #include "test_helpers.h"
 
@@ -219,6 +221,34 @@ TEST_F(ObstacleTracing, AChangeOntoTheFaceAnEdgeBoundsLandsInsideTheFace) {
   EXPECT_FALSE(analyse(*model_, p.pose).penetration);
   ASSERT_EQ(path.size(), 1u);
   EXPECT_LE(stepDistance(onEdge, path.back(), pb.step), 2.0);
+}
+
+
+// The dished cone's rim lying in the slab's plane (its base is hollow, so the rim alone touches): a
+// plane contact of the edge, 3 DOF like a disc lying flat. Tipping it onto one point of the rim keeps
+// the same elements in contact with another type, so the point contact's conditions hold already where
+// it lies: realise alone stays put and reads the plane contact again. The change is the tip, one
+// angular step about the rim's tangent at a point of it.
+TEST(ChangeHereOnTheDishedCone, ARimLyingInAPlaneTipsOntoOnePointOfIt) {
+  const Scene s = test::loadSample("dished_cone_on_slab");
+  const ContactModel m(s.a, s.b, s.tolerance);
+  const Pose flat = Pose::Identity();
+  TracePoint p{flat, analyse(m, flat)};
+  ASSERT_EQ(p.analysis.cf.text(s.a, s.b), "{(eA0-PL-fB0,1)}");
+  EXPECT_EQ(manifoldDof(m, p.analysis.cf, flat, &p.analysis), 3);
+  TraceProblem pb;
+  pb.model = &m;
+  pb.keep = p.analysis.cf;
+  pb.target = parseContactFormation("{(eA0-P-fB0,1)}", s.a, s.b);
+  pb.step = stepSizeFor(m, GenerationParameters{});
+  std::vector<Pose> path;
+  ASSERT_TRUE(changeHere(pb, p, path));
+  EXPECT_EQ(p.analysis.cf, pb.target);
+  EXPECT_FALSE(p.analysis.penetration);
+  const double tilt = std::acos(std::clamp((p.pose.linear() * Vec3::UnitZ()).z(), -1.0, 1.0));
+  EXPECT_GT(tilt, 0.5 * pb.step.angular);
+  EXPECT_LT(tilt, 1.5 * pb.step.angular);
+  EXPECT_EQ(manifoldDof(m, p.analysis.cf, p.pose, &p.analysis), 5);
 }
 
 }  // namespace
