@@ -135,7 +135,7 @@ TEST(Analyse, TangentRimsTouchAtTheirCommonPoint) {
 // The same normal search must leave edges' ends to their vertices: on a motion of Example 3's graph A's
 // arc eA4 ends at vA2 on the notch face fB1, right beside B's vertex vB3 where the rim eB3 ends, the
 // two arcs nearly parallel there. That is the vertex contact vA2-P-fB1 (with the plane contact), not
-// eA4-P-eB3 (the pose is arc 167-339's 7th of docs/results/example3.partial.graph.json).
+// eA4-P-eB3 (the pose was arc 167-339's 7th in an earlier docs/results/example3.partial.graph.json).
 TEST(Analyse, AnEdgeTouchAtAnEdgesEndIsTheVertexContact) {
   const Scene s = test::loadSample("example3");
   const ContactModel model(s.a, s.b, s.tolerance);
