@@ -97,7 +97,7 @@ StepOutcome tryPossibleStepMotions(const TraceProblem& pb, const TracePoint& p, 
 // lying in a plane, tipped onto one point of it), CF_h's conditions hold here already, so realise
 // stays put and analyse finds CF_i again. Start tipped by an angular step about the region's outline
 // at some of its points (the tangent there), the rest of the region rising off B.
-RealiseResult realiseTipped(const TraceProblem& pb, const TracePoint& p, const RealiseOptions& opt) {
+static RealiseResult realiseTipped(const TraceProblem& pb, const TracePoint& p, const RealiseOptions& opt) {
   RealiseResult r;
   for (const ContactRegion& reg : p.analysis.regions) {
     if (reg.pc.type != ContactType::Plane || reg.points.size() < 3) continue;
