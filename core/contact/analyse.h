@@ -22,6 +22,12 @@ struct ContactRegion {
   // Where on the elements (feature parameters), for compliant motions: patch / edge piece and x.
   int featureA = -1, featureB = -1;
   std::array<double, 2> xa{}, xb{};
+  // The mean of the points (B frame); zero when there are none.
+  Vec3 centre() const {
+    Vec3 c = Vec3::Zero();
+    for (const Vec3& p : points) c += p;
+    return points.empty() ? c : Vec3(c / double(points.size()));
+  }
 };
 
 struct Analysis {

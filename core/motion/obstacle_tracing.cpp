@@ -105,9 +105,7 @@ static RealiseResult realiseTipped(const TraceProblem& pb, const TracePoint& p, 
     for (const auto& [pc, count] : pb.target.entries())
       typeChange |= pc.a == reg.pc.a && pc.b == reg.pc.b && pc.type != ContactType::Plane;
     if (!typeChange) continue;
-    Vec3 centre = Vec3::Zero();
-    for (const Vec3& q : reg.points) centre += q;
-    centre /= double(reg.points.size());
+    const Vec3 centre = reg.centre();
     for (size_t k = 0; k < 4; ++k) {
       const Vec3 q = reg.points[k * reg.points.size() / 4], radial = q - centre;
       const Vec3 axis = reg.normal.cross(radial);

@@ -15,9 +15,7 @@ Vec3 centroid(const Analysis& a, const Vec3& fallback) {
   int n = 0;
   for (const ContactRegion& r : a.regions) {
     if (r.points.empty()) continue;
-    Vec3 c = Vec3::Zero();
-    for (const Vec3& p : r.points) c += p;
-    sum += c / double(r.points.size());  // each region counts once, however many outline points it has
+    sum += r.centre();  // each region counts once, however many outline points it has
     ++n;
   }
   return n ? Vec3(sum / n) : fallback;

@@ -158,9 +158,7 @@ bool pivotChange(const ContactModel& m, const TraceProblem& pb, const GraphState
   for (const ContactRegion& r : from.regions)
     if (r.pc == f) reg = &r;
   if (!reg || reg->points.empty()) return false;
-  Vec3 centre = Vec3::Zero();
-  for (const Vec3& q : reg->points) centre += q;
-  centre /= double(reg->points.size());
+  const Vec3 centre = reg->centre();
   const Vec3 n = reg->normal.normalized();
   const bool aSide = !(t.a == f.a);
   const Vec3 pivot = nearestPointOf(m, aSide, aSide ? t.a : t.b, from.pose, centre);
