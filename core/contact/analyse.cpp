@@ -442,26 +442,28 @@ struct Analyser {
     return convexOutline(inside, c.sol.normal);
   }
 
-  // Samples along a planar curved edge (B frame), each piece from end to end; a closed edge of one
-  // piece ends where it starts, so that point once.
-  static std::vector<Vec3> edgeSamples(const Feature& fe) {
-    std::vector<Vec3> pts;
+  // Visits samples along a planar curved edge (B frame), each piece from end to end, until visit
+  // returns false; a closed edge of one piece ends where it starts, so that point once. False when
+  // stopped early.
+  template <class Visit>
+  static bool forEachEdgeSample(const Feature& fe, Visit visit) {
     const Edge& edge = fe.object().edges[fe.element().index];
     for (int k = 0; k < int(edge.pieces.size()); ++k) {
       const Feature piece = Feature::edgePiece(fe.object(), fe.element().index, k, fe.pose());
       const int last = edge.closed && edge.pieces.size() == 1 ? 63 : 64;
       for (int i = 0; i <= last; ++i) {
         const double t = piece.range(0).lo + piece.range(0).length() * i / 64;
-        pts.push_back(piece.point(&t));
+        if (!visit(piece.point(&t))) return false;
       }
     }
-    return pts;
+    return true;
   }
 
   // The points of a planar curved edge of one object on the planar face of the other, when the whole
   // edge lies in the face's plane (the paper's Fig. 7b); none otherwise. A planar curve that is no
   // line lies in a plane only if its own plane is that plane: tipped ever so little, it touches at
-  // one point (a point contact), even where a stretch of it stays within eps of the plane.
+  // one point (a point contact), even where a stretch of it stays within eps of the plane. The first
+  // sample off the plane ends the walk (the usual case: an edge touching at a point).
   std::vector<Vec3> edgeInPlane(const Candidate& c) const {
     const bool edgeOfA = c.fa.element().kind == ElementKind::Edge;
     const Feature& fe = edgeOfA ? c.fa : c.fb;
@@ -469,10 +471,12 @@ struct Analyser {
     const Vec3 n = ff.faceNormal(edgeOfA ? c.sol.xb.data() : c.sol.xa.data());
     const Vec3 p = edgeOfA ? c.sol.pb : c.sol.pa;
     std::vector<Vec3> on;
-    for (const Vec3& q : edgeSamples(fe)) {
-      if (std::abs((q - p).dot(n)) > eps) return {};
+    const bool inPlane = forEachEdgeSample(fe, [&](const Vec3& q) {
+      if (std::abs((q - p).dot(n)) > eps) return false;
       if (onElement(!edgeOfA, ff.element(), q, eps)) on.push_back(q);
-    }
+      return true;
+    });
+    if (!inPlane) on.clear();
     return on;
   }
 
