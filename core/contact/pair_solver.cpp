@@ -223,6 +223,84 @@ double levenbergMarquardt(const Problem& P, VecX& x, int iterations, double tolF
   return std::sqrt(cost);
 }
 
+// The foot of q on face f (closest point), from y: Gauss-Newton inside the face's box.
+void footOnFace(const Feature& f, const Vec3& q, double* y) {
+  double dist = (f.eval(y, false).p - q).norm();
+  for (int it = 0; it < 12; ++it) {
+    const FeatureEval e = f.eval(y, false);
+    Eigen::Matrix<double, 3, 2> J;
+    J.col(0) = e.d[0], J.col(1) = e.d[1];
+    const Eigen::Matrix2d H = J.transpose() * J + 1e-14 * Eigen::Matrix2d::Identity();
+    const Eigen::Vector2d step = H.ldlt().solve(J.transpose() * (e.p - q));
+    double yn[2] = {y[0] - step[0], y[1] - step[1]};
+    f.clamp(yn);
+    const double dn = (f.eval(yn, false).p - q).norm();
+    if (!(dn < dist)) return;
+    const bool done = step.norm() < 1e-14 * (1 + std::abs(y[0]) + std::abs(y[1]));
+    y[0] = yn[0], y[1] = yn[1], dist = dn;
+    if (done) return;
+  }
+}
+
+// Phase 3, for a pair with a face that phase 2 left unconverged: the face's parameters eliminated,
+// set to the foot of the other element's point, and the other element's parameters solved for alone.
+// Why: where the gap barely changes along the other element (a rim tipped by a milliradian onto a
+// plane), the joint step moves the foot along a straight line while the true foot moves on a curve;
+// its error outweighs the tiny gain in the tangency condition, so every step is refused and the
+// solver stalls (the rim read as no contact). With the foot re-projected the step is a Newton step
+// on the tangency condition alone. Returns the residual norm; x is changed only when it is lower.
+double eliminatedFaceSolve(const Problem& P, VecX& x, int iterations, double tolF) {
+  const bool faceIsB = P.db == 2;
+  const Feature& face = faceIsB ? P.b : P.a;
+  const Feature& other = faceIsB ? P.a : P.b;
+  const int offFace = faceIsB ? P.da : 0, offFree = faceIsB ? 0 : P.da, nf = other.dim();
+  if (nf == 0) return P.residual(x).norm();
+  auto withFoot = [&](VecX y) {
+    double yo[2] = {0, 0}, yf[2] = {y[offFace], y[offFace + 1]};
+    for (int k = 0; k < nf; ++k) yo[k] = y[offFree + k];
+    other.clamp(yo);
+    for (int k = 0; k < nf; ++k) y[offFree + k] = yo[k];
+    footOnFace(face, other.eval(yo, false).p, yf);
+    y[offFace] = yf[0], y[offFace + 1] = yf[1];
+    return y;
+  };
+  VecX y = withFoot(x);
+  VecX F = P.residual(y);
+  double cost = F.squaredNorm(), lambda = 1e-6;
+  for (int it = 0; it < iterations && std::sqrt(cost) >= tolF; ++it) {
+    MatX J(P.rows(), nf);
+    for (int k = 0; k < nf; ++k) {
+      const double h = 1e-7 * std::max(other.range(k).length(), 1e-9);
+      VecX yp = y, ym = y;
+      yp[offFree + k] += h, ym[offFree + k] -= h;
+      J.col(k) = (P.residual(withFoot(yp)) - P.residual(withFoot(ym))) / (2 * h);
+    }
+    const MatP H = J.transpose() * J;
+    const VecP g = J.transpose() * F;
+    bool improved = false;
+    for (int tries = 0; tries < 12 && !improved; ++tries) {
+      MatP A = H;
+      for (int k = 0; k < nf; ++k) A(k, k) += lambda * (H(k, k) + 1e-12);
+      const VecP step = A.ldlt().solve(g);
+      VecX yn = y;
+      for (int k = 0; k < nf; ++k) yn[offFree + k] -= step[k];
+      yn = withFoot(yn);
+      const VecX Fn = P.residual(yn);
+      if (Fn.squaredNorm() < cost) {
+        y = yn, F = Fn, cost = Fn.squaredNorm();
+        lambda = std::max(lambda * 0.2, 1e-12);
+        improved = true;
+      } else {
+        lambda *= 10;
+      }
+    }
+    if (!improved) break;
+  }
+  const double before = P.residual(x).norm();
+  if (std::sqrt(cost) < before) x = y;
+  return std::min(std::sqrt(cost), before);
+}
+
 }  // namespace
 
 PairJacobians pairJacobians(const Feature& a, const Feature& b, const double* xa, const double* xb, bool distanceOnly) {
@@ -290,6 +368,10 @@ PairSolution solvePair(const Feature& a, const Feature& b, const double* xa0, co
         if (c2 < cost) cost = c2, x = *start;
       }
     }
+    // Only a near-miss stalls there (a residual of 1e-4 for a rim tipped by 1e-3); a large one is a
+    // pair whose solution lies on a boundary, for which the extra phase only costs time.
+    const bool stalled = cost >= 1e-6 * std::max(1.0, L) && cost < 1e-3 * std::max(1.0, L);
+    if (stalled && (P.da == 2 || P.db == 2)) cost = eliminatedFaceSolve(P, x, 40, tolF);
   }
   cost = cost * cost;
   // Near a pole the parametrisation converges slowly; 1e-6 of the size is far inside any tolerance.

@@ -62,9 +62,11 @@ TEST(Analyse, CubeEdgeOnAPlaneIsALineContact) {
 // tipped by a onto one point of its rim has a stretch of the rim within the tolerance of the slab
 // (about +-0.1 rad at a = 0.065, where samples of the rim lie 0.098 rad apart): that is a point
 // contact of the rim. It read eA0-PL-fB0 while three samples within eps of the face made a plane
-// contact. Standing on its base, the contact is the disc's plane contact.
+// contact. Standing on its base, the contact is the disc's plane contact. Tipped by less than about
+// 0.0012 rad it read as no contact: the gap changes so little along the rim that the rim-plane solve
+// stalled short of the lowest point (the pair solver's eliminated-face phase is for that).
 TEST(Analyse, ARimTippedOntoAPlaneTouchesAtOnePoint) {
-  for (double a : {0.002, 0.02, 0.0654, 0.2})
+  for (double a : {0.0003, 0.0006, 0.001, 0.002, 0.02, 0.0654, 0.2})
     expectCase({"cone_on_slab", pose6(0, 0, std::sin(a), 0, a, 0), -Vec3::UnitZ(), "{(eA0-P-fB0,1)}"});
   expectCase({"cone_on_slab", pose6(0.5, -1, 0, 0, 0, 0.3), -Vec3::UnitZ(), "{(fA1-PL-fB0,1)}"});
 }
@@ -75,7 +77,7 @@ TEST(Analyse, ARimTippedOntoAPlaneTouchesAtOnePoint) {
 TEST(Analyse, ARimStandingInAPlaneIsAPlaneContactOfTheEdge) {
   for (const Pose& p : {pose6(0, 0, 0, 0, 0, 0), pose6(0.3, 0.2, 0, 0, 0, 0.7), pose6(4.5, 0, 0, 0, 0, 0)})
     expectCase({"dished_cone_on_slab", p, -Vec3::UnitZ(), "{(eA0-PL-fB0,1)}"});
-  for (double a : {0.002, 0.05})
+  for (double a : {0.0005, 0.002, 0.05})
     expectCase({"dished_cone_on_slab", pose6(0, 0, std::sin(a), 0, a, 0), -Vec3::UnitZ(), "{(eA0-P-fB0,1)}"});
 }
 
