@@ -561,6 +561,93 @@ struct Analyser {
     return true;
   }
 
+  // A planar face of A lying within eps of a planar face of B wherever the two overlap, though tilted
+  // too much for their pair solve (which needs the normals opposite to 1e-6): its edges or vertices
+  // then read as their own contacts (a cube tipped by 5e-5 read as two opposite edges' line contacts,
+  // the cone's base disc as its rim's plane contact), while the region of contact, all of it within
+  // eps, is the face's (Def. 3.1; the same tolerance that makes an edge's line contact of a face
+  // tilted along it). Such a pair of faces becomes one plane-contact candidate; the edges' and
+  // vertices' regions inside it are absorbed by it as at an exact plane contact.
+  void addFacesWithinEps(std::vector<Candidate>& typed) const {
+    std::set<std::pair<int, int>> tried;
+    for (size_t i = 0; i < typed.size(); ++i) {
+      const Candidate& c = typed[i];
+      for (int fa : planarFacesHolding(m.a(), c.fa.element()))
+        for (int fb : planarFacesHolding(m.b(), c.fb.element())) {
+          if (!tried.insert({fa, fb}).second || hasPlaneRegion(typed, fa, fb)) continue;
+          // One point contact alone is no sign of a face within eps: it takes a line or a second one.
+          if (c.regionDim == 0 && countTouching(typed, fa, fb) < 2) continue;
+          Candidate face;
+          if (facesWithinEps(fa, fb, face)) typed.push_back(face);
+        }
+    }
+  }
+
+  std::vector<int> planarFacesHolding(const Object& o, const ElementRef& e) const {
+    std::vector<int> out;
+    for (int f = 0; f < int(o.faces.size()); ++f)
+      if (o.faces[f].planar && related(o, {ElementKind::Face, f}, e)) out.push_back(f);
+    return out;
+  }
+
+  static bool hasPlaneRegion(const std::vector<Candidate>& typed, int fa, int fb) {
+    for (const Candidate& t : typed)
+      if (t.regionDim == 2 && t.fa.element() == ElementRef{ElementKind::Face, fa} && t.fb.element() == ElementRef{ElementKind::Face, fb})
+        return true;
+    return false;
+  }
+
+  int countTouching(const std::vector<Candidate>& typed, int fa, int fb) const {
+    int n = 0;
+    for (const Candidate& t : typed)
+      n += related(m.a(), {ElementKind::Face, fa}, t.fa.element()) && related(m.b(), {ElementKind::Face, fb}, t.fb.element());
+    return n;
+  }
+
+  // True, with the plane-contact candidate, when every sample of each face whose foot on the other's
+  // plane lies on the other face is within eps of that plane, and the overlap has area. The first
+  // sample found farther ends the test: a face tilted by more than a hair rejects at once.
+  bool facesWithinEps(int fa, int fb, Candidate& out) const {
+    const Face& FA = m.a().faces[size_t(fa)];
+    const Face& FB = m.b().faces[size_t(fb)];
+    const Vec3 nA = pose.linear() * FA.planeNormal, nB = FB.planeNormal;
+    if (nA.dot(nB) > -0.5) return false;
+    const double offA = FA.planeOffset + nA.dot(pose.translation()), offB = FB.planeOffset;
+    // Samples of one face (B frame) over the other face but farther than eps from its plane?
+    auto farOver = [&](bool samplesOfA) {
+      const int own = samplesOfA ? fa : fb;
+      const Vec3& n = samplesOfA ? nB : nA;
+      const double off = samplesOfA ? offB : offA;
+      const ElementRef other{ElementKind::Face, samplesOfA ? fb : fa};
+      for (const SurfaceSample& smp : m.samples(samplesOfA)) {
+        if ((samplesOfA ? m.a() : m.b()).patchFace[smp.patch] != own) continue;
+        const Vec3 q = samplesOfA ? Vec3(pose * smp.p) : smp.p;
+        const double d = n.dot(q) - off;
+        if (std::abs(d) <= eps) continue;
+        if (onElement(!samplesOfA, other, q - d * n, eps)) return true;
+      }
+      return false;
+    };
+    if (farOver(true) || farOver(false)) return false;
+    const int patchA = FA.patches.front(), patchB = FB.patches.front();
+    out = Candidate{Feature::face(m.a(), patchA, pose), Feature::face(m.b(), patchB, Pose::Identity()), {}, ContactType::Plane, false, {}, 2, false};
+    out.sol.normal = nB;
+    const std::vector<Vec3> outline = planeOverlap(out);
+    if (outline.size() < 3 || area(outline, nB) < 1e-6 * L * L) return false;
+    out.points = outline;
+    // The region's centre on each face: its parameters and points, and the gap there.
+    Vec3 centre = Vec3::Zero();
+    for (const Vec3& q : outline) centre += q;
+    centre /= double(outline.size());
+    const Projection onA = projectToFace(m.a(), fa, inv * centre), onB = projectToFace(m.b(), fb, centre);
+    if (onA.patch >= 0) out.fa = Feature::face(m.a(), onA.patch, pose), out.sol.xa = {onA.uv.x(), onA.uv.y()};
+    if (onB.patch >= 0) out.fb = Feature::face(m.b(), onB.patch, Pose::Identity()), out.sol.xb = {onB.uv.x(), onB.uv.y()};
+    out.sol.pa = pose * onA.foot, out.sol.pb = onB.foot;
+    out.sol.gap = (out.sol.pa - out.sol.pb).dot(nB);
+    out.sol.converged = out.sol.inside = true;
+    return true;
+  }
+
   // Is point q (B frame) within region r (its kind of set)?
   bool withinRegion(const Candidate& r, const Vec3& q) const {
     const double tol = std::max(10 * eps, 1e-6 * L);
@@ -652,6 +739,7 @@ struct Analyser {
           known = true;
       if (!known && classify(c)) typed.push_back(c);
     }
+    addFacesWithinEps(typed);
     // Larger regions first. A line or plane region belongs to the largest elements holding all of it;
     // a point to the smallest (Def. 3.1: a point on an edge belongs to the edge, not to its faces).
     std::stable_sort(typed.begin(), typed.end(), [](const Candidate& x, const Candidate& y) {

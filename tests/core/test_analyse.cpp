@@ -81,6 +81,31 @@ TEST(Analyse, ARimStandingInAPlaneIsAPlaneContactOfTheEdge) {
     expectCase({"dished_cone_on_slab", pose6(0, 0, std::sin(a), 0, a, 0), -Vec3::UnitZ(), "{(eA0-P-fB0,1)}"});
 }
 
+// A planar face tilted so little that all of it stays within eps of the plane it rests on is that
+// face's plane contact, as one tilted along an edge within eps is the edge's line contact. Before,
+// its edges read as their own contacts (the cube's two opposite edges' line contacts, the cone's
+// rim's plane contact), since the face pair's solve needs the normals opposite to 1e-6. Tilted so
+// that its far side is 2 eps up, the lowest edge (or rim point) alone touches.
+TEST(Analyse, AFaceTiltedWithinTheToleranceIsAPlaneContact) {
+  for (const char* sample : {"cube_on_slab", "cone_on_slab"}) {
+    const Scene s = test::loadSample(sample);
+    const ContactModel model(s.a, s.b, s.tolerance);
+    const bool cube = std::string(sample) == "cube_on_slab";
+    const double across = cube ? 1 : 2;  // the face's extent along the tilt
+    // The cube's lowest edge (x = 0.5 of its bottom face) or the cone's rim point at x = 1 on the slab.
+    auto tilted = [&](double a) {
+      return cube ? pose6(0, 0, 0.5 * std::cos(a) + 0.5 * std::sin(a), 0, a, 0) : pose6(0, 0, std::sin(a), 0, a, 0);
+    };
+    for (double rise : {0.2, 0.6}) {
+      const Analysis an = analyse(model, tilted(rise * model.epsilon() / across));
+      EXPECT_FALSE(an.penetration) << sample;
+      EXPECT_EQ(an.cf.text(s.a, s.b), "{(fA1-PL-fB0,1)}") << sample << " far side " << rise << " eps up";
+    }
+    const Analysis an = analyse(model, tilted(2 * model.epsilon() / across));
+    EXPECT_EQ(an.cf.text(s.a, s.b), cube ? "{(eA5-L-fB0,1)}" : "{(eA0-P-fB0,1)}") << sample;
+  }
+}
+
 TEST(Analyse, CubeVertexOnAPlaneIsAPointContact) {
   // The diagonal (-1,-1,-1) turned to point straight down: vertex vA4 at (-.5,-.5,-.5) touches.
   const Vec3 axis = Vec3(1, -1, 0).normalized();

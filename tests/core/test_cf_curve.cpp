@@ -84,11 +84,13 @@ TEST_F(CfCurveTest, TheCurveRunsDownToTheCornerAndUpToTheNotchTop) {
 // The tipped state, a 1-DOF state with three PCs: the disc fA1 flat on fB2, A turned in that plane so
 // that its edge eA1 lies on fB1 and its vertex vA1 touches fB3. Lowering A turns it back about vA1
 // until A lies in the notch. The arc eA5, which ends at vA1, comes down on fB3 tangentially there, so
-// the vertex stays A's only contact with fB3 until A comes down flat: the curve ends where more of A
-// touches B, eA1 still on fB1 and fA1 on fB2. (It ended early, at {(eA1-L-fB1,1),(eA5-PL-fB3,1),
-// (fA1-PL-fB2,1)}, while a stretch of the arc within eps of fB3 beside vA1 read as the arc lying in
-// fB3.) Every hypothesis is checked with a bounded number of analyse() calls (the curve is shared,
-// not searched again per hypothesis).
+// the vertex stays A's only contact with fB3 until A comes down flat: the curve ends at the seed, A
+// lying in the notch. (It ended early, at {(eA1-L-fB1,1),(eA5-PL-fB3,1),(fA1-PL-fB2,1)}, while a
+// stretch of the arc within eps of fB3 beside vA1 read as the arc lying in fB3. Then, until a face
+// within eps of a plane read as that face's contact, it ended at a reading of A almost down: more
+// PCs, eA1 still on fB1 among them, where A's faces had not quite come flat.) Every hypothesis is
+// checked with a bounded number of analyse() calls (the curve is shared, not searched again per
+// hypothesis).
 TEST_F(CfCurveTest, ATippedStateChangesWhereItsCurveEnds) {
   const ContactFormation tipped = cf("{(eA1-L-fB1,1),(fA1-PL-fB2,1),(vA1-P-fB3,1)}");
   const RealiseResult r = realise(*model_, tipped, poseFromVector({0, 0, 0.251873, 0.099162, 0.099162, -1.568521}));
@@ -103,17 +105,15 @@ TEST_F(CfCurveTest, ATippedStateChangesWhereItsCurveEnds) {
   settings.step = stepSizeFor(*model_, GenerationParameters{});
   const CfCurve curve = traceCfCurve(*model_, from, settings);
   const ContactFormation arcTouchingFB3 = cf("{(eA1-L-fB1,1),(eA5-PL-fB3,1),(fA1-PL-fB2,1)}");
-  const PrincipalContact edgeOnFB1 = cf("{(eA1-L-fB1,1)}").entries()[0].first;
-  const PrincipalContact discOnFB2 = cf("{(fA1-PL-fB2,1)}").entries()[0].first;
-  bool endsWhereMoreTouches = false;
+  bool endsAtTheSeed = false;
   for (const CurveBranch& b : curve.branches) {
     if (!b.beyond) continue;
     const ContactFormation& end = b.beyond->analysis.cf;
     EXPECT_NE(end, arcTouchingFB3);
     EXPECT_FALSE(b.beyond->analysis.penetration);
-    endsWhereMoreTouches |= end.card() > tipped.card() && end.contains(edgeOnFB1) && end.contains(discOnFB2);
+    endsAtTheSeed |= end == cf(scene_->seeds[0].cf);
   }
-  EXPECT_TRUE(endsWhereMoreTouches) << curve.branches[0].end << "; " << curve.branches[1].end;
+  EXPECT_TRUE(endsAtTheSeed) << curve.branches[0].end << "; " << curve.branches[1].end;
   int tried = 0;
   for (const Hypothesis& h : hypothesiseLN(tipped, scene_->a, scene_->b)) {
     if (h.removal || tried++ % 120 != 0) continue;
