@@ -1,6 +1,8 @@
 // catlas: the headless command line of Contact Atlas (batch use and tests).
 // Exit codes: 0 success, 1 a check failed (verify/audit), 2 bad input or usage.
 #include <algorithm>
+#include <atomic>
+#include <csignal>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
@@ -305,6 +307,16 @@ std::vector<catlas::SeedState> seedsFor(const catlas::Scene& s, const std::vecto
   return seeds;
 }
 
+// Ctrl-C or a kill (SIGINT, SIGTERM) during generate cancels the run like the time limit does: the
+// consistent partial graph is still written (--out), so hours of a long run are not lost and it can
+// be resumed. A second signal ends the process at once (the default action, restored by the first).
+std::atomic<bool>* gCancelOnSignal = nullptr;
+
+void cancelOnSignal(int sig) {
+  if (gCancelOnSignal) gCancelOnSignal->store(true);
+  std::signal(sig, SIG_DFL);
+}
+
 int generateCommand(std::vector<std::string> args) {
   const std::string out = takeOption(args, "--out"), graphml = takeOption(args, "--graphml"), dot = takeOption(args, "--dot");
   const std::vector<std::string> seedTexts = takeAll(args, "--seed");
@@ -341,6 +353,10 @@ int generateCommand(std::vector<std::string> args) {
       std::cerr << "  " << p.states << " states, " << p.queue << " queued, " << p.hypotheses << " hypotheses, " << p.elapsed << " s"
                 << (p.phase.empty() ? "" : "; " + p.phase) << "\n";
     };
+  static_assert(std::atomic<bool>::is_always_lock_free, "the signal handler stores to it");
+  gCancelOnSignal = &control.cancel;
+  std::signal(SIGINT, cancelOnSignal);
+  std::signal(SIGTERM, cancelOnSignal);
   // --time-limit: a watchdog cancels the run, which then returns its consistent partial graph.
   std::mutex doneMutex;
   std::condition_variable doneSignal;
@@ -368,7 +384,10 @@ int generateCommand(std::vector<std::string> args) {
     throw catlas::InputError({resumeFrom, 0, "graph", ""}, e.what());
   }
   stopWatchdog();
-  if (g.partial) std::cerr << "catlas: time limit reached; the graph is partial\n";
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  gCancelOnSignal = nullptr;
+  if (g.partial) std::cerr << "catlas: cancelled (time limit or signal); the graph is partial\n";
   std::cout << "states " << g.states.size() << ", arcs " << g.arcs.size() << ", hypothesized " << g.stats.hypothesized
             << ", analyse calls " << g.stats.analyseCalls << ", " << g.stats.seconds << " s\n";
   for (const auto& n : g.notes) std::cout << "note: " << n << "\n";
