@@ -50,7 +50,7 @@ constexpr const char* kUsage =
     "                            with a partial graph (a time-limited run's; its parameters);\n"
     "                            --drop-stale: drop its states and arcs verify would fail (an older\n"
     "                            build's reading) and expand again the nodes at both ends of each\n"
-    "                            dropped arc\n"
+    "                            dropped arc; Ctrl-C or SIGTERM stops the run as the time limit does\n"
     "  verify SCENE graph.json   re-analyse every state, replay every arc (exit 1 on any failure)\n"
     "  audit SCENE graph.json [--samples N] [--seed S]\n"
     "                            random contact configurations: list every CF the graph lacks\n";
