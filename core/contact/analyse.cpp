@@ -561,6 +561,108 @@ struct Analyser {
     return true;
   }
 
+  // A straight edge or a ruled face of one object lying within eps of a planar face of the other all
+  // along a line, though tilted too much for their pair solve (which needs the tangent in the plane
+  // to 1e-6): its ends read as their own point contacts. The cube's edge tipped by 5e-5 along its
+  // length read as its two end vertices, the cylinder's bottom line as its two rims' points. Two such
+  // point contacts of elements bounding one line element make the pair a line-contact candidate,
+  // followed as an exact line contact is (followLine); when the line holds both points, they are
+  // absorbed by it as at an exact line contact.
+  void addLinesWithinEps(std::vector<Candidate>& typed) const {
+    const size_t n = typed.size();
+    std::set<std::pair<ElementRef, ElementRef>> tried;
+    std::vector<Candidate> found;
+    for (size_t i = 0; i < n; ++i)
+      for (size_t j = i + 1; j < n; ++j) {
+        const Candidate& c1 = typed[i];
+        const Candidate& c2 = typed[j];
+        if (c1.regionDim != 0 || c2.regionDim != 0 || (c1.points[0] - c2.points[0]).norm() < 1e-3 * L) continue;
+        if (inOneLineRegion(typed, c1.points[0], c2.points[0])) continue;
+        for (int lineOnA = 0; lineOnA < 2; ++lineOnA) {
+          const Object& lo = lineOnA ? m.a() : m.b();
+          const Object& po = lineOnA ? m.b() : m.a();
+          const ElementRef l1 = lineOnA ? c1.fa.element() : c1.fb.element(), l2 = lineOnA ? c2.fa.element() : c2.fb.element();
+          const ElementRef p1 = lineOnA ? c1.fb.element() : c1.fa.element(), p2 = lineOnA ? c2.fb.element() : c2.fa.element();
+          for (const ElementRef& x : lineElementsHolding(lo, l1, l2))
+            for (int f : planarFacesHolding(po, p1))
+              if (related(po, {ElementKind::Face, f}, p2)) {
+                const ElementRef ea = lineOnA ? x : ElementRef{ElementKind::Face, f};
+                const ElementRef eb = lineOnA ? ElementRef{ElementKind::Face, f} : x;
+                if (!tried.insert({ea, eb}).second || hasRegion(typed, ea, eb)) continue;
+                Candidate line;
+                if (lineWithinEps(ea, eb, c1.points[0], c2.points[0], line)) found.push_back(line);
+              }
+        }
+      }
+    typed.insert(typed.end(), found.begin(), found.end());  // after the loops: c1, c2 refer into typed
+  }
+
+  // Both points already in one line region found: that line is the contact of the two.
+  bool inOneLineRegion(const std::vector<Candidate>& typed, const Vec3& q1, const Vec3& q2) const {
+    for (const Candidate& t : typed)
+      if (t.regionDim == 1 && withinRegion(t, q1) && withinRegion(t, q2)) return true;
+    return false;
+  }
+
+  // Straight edges and ruled (not planar) faces of o whose closure holds both elements.
+  std::vector<ElementRef> lineElementsHolding(const Object& o, const ElementRef& e1, const ElementRef& e2) const {
+    std::vector<ElementRef> out;
+    for (int k = 0; k < int(o.edges.size()); ++k)
+      if (o.edges[k].straight && related(o, {ElementKind::Edge, k}, e1) && related(o, {ElementKind::Edge, k}, e2))
+        out.push_back({ElementKind::Edge, k});
+    for (int f = 0; f < int(o.faces.size()); ++f)
+      if (o.faces[f].ruled && !o.faces[f].planar && related(o, {ElementKind::Face, f}, e1) && related(o, {ElementKind::Face, f}, e2))
+        out.push_back({ElementKind::Face, f});
+    return out;
+  }
+
+  static bool hasRegion(const std::vector<Candidate>& typed, const ElementRef& ea, const ElementRef& eb) {
+    for (const Candidate& t : typed)
+      if (t.regionDim > 0 && t.fa.element() == ea && t.fb.element() == eb) return true;
+    return false;
+  }
+
+  // The feature of element e (A's posed, B's as is) at its point nearest q (B frame), with its
+  // parameters; false when q is farther than eps from it.
+  bool featureAt(bool ofA, const ElementRef& e, const Vec3& q, Feature& f, std::array<double, 2>& x, Vec3& foot) const {
+    const Object& o = ofA ? m.a() : m.b();
+    const Pose& at = ofA ? pose : Pose::Identity();
+    const Projection pr = project(ofA, e, q);
+    if (pr.distance > eps) return false;
+    if (e.kind == ElementKind::Face) {
+      if (pr.patch < 0) return false;
+      f = Feature::face(o, pr.patch, at);
+    } else if (e.kind == ElementKind::Edge) {
+      if (pr.piece < 0) return false;
+      f = Feature::edgePiece(o, e.index, pr.piece, at);
+    } else {
+      return false;
+    }
+    x = {pr.uv.x(), pr.uv.y()};
+    foot = ofA ? Vec3(pose * pr.foot) : pr.foot;
+    return true;
+  }
+
+  // The line contact of ea and eb through the middle of q1 and q2, when there is one holding both.
+  bool lineWithinEps(const ElementRef& ea, const ElementRef& eb, const Vec3& q1, const Vec3& q2, Candidate& out) const {
+    const Vec3 mid = 0.5 * (q1 + q2);
+    Feature fa, fb;
+    PairSolution sol;
+    if (!featureAt(true, ea, mid, fa, sol.xa, sol.pa) || !featureAt(false, eb, mid, fb, sol.xb, sol.pb)) return false;
+    sol.normal = eb.kind == ElementKind::Face ? fb.faceNormal(sol.xb.data()) : Vec3(-fa.faceNormal(sol.xa.data()));
+    sol.gap = (sol.pa - sol.pb).dot(sol.normal);
+    sol.converged = sol.inside = true;
+    // A line on a bounding edge of either element is that edge's (Def. 3.1), whose own pair reads it:
+    // Example 2's straight edge eA1 along the wall fB1 is eA1-L-fB1, not a line of the faces beside it.
+    if (onBoundaryOf(ea, eb, sol)) return false;
+    out = Candidate{fa, fb, sol, ContactType::Line, false, {}, 1, false};
+    const Vec3 d = lineDirection(out);
+    Vec3 e0, e1;
+    if (d.isZero() || std::abs(d.dot((q2 - q1).normalized())) < 1 - 1e-6 || !followLine(out, d, e0, e1)) return false;
+    out.points = {e0, e1};
+    return withinRegion(out, q1) && withinRegion(out, q2);
+  }
+
   // A planar face of A lying within eps of a planar face of B wherever the two overlap, though tilted
   // too much for their pair solve (which needs the normals opposite to 1e-6): its edges or vertices
   // then read as their own contacts (a cube tipped by 5e-5 read as two opposite edges' line contacts,
@@ -570,7 +672,9 @@ struct Analyser {
   // vertices' regions inside it are absorbed by it as at an exact plane contact.
   void addFacesWithinEps(std::vector<Candidate>& typed) const {
     std::set<std::pair<int, int>> tried;
-    for (size_t i = 0; i < typed.size(); ++i) {
+    const size_t n = typed.size();
+    std::vector<Candidate> found;
+    for (size_t i = 0; i < n; ++i) {
       const Candidate& c = typed[i];
       for (int fa : planarFacesHolding(m.a(), c.fa.element()))
         for (int fb : planarFacesHolding(m.b(), c.fb.element())) {
@@ -578,9 +682,10 @@ struct Analyser {
           // One point contact alone is no sign of a face within eps: it takes a line or a second one.
           if (c.regionDim == 0 && countTouching(typed, fa, fb) < 2) continue;
           Candidate face;
-          if (facesWithinEps(fa, fb, face)) typed.push_back(face);
+          if (facesWithinEps(fa, fb, face)) found.push_back(face);
         }
     }
+    typed.insert(typed.end(), found.begin(), found.end());  // after the loop: c refers into typed
   }
 
   std::vector<int> planarFacesHolding(const Object& o, const ElementRef& e) const {
@@ -739,6 +844,7 @@ struct Analyser {
           known = true;
       if (!known && classify(c)) typed.push_back(c);
     }
+    addLinesWithinEps(typed);
     addFacesWithinEps(typed);
     // Larger regions first. A line or plane region belongs to the largest elements holding all of it;
     // a point to the smallest (Def. 3.1: a point on an edge belongs to the edge, not to its faces).

@@ -106,6 +106,36 @@ TEST(Analyse, AFaceTiltedWithinTheToleranceIsAPlaneContact) {
   }
 }
 
+// Likewise a straight edge or a ruled face's line tilted along its length so little that all of it
+// stays within eps of the plane: the line contact of the edge or face. Before, its two ends read as
+// their own point contacts (the cube's edge as its end vertices vA4 and vA5, the cylinder's bottom
+// line as a point of each rim). Tilted so that the far end is 2 eps up, the lower end alone touches.
+TEST(Analyse, ALineTiltedWithinTheToleranceIsALineContact) {
+  const Scene cubeScene = test::loadSample("cube_on_slab");
+  const ContactModel cube(cubeScene.a, cubeScene.b, cubeScene.tolerance);
+  // The cube's edge eA4 down (a quarter turn about x), tipped by b about y: vA5 at x = 0.5 lowest.
+  auto edgeDown = [](double b) {
+    Pose p = Pose::Identity();
+    p.linear() = (Eigen::AngleAxisd(b, Vec3::UnitY()) * Eigen::AngleAxisd(M_PI / 4, Vec3::UnitX())).toRotationMatrix();
+    p.translation() = Vec3(0, 0, 0.5 * std::sin(b) + std::sqrt(0.5) * std::cos(b));
+    return p;
+  };
+  const Scene cylScene = test::loadSample("cylinder_on_slab");
+  const ContactModel cyl(cylScene.a, cylScene.b, cylScene.tolerance);
+  // The cylinder (length 4 along x) tipped by a about y: its rim eA1 at x = 2 lowest.
+  auto tipped = [](double a) { return pose6(0, 0, 2 * std::sin(a) + std::cos(a), 0, a, 0); };
+  for (double rise : {0.3, 0.8}) {
+    const Analysis e = analyse(cube, edgeDown(rise * cube.epsilon()));
+    EXPECT_FALSE(e.penetration);
+    EXPECT_EQ(e.cf.text(cubeScene.a, cubeScene.b), "{(eA4-L-fB0,1)}") << "far end " << rise << " eps up";
+    const Analysis c = analyse(cyl, tipped(rise * cyl.epsilon() / 4));
+    EXPECT_FALSE(c.penetration);
+    EXPECT_EQ(c.cf.text(cylScene.a, cylScene.b), "{(fA0-L-fB0,1)}") << "far end " << rise << " eps up";
+  }
+  EXPECT_EQ(analyse(cube, edgeDown(2 * cube.epsilon())).cf.text(cubeScene.a, cubeScene.b), "{(vA5-P-fB0,1)}");
+  EXPECT_EQ(analyse(cyl, tipped(2 * cyl.epsilon() / 4)).cf.text(cylScene.a, cylScene.b), "{(eA1-P-fB0,1)}");
+}
+
 TEST(Analyse, CubeVertexOnAPlaneIsAPointContact) {
   // The diagonal (-1,-1,-1) turned to point straight down: vertex vA4 at (-.5,-.5,-.5) touches.
   const Vec3 axis = Vec3(1, -1, 0).normalized();
