@@ -678,7 +678,7 @@ struct Analyser {
       const Candidate& c = typed[i];
       for (int fa : planarFacesHolding(m.a(), c.fa.element()))
         for (int fb : planarFacesHolding(m.b(), c.fb.element())) {
-          if (!tried.insert({fa, fb}).second || hasPlaneRegion(typed, fa, fb)) continue;
+          if (!tried.insert({fa, fb}).second || hasRegion(typed, {ElementKind::Face, fa}, {ElementKind::Face, fb})) continue;
           // One point contact alone is no sign of a face within eps: it takes a line or a second one.
           if (c.regionDim == 0 && countTouching(typed, fa, fb) < 2) continue;
           Candidate face;
@@ -693,13 +693,6 @@ struct Analyser {
     for (int f = 0; f < int(o.faces.size()); ++f)
       if (o.faces[f].planar && related(o, {ElementKind::Face, f}, e)) out.push_back(f);
     return out;
-  }
-
-  static bool hasPlaneRegion(const std::vector<Candidate>& typed, int fa, int fb) {
-    for (const Candidate& t : typed)
-      if (t.regionDim == 2 && t.fa.element() == ElementRef{ElementKind::Face, fa} && t.fb.element() == ElementRef{ElementKind::Face, fb})
-        return true;
-    return false;
   }
 
   int countTouching(const std::vector<Candidate>& typed, int fa, int fb) const {
@@ -741,9 +734,7 @@ struct Analyser {
     if (outline.size() < 3 || area(outline, nB) < 1e-6 * L * L) return false;
     out.points = outline;
     // The region's centre on each face: its parameters and points, and the gap there.
-    Vec3 centre = Vec3::Zero();
-    for (const Vec3& q : outline) centre += q;
-    centre /= double(outline.size());
+    const Vec3 centre = centroid(outline);
     const Projection onA = projectToFace(m.a(), fa, inv * centre), onB = projectToFace(m.b(), fb, centre);
     if (onA.patch >= 0) out.fa = Feature::face(m.a(), onA.patch, pose), out.sol.xa = {onA.uv.x(), onA.uv.y()};
     if (onB.patch >= 0) out.fb = Feature::face(m.b(), onB.patch, Pose::Identity()), out.sol.xb = {onB.uv.x(), onB.uv.y()};

@@ -13,6 +13,13 @@
 
 namespace catlas {
 
+// The mean of the points (zero for none): a region's centre.
+inline Vec3 centroid(const std::vector<Vec3>& points) {
+  Vec3 c = Vec3::Zero();
+  for (const Vec3& p : points) c += p;
+  return points.empty() ? c : Vec3(c / double(points.size()));
+}
+
 struct ContactRegion {
   PrincipalContact pc;
   bool cross = false;              // edge-edge: the tangents cross (else they touch)
@@ -23,11 +30,7 @@ struct ContactRegion {
   int featureA = -1, featureB = -1;
   std::array<double, 2> xa{}, xb{};
   // The mean of the points (B frame); zero when there are none.
-  Vec3 centre() const {
-    Vec3 c = Vec3::Zero();
-    for (const Vec3& p : points) c += p;
-    return points.empty() ? c : Vec3(c / double(points.size()));
-  }
+  Vec3 centre() const { return centroid(points); }
 };
 
 struct Analysis {
