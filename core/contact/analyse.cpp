@@ -702,6 +702,19 @@ struct Analyser {
     return n;
   }
 
+  // The box of face f's samples in B's frame (A's posed).
+  void faceBox(bool ofA, int f, Vec3& lo, Vec3& hi) const {
+    lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
+    for (int patch : (ofA ? m.a() : m.b()).faces[size_t(f)].patches) {
+      const PatchGrid& g = m.grids(ofA)[size_t(patch)];
+      for (int c = 0; c < 8; ++c) {
+        const Vec3 corner((c & 1) ? g.boxMax.x() : g.boxMin.x(), (c & 2) ? g.boxMax.y() : g.boxMin.y(), (c & 4) ? g.boxMax.z() : g.boxMin.z());
+        const Vec3 q = ofA ? Vec3(pose * corner) : corner;
+        lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
+      }
+    }
+  }
+
   // True, with the plane-contact candidate, when every sample of each face whose foot on the other's
   // plane lies on the other face is within eps of that plane, and the overlap has area. The first
   // sample found farther ends the test: a face tilted by more than a hair rejects at once.
@@ -711,17 +724,31 @@ struct Analyser {
     const Vec3 nA = pose.linear() * FA.planeNormal, nB = FB.planeNormal;
     if (nA.dot(nB) > -0.5) return false;
     const double offA = FA.planeOffset + nA.dot(pose.translation()), offB = FB.planeOffset;
+    // Each face's box (B frame), padded: a foot outside the other's box is on no point of it, and
+    // faces whose boxes are apart do not overlap (the usual case: opposite faces far apart, whose
+    // samples would each cost a projection).
+    Vec3 loA, hiA, loB, hiB;
+    faceBox(true, fa, loA, hiA);
+    faceBox(false, fb, loB, hiB);
+    const Vec3 pad = Vec3::Constant(2 * m.candidateRadius());
+    loA -= pad, hiA += pad, loB -= pad, hiB += pad;
+    if (((loA.array() > hiB.array()) || (loB.array() > hiA.array())).any()) return false;
+    auto inBox = [](const Vec3& q, const Vec3& lo, const Vec3& hi) {
+      return (q.array() >= lo.array()).all() && (q.array() <= hi.array()).all();
+    };
     // Samples of one face (B frame) over the other face but farther than eps from its plane?
     auto farOver = [&](bool samplesOfA) {
       const int own = samplesOfA ? fa : fb;
       const Vec3& n = samplesOfA ? nB : nA;
       const double off = samplesOfA ? offB : offA;
+      const Vec3& lo = samplesOfA ? loB : loA;
+      const Vec3& hi = samplesOfA ? hiB : hiA;
       const ElementRef other{ElementKind::Face, samplesOfA ? fb : fa};
       for (const SurfaceSample& smp : m.samples(samplesOfA)) {
         if ((samplesOfA ? m.a() : m.b()).patchFace[smp.patch] != own) continue;
         const Vec3 q = samplesOfA ? Vec3(pose * smp.p) : smp.p;
         const double d = n.dot(q) - off;
-        if (std::abs(d) <= eps) continue;
+        if (std::abs(d) <= eps || !inBox(q - d * n, lo, hi)) continue;
         if (onElement(!samplesOfA, other, q - d * n, eps)) return true;
       }
       return false;
