@@ -23,13 +23,13 @@ int runShell(const std::string& script) {
 TEST(GenerateCli, ASignalCancelsTheRunAndTheGraphIsStillWritten) {
   const std::string dir = ::testing::TempDir() + "catlas_signal_test";
   std::filesystem::create_directories(dir);
-  const std::string out = dir + "/ex3.json", graph = dir + "/log.txt";
+  const std::string out = dir + "/ex3.json", log = dir + "/log.txt";
   std::filesystem::remove(out);
   const std::string scene = test::samplePath("example3/scene.yaml");
   for (const char* sig : {"INT", "TERM"}) {
     // Example 3 takes hours; two seconds in, it is well inside the expansion.
     const int rc = runShell(std::string("\"") + CATLAS_CLI + "\" generate \"" + scene + "\" --out \"" + out +
-                            "\" > \"" + graph + "\" 2>&1 & pid=$!; sleep 2; kill -" + sig +
+                            "\" > \"" + log + "\" 2>&1 & pid=$!; sleep 2; kill -" + sig +
                             " $pid; wait $pid; exit $?");
     EXPECT_EQ(rc, 0) << "SIG" << sig;
     std::ifstream in(out);
