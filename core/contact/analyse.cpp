@@ -93,42 +93,71 @@ std::vector<Seed> findSeeds(const ContactModel& m, const Pose& pose, std::vector
       anyNear[pa] |= !apart;
     }
   }
-  // Nearest B sample per (A sample, B patch), within r; one pass over the neighbouring cells. The
-  // inner loop only keeps each patch's nearest (ties to the lower sample index, so the result does not
-  // depend on the order cells are visited in); the patch filters apply afterwards.
+  // Nearest B sample per (A sample, B patch), within r. B's lookup entries within r of a tile of A
+  // samples are gathered once per tile (every entry within r of one of its samples lies within r plus
+  // the tile's radius of its centre), then each sample's distances are taken to the gathered ones.
+  // Only each patch's nearest is kept (ties to the lower sample index, so the result does not depend
+  // on the order anything is visited in); the patch filters apply afterwards.
   std::map<std::pair<int, int>, CellGroup> groups;  // (patchA, patchB) -> A grid cells with their nearest pair
   std::vector<NearPair> bestPerPatch(GB.size());   // dist holds the squared distance while searching
   std::vector<int> touched;
-  const double r2 = r * r;
-  for (int i = 0; i < int(SA.size()); ++i) {
-    if (!anyNear[SA[i].patch]) continue;
-    const Vec3 q = pose * SA[i].p;
-    const std::vector<char>& nearB = near[SA[i].patch];
-    touched.clear();
-    m.forSamplesNearB(q, [&](const ContactModel::CellEntry& e) {
-      const double d2 = (e.p - q).squaredNorm();
-      NearPair& best = bestPerPatch[e.patch];
-      if (best.sa != i) best = {i, e.sample, d2}, touched.push_back(e.patch);
-      else if (d2 < best.dist || (d2 == best.dist && e.sample < best.sb)) best.sb = e.sample, best.dist = d2;
+  // The gathered entries, and their coordinates apart, so each sample's distances to all of them
+  // vectorise; an entry within r (a hair over) by those is measured again as before and kept.
+  std::vector<ContactModel::CellEntry> gathered;
+  std::vector<double> gx, gy, gz;
+  std::vector<int> hit;
+  const double r2 = r * r, r2Loose = r2 * (1 + 1e-9);
+  const std::vector<int>& tileOrder = m.tileSamplesA();
+  for (const SampleTile& tile : m.tilesA()) {
+    if (!anyNear[tile.patch]) continue;
+    const std::vector<char>& nearB = near[tile.patch];
+    const Vec3 centre = pose * tile.centre;
+    const double reach = r + tile.radius, reach2 = reach * reach * (1 + 1e-9);
+    gathered.clear(), gx.clear(), gy.clear(), gz.clear();
+    m.forSamplesNearB(centre, reach, [&](const ContactModel::CellEntry& e) {
+      if (!nearB[e.patch] || (e.p - centre).squaredNorm() > reach2) return;
+      gathered.push_back(e), gx.push_back(e.p.x()), gy.push_back(e.p.y()), gz.push_back(e.p.z());
     });
-    int nearest = -1;
-    double nd = 1e300;
-    for (int pb : touched) {
-      if (!nearB[pb]) continue;
-      const NearPair& best = bestPerPatch[pb];
-      if (best.dist < nd || (best.dist == nd && best.sb < nearest)) nd = best.dist, nearest = best.sb;
-      if (best.dist > r2) continue;
-      NearPair np = best;
-      np.dist = std::sqrt(np.dist);
-      CellGroup& g = groups[{SA[i].patch, pb}];
-      if (g.best.empty()) g.nu = GA[SA[i].patch].nu, g.nv = GA[SA[i].patch].nv, g.best.resize(size_t(g.nu + 1) * (g.nv + 1));
-      NearPair& slot = g.best[g.index(SA[i].i, SA[i].j)];
-      if (slot.sa < 0) g.cells.push_back({SA[i].i, SA[i].j});
-      if (np.dist < slot.dist) slot = np;
+    if (gathered.empty()) continue;
+    const size_t count = gathered.size();
+    hit.resize(count);
+    for (int k = tile.first; k < tile.end; ++k) {
+      const int i = tileOrder[size_t(k)];
+      const Vec3 q = pose * SA[i].p;
+      const double qx = q.x(), qy = q.y(), qz = q.z();
+      size_t hits = 0;  // branch-free: about half the gathered entries are within r
+      for (size_t e = 0; e < count; ++e) {
+        const double dx = gx[e] - qx, dy = gy[e] - qy, dz = gz[e] - qz;
+        hit[hits] = int(e);
+        hits += dx * dx + dy * dy + dz * dz <= r2Loose;
+      }
+      touched.clear();
+      for (size_t h = 0; h < hits; ++h) {
+        const int n = hit[h];
+        const ContactModel::CellEntry& e = gathered[size_t(n)];
+        const double d2 = (e.p - q).squaredNorm();
+        if (d2 > r2) continue;
+        NearPair& best = bestPerPatch[e.patch];
+        if (best.sa != i) best = {i, e.sample, d2}, touched.push_back(e.patch);
+        else if (d2 < best.dist || (d2 == best.dist && e.sample < best.sb)) best.sb = e.sample, best.dist = d2;
+      }
+      int nearest = -1;
+      double nd = 1e300;
+      for (int pb : touched) {
+        const NearPair& best = bestPerPatch[pb];
+        if (best.dist < nd || (best.dist == nd && best.sb < nearest)) nd = best.dist, nearest = best.sb;
+        NearPair np = best;
+        np.dist = std::sqrt(np.dist);
+        CellGroup& g = groups[{SA[i].patch, pb}];
+        if (g.best.empty()) g.nu = GA[SA[i].patch].nu, g.nv = GA[SA[i].patch].nv, g.best.resize(size_t(g.nu + 1) * (g.nv + 1));
+        NearPair& slot = g.best[g.index(SA[i].i, SA[i].j)];
+        if (slot.sa < 0) g.cells.push_back({SA[i].i, SA[i].j});
+        if (np.dist < slot.dist) slot = np;
+      }
+      // The nearest B sample's tangent plane estimates the signed distance; deep ones are suspects.
+      if (nearest >= 0 && (q - SB[nearest].p).dot(SB[nearest].n) < -m.epsilon())
+        suspects.push_back({i, nearest, std::sqrt(nd)});
     }
-    // The nearest B sample's tangent plane estimates the signed distance; deep ones are suspects.
-    if (nearest >= 0 && nd <= r2 && (q - SB[nearest].p).dot(SB[nearest].n) < -m.epsilon())
-      suspects.push_back({i, nearest, std::sqrt(nd)});
   }
   std::vector<Seed> seeds;
   for (auto& [key, g] : groups) {

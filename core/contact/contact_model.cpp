@@ -56,6 +56,32 @@ double sampleObject(const Object& o, double h, std::vector<SurfaceSample>& out, 
   return used;
 }
 
+// Each patch's grid cut into tiles of kTileSide x kTileSide samples (fewer at the far sides).
+void tileSamples(const std::vector<SurfaceSample>& samples, const std::vector<PatchGrid>& grids,
+                 std::vector<SampleTile>& tiles, std::vector<int>& order) {
+  constexpr int side = SampleTile::kTileSide;
+  for (int pi = 0; pi < int(grids.size()); ++pi) {
+    const PatchGrid& g = grids[size_t(pi)];
+    for (int tj = 0; tj <= g.nv; tj += side)
+      for (int ti = 0; ti <= g.nu; ti += side) {
+        SampleTile t;
+        t.patch = pi;
+        t.first = int(order.size());
+        Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
+        for (int j = tj; j <= std::min(tj + side - 1, g.nv); ++j)
+          for (int i = ti; i <= std::min(ti + side - 1, g.nu); ++i) {
+            order.push_back(g.at(i, j));
+            lo = lo.cwiseMin(samples[size_t(g.at(i, j))].p), hi = hi.cwiseMax(samples[size_t(g.at(i, j))].p);
+          }
+        t.end = int(order.size());
+        std::sort(order.begin() + t.first, order.end());
+        t.centre = 0.5 * (lo + hi);
+        for (int k = t.first; k < t.end; ++k) t.radius = std::max(t.radius, (samples[size_t(order[size_t(k)])].p - t.centre).norm());
+        tiles.push_back(t);
+      }
+  }
+}
+
 std::vector<std::vector<EdgePieceRef>> edgesByPatch(const Object& o) {
   std::vector<std::vector<EdgePieceRef>> out(o.patches.size());
   for (int e = 0; e < int(o.edges.size()); ++e)
@@ -169,6 +195,7 @@ ContactModel::ContactModel(const Object& a, const Object& b, double relTol) : a_
   }
   // Any contact point has an A sample and a B sample within one spacing each of it.
   radius_ = 1.5 * (usedA + usedB);
+  tileSamples(samplesA_, gridsA_, tilesA_, tileSamplesA_);
   buildGridB(usedB);
   starsA_ = vertexStars(a);
   starsB_ = vertexStars(b);

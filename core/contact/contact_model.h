@@ -32,6 +32,17 @@ struct PatchGrid {
   int at(int i, int j) const { return first + j * (nu + 1) + i; }
 };
 
+// Up to kTileSide x kTileSide neighbouring samples of one patch's grid and the ball that holds them
+// (object frame). findSeeds looks B's lookup grid up once per tile of A, not once per sample: the
+// lookup's cell walk cost as much as the distances it found.
+struct SampleTile {
+  static constexpr int kTileSide = 4;
+  Vec3 centre = Vec3::Zero();
+  double radius = 0;
+  int patch = -1;
+  int first = 0, end = 0;  // the tile's samples are tileSamples[first, end), in index order
+};
+
 struct EdgePieceRef {
   int edge = -1, piece = -1;
 };
@@ -53,6 +64,8 @@ class ContactModel {
 
   const std::vector<SurfaceSample>& samples(bool ofA) const { return ofA ? samplesA_ : samplesB_; }
   const std::vector<PatchGrid>& grids(bool ofA) const { return ofA ? gridsA_ : gridsB_; }
+  const std::vector<SampleTile>& tilesA() const { return tilesA_; }
+  const std::vector<int>& tileSamplesA() const { return tileSamplesA_; }
   const std::vector<std::vector<Vec3>>& stars(bool ofA) const { return ofA ? starsA_ : starsB_; }
   const std::vector<std::vector<EdgePieceRef>>& patchEdges(bool ofA) const { return ofA ? patchEdgesA_ : patchEdgesB_; }
   // Per patch: 0 not ruled along an isoline, 1 the v-isolines (u fixed) are straight, 2 the u-isolines.
@@ -75,7 +88,12 @@ class ContactModel {
     int patch, sample;
   };
   template <typename F>
-  void forSamplesNearB(const Vec3& p, F&& f) const;
+  void forSamplesNearB(const Vec3& p, F&& f) const {
+    forSamplesNearB(p, radius_, f);
+  }
+  // The same for a ball of any radius (a tile's reach).
+  template <typename F>
+  void forSamplesNearB(const Vec3& p, double radius, F&& f) const;
 
   // analyse() computations, and the calls answered from its per-thread memo instead (analyse.h).
   mutable std::atomic<std::uint64_t> analyseCalls{0};
@@ -91,6 +109,8 @@ class ContactModel {
   double length_ = 1, epsilon_ = 1e-5, spacing_ = 0.1, radius_ = 0.2;
   std::vector<SurfaceSample> samplesA_, samplesB_;
   std::vector<PatchGrid> gridsA_, gridsB_;
+  std::vector<SampleTile> tilesA_;
+  std::vector<int> tileSamplesA_;
   std::vector<std::vector<Vec3>> starsA_, starsB_;
   std::vector<std::vector<EdgePieceRef>> patchEdgesA_, patchEdgesB_;
   std::vector<int> rulingsA_, rulingsB_;
@@ -117,11 +137,11 @@ class ContactModel {
 };
 
 template <typename F>
-void ContactModel::forSamplesNearB(const Vec3& p, F&& f) const {
+void ContactModel::forSamplesNearB(const Vec3& p, double radius, F&& f) const {
   // The cells meeting the ball of the candidate radius about p (in cell units below), row by row: each
   // row's cells along x are one contiguous run of chunks, each skipped whole when its box is beyond.
   const Vec3 c = (p - gridOrigin_) / cellSize_;
-  const double rc = radius_ / cellSize_;
+  const double rc = radius / cellSize_;
   int lo[3], hi[3];
   for (int k = 0; k < 3; ++k) {
     if (!(c[k] > -rc && c[k] < gridDims_[k] + rc)) return;  // also rejects NaN
@@ -142,7 +162,7 @@ void ContactModel::forSamplesNearB(const Vec3& p, F&& f) const {
       for (int k = cellChunkStart_[row + x0], end = cellChunkStart_[row + x1 + 1]; k < end; ++k) {
         const Chunk& ch = chunks_[size_t(k)];
         const double gap2 = (ch.lo - p).cwiseMax(p - ch.hi).cwiseMax(0.0).squaredNorm();
-        if (gap2 > radius_ * radius_ * (1 + 1e-12)) {  // a hair over: callers compare norms, not squares
+        if (gap2 > radius * radius * (1 + 1e-12)) {  // a hair over: callers compare norms, not squares
           s = ch.end;
           continue;
         }

@@ -47,5 +47,56 @@ TEST(ContactModelLookup, AFlatSlabKeepsEverySample) {
   EXPECT_EQ(lookup, m.samples(false).size());
 }
 
+// findSeeds looks B up once per tile of A's samples, for a ball of the candidate radius plus the
+// tile's radius about its centre: each A sample is in one tile, within that radius of its centre, and
+// its tile's neighbours on the same patch grid.
+TEST(ContactModelTiles, EveryASampleIsInOneTileWithinItsRadius) {
+  for (const char* sample : {"example1", "example3", "cube_on_slab"}) {
+    const Scene s = test::loadSample(sample);
+    const ContactModel m(s.a, s.b, s.tolerance);
+    const auto& SA = m.samples(true);
+    std::vector<int> inTiles(SA.size(), 0);
+    for (const SampleTile& t : m.tilesA()) {
+      ASSERT_LT(t.first, t.end) << sample;
+      ASSERT_LE(t.end - t.first, SampleTile::kTileSide * SampleTile::kTileSide) << sample;
+      for (int k = t.first; k < t.end; ++k) {
+        const SurfaceSample& a = SA[size_t(m.tileSamplesA()[size_t(k)])];
+        ++inTiles[size_t(m.tileSamplesA()[size_t(k)])];
+        EXPECT_EQ(a.patch, t.patch) << sample;
+        EXPECT_LE((a.p - t.centre).norm(), t.radius * (1 + 1e-12)) << sample;
+        const SurfaceSample& first = SA[size_t(m.tileSamplesA()[size_t(t.first)])];
+        EXPECT_LT(std::abs(a.i - first.i), SampleTile::kTileSide) << sample;
+        EXPECT_LT(std::abs(a.j - first.j), SampleTile::kTileSide) << sample;
+      }
+    }
+    for (size_t i = 0; i < SA.size(); ++i) ASSERT_EQ(inTiles[i], 1) << sample << ": A sample " << i;
+  }
+}
+
+// A lookup with a larger radius finds every B sample within it (the tiles' gather relies on it).
+TEST(ContactModelTiles, ALookupOfAnyRadiusFindsEverySampleWithinIt) {
+  const Scene s = test::loadSample("example1");
+  const ContactModel m(s.a, s.b, s.tolerance);
+  const auto& SB = m.samples(false);
+  for (double scale : {1.0, 1.7, 2.5}) {
+    const double reach = scale * m.candidateRadius();
+    for (size_t k = 0; k < SB.size(); k += 37) {
+      const Vec3 p = SB[k].p + Vec3(0.3, -0.2, 0.1) * m.candidateRadius();
+      std::vector<char> found(SB.size(), 0);
+      m.forSamplesNearB(p, reach, [&](const ContactModel::CellEntry& e) { found[size_t(e.sample)] = 1; });
+      // Every lookup sample (one the grid holds: a lookup about its own point finds it) within the
+      // reach was visited.
+      for (size_t j = 0; j < SB.size(); ++j) {
+        if ((SB[j].p - p).norm() > reach * (1 - 1e-12)) continue;
+        bool lookupSample = false;
+        m.forSamplesNearB(SB[j].p, [&](const ContactModel::CellEntry& e) { lookupSample |= size_t(e.sample) == j; });
+        if (lookupSample) {
+          ASSERT_TRUE(found[j]) << "sample " << j << " at scale " << scale;
+        }
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace catlas
