@@ -81,12 +81,7 @@ std::vector<Seed> findSeeds(const ContactModel& m, const Pose& pose, std::vector
   std::vector<char> anyNear(GA.size(), 0);
   for (size_t pa = 0; pa < GA.size(); ++pa) {
     Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
-    for (int c = 0; c < 8; ++c) {
-      const Vec3 corner((c & 1) ? GA[pa].boxMax.x() : GA[pa].boxMin.x(), (c & 2) ? GA[pa].boxMax.y() : GA[pa].boxMin.y(),
-                        (c & 4) ? GA[pa].boxMax.z() : GA[pa].boxMin.z());
-      const Vec3 q = pose * corner;
-      lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
-    }
+    GA[pa].growPosedBox(pose, lo, hi);
     for (size_t pb = 0; pb < GB.size(); ++pb) {
       const bool apart = ((lo.array() - r) > GB[pb].boxMax.array()).any() || ((hi.array() + r) < GB[pb].boxMin.array()).any();
       near[pa][pb] = !apart;
@@ -734,14 +729,8 @@ struct Analyser {
   // The box of face f's samples in B's frame (A's posed).
   void faceBox(bool ofA, int f, Vec3& lo, Vec3& hi) const {
     lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
-    for (int patch : (ofA ? m.a() : m.b()).faces[size_t(f)].patches) {
-      const PatchGrid& g = m.grids(ofA)[size_t(patch)];
-      for (int c = 0; c < 8; ++c) {
-        const Vec3 corner((c & 1) ? g.boxMax.x() : g.boxMin.x(), (c & 2) ? g.boxMax.y() : g.boxMin.y(), (c & 4) ? g.boxMax.z() : g.boxMin.z());
-        const Vec3 q = ofA ? Vec3(pose * corner) : corner;
-        lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
-      }
-    }
+    for (int patch : (ofA ? m.a() : m.b()).faces[size_t(f)].patches)
+      m.grids(ofA)[size_t(patch)].growPosedBox(ofA ? pose : Pose::Identity(), lo, hi);
   }
 
   // True, with the plane-contact candidate, when every sample of each face whose foot on the other's

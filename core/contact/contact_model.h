@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "contact/normal_cone.h"
+#include "contact/pose.h"
 #include "geometry/tessellation.h"
 #include "topology/object.h"
 
@@ -30,6 +31,14 @@ struct PatchGrid {
   int nu = 0, nv = 0;
   Vec3 boxMin = Vec3::Zero(), boxMax = Vec3::Zero();  // of the samples, in the object's frame
   int at(int i, int j) const { return first + j * (nu + 1) + i; }
+  // Grows [lo, hi] to hold the box's eight corners moved by the pose (a box of the moved box).
+  void growPosedBox(const Pose& pose, Vec3& lo, Vec3& hi) const {
+    for (int c = 0; c < 8; ++c) {
+      const Vec3 corner((c & 1) ? boxMax.x() : boxMin.x(), (c & 2) ? boxMax.y() : boxMin.y(), (c & 4) ? boxMax.z() : boxMin.z());
+      const Vec3 q = pose * corner;
+      lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
+    }
+  }
 };
 
 // Up to kTileSide x kTileSide neighbouring samples of one patch's grid and the ball that holds them
