@@ -182,6 +182,25 @@ void differencedJacobian(const Problem& P, const VecX& x, double relative, MatX&
   }
 }
 
+// One Levenberg-Marquardt iteration's damping: solves (H + lambda diag H) step = g with lambda growing
+// tenfold until `accept(step)` takes the step (it forms the new point, and keeps it when its residual
+// is lower), then shrinks lambda fivefold. False when twelve tries fail. Shared by both solvers below,
+// which differ in how a step becomes a point (clamped parameters; the face's foot re-projected).
+template <typename Mat, typename Vec, typename Accept>
+bool dampedStep(const Mat& H, const Vec& g, double& lambda, Accept&& accept) {
+  for (int tries = 0; tries < 12; ++tries) {
+    Mat A = H;
+    for (int k = 0; k < H.rows(); ++k) A(k, k) += lambda * (H(k, k) + 1e-12);
+    const Vec step = A.ldlt().solve(g);
+    if (accept(step)) {
+      lambda = std::max(lambda * 0.2, 1e-12);
+      return true;
+    }
+    lambda *= 10;
+  }
+  return false;
+}
+
 // Levenberg-Marquardt on P's residual from x, inside the parameter boxes; returns the residual norm.
 double levenbergMarquardt(const Problem& P, VecX& x, int iterations, double tolF) {
   const int m = P.da + P.db;
@@ -201,24 +220,18 @@ double levenbergMarquardt(const Problem& P, VecX& x, int iterations, double tolF
       if (P.heldAtSide(x, k, g[k])) {
         H.row(k).setZero(), H.col(k).setZero(), H(k, k) = 1, g[k] = 0;
       }
-    bool improved = false;
-    for (int tries = 0; tries < 12 && !improved; ++tries) {
-      MatX A = H;
-      for (int k = 0; k < m; ++k) A(k, k) += lambda * (H(k, k) + 1e-12);
-      VecX xn = x - A.ldlt().solve(g);
+    double moved = 1;
+    const bool improved = dampedStep(H, g, lambda, [&](const VecX& step) {
+      VecX xn = x - step;
       P.clamp(xn);
       const VecX Fn = P.residual(xn);
-      if (Fn.squaredNorm() < cost) {
-        const double moved = (xn - x).norm();
-        x = xn, F = Fn, cost = Fn.squaredNorm();
-        lambda = std::max(lambda * 0.2, 1e-12);
-        improved = true;
-        if (moved < 1e-15) return std::sqrt(cost);
-      } else {
-        lambda *= 10;
-      }
-    }
+      if (!(Fn.squaredNorm() < cost)) return false;
+      moved = (xn - x).norm();
+      x = xn, F = Fn, cost = Fn.squaredNorm();
+      return true;
+    });
     if (!improved) break;
+    if (moved < 1e-15) return std::sqrt(cost);
   }
   return std::sqrt(cost);
 }
@@ -277,23 +290,15 @@ double eliminatedFaceSolve(const Problem& P, VecX& x, int iterations, double tol
     }
     const MatP H = J.transpose() * J;
     const VecP g = J.transpose() * F;
-    bool improved = false;
-    for (int tries = 0; tries < 12 && !improved; ++tries) {
-      MatP A = H;
-      for (int k = 0; k < nf; ++k) A(k, k) += lambda * (H(k, k) + 1e-12);
-      const VecP step = A.ldlt().solve(g);
+    const bool improved = dampedStep(H, g, lambda, [&](const VecP& step) {
       VecX yn = y;
       for (int k = 0; k < nf; ++k) yn[offFree + k] -= step[k];
       yn = withFoot(yn);
       const VecX Fn = P.residual(yn);
-      if (Fn.squaredNorm() < cost) {
-        y = yn, F = Fn, cost = Fn.squaredNorm();
-        lambda = std::max(lambda * 0.2, 1e-12);
-        improved = true;
-      } else {
-        lambda *= 10;
-      }
-    }
+      if (!(Fn.squaredNorm() < cost)) return false;
+      y = yn, F = Fn, cost = Fn.squaredNorm();
+      return true;
+    });
     if (!improved) break;
   }
   const double before = P.residual(x).norm();
