@@ -2,6 +2,7 @@
 // Exit codes: 0 success, 1 a check failed (verify/audit), 2 bad input or usage.
 #include <algorithm>
 #include <atomic>
+#include <fstream>
 #include <csignal>
 #include <chrono>
 #include <cmath>
@@ -43,6 +44,7 @@ constexpr const char* kUsage =
     "           [--angular-step X] [--parametric-step X] [--M m] [--N n] [--threads t] [--auto-seeds K]\n"
     "           [--complete SAMPLES] [--complete-rounds R] [--time-limit SECONDS]\n"
     "           [--multi-change-motions] [--resume PARTIAL.json [--drop-stale]]\n"
+    "           [--hypothesis-log FILE.tsv] [--verbose]\n"
     "                            grow the contact state graph from the seeds (Alg. 1), merged;\n"
     "                            --complete: then seed every CF that SAMPLES random contacts find\n"
     "                            missing, up to R rounds (default 3); --multi-change-motions: search\n"
@@ -50,7 +52,9 @@ constexpr const char* kUsage =
     "                            with a partial graph (a time-limited run's; its parameters);\n"
     "                            --drop-stale: drop its states and arcs verify would fail (an older\n"
     "                            build's reading) and expand again the nodes at both ends of each\n"
-    "                            dropped arc; Ctrl-C or SIGTERM stops the run as the time limit does\n"
+    "                            dropped arc; Ctrl-C or SIGTERM stops the run as the time limit does;\n"
+    "                            --hypothesis-log: one tab-separated line per tested hypothesis (its\n"
+    "                            states, feasible, search, the arc's node, analyse calls, seconds, why not)\n"
     "  verify SCENE graph.json   re-analyse every state, replay every arc (exit 1 on any failure)\n"
     "  audit SCENE graph.json [--samples N] [--seed S]\n"
     "                            random contact configurations: list every CF the graph lacks\n";
@@ -322,6 +326,7 @@ int generateCommand(std::vector<std::string> args) {
   const std::vector<std::string> seedTexts = takeAll(args, "--seed");
   const std::string autoSeeds = takeOption(args, "--auto-seeds");
   const bool verbose = hasFlag(args, "--verbose");
+  const std::string hypothesisLog = takeOption(args, "--hypothesis-log");
   const double timeLimit = numberOption(args, "--time-limit", 0);
   const std::string resumeFrom = takeOption(args, "--resume");
   catlas::ResumeOptions resumeOptions;
@@ -353,6 +358,19 @@ int generateCommand(std::vector<std::string> args) {
       std::cerr << "  " << p.states << " states, " << p.queue << " queued, " << p.hypotheses << " hypotheses, " << p.elapsed << " s"
                 << (p.phase.empty() ? "" : "; " + p.phase) << "\n";
     };
+  // --hypothesis-log: one tab-separated line per tested hypothesis, written as each node is expanded
+  // (flushed per line, so a long run's log can be read while it runs and survives a kill).
+  std::ofstream hypLog;
+  if (!hypothesisLog.empty()) {
+    hypLog.open(hypothesisLog);
+    if (!hypLog) throw catlas::InputError({hypothesisLog, 0, "file", ""}, "cannot write the hypothesis log");
+    hypLog << "from\tfrom_cf\tcf\taction\tfeasible\tsearch\tmotion\tto\tnew_node\tanalyse_calls\tseconds\twhy_not\n";
+    control.hypothesis = [&](const catlas::HypothesisOutcome& o) {
+      hypLog << o.from << '\t' << o.fromCf.text(s.a, s.b) << '\t' << o.cf.text(s.a, s.b) << '\t' << (o.removal ? "remove" : "change")
+             << '\t' << (o.feasible ? 1 : 0) << '\t' << o.search << '\t' << o.kind << '\t' << o.to << '\t' << (o.newNode ? 1 : 0)
+             << '\t' << o.analyseCalls << '\t' << o.seconds << '\t' << o.whyNot << std::endl;
+    };
+  }
   static_assert(std::atomic<bool>::is_always_lock_free, "the signal handler stores to it");
   gCancelOnSignal = &control.cancel;
   std::signal(SIGINT, cancelOnSignal);

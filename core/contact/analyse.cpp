@@ -962,6 +962,12 @@ std::unordered_map<PoseKey, Analysis, PoseKeyHash>& threadMemo() {
 
 void clearAnalyseMemo() { threadMemo().clear(); }
 
+namespace {
+thread_local std::uint64_t callsOnThisThread = 0;
+}  // namespace
+
+std::uint64_t analyseCallsOnThisThread() { return callsOnThisThread; }
+
 Analysis analyse(const ContactModel& model, const Pose& pose) {
   auto& memo = threadMemo();
   const PoseKey key = keyOf(model, pose);
@@ -970,6 +976,7 @@ Analysis analyse(const ContactModel& model, const Pose& pose) {
     return it->second;
   }
   model.analyseCalls.fetch_add(1, std::memory_order_relaxed);
+  ++callsOnThisThread;
   Analyser an(model, pose);
   Analysis out = an.run();
   if (memo.size() >= kAnalyseMemoSize) memo.clear();

@@ -1,4 +1,5 @@
 #pragma once
+#include <cstdint>
 // analyse(pose): the contact formation that holds at a pose of A in B's frame (oracle 1 of DESIGN).
 // Candidates come from surface samples near each other; every answer comes from the exact elements:
 // the stationary points of the signed gap between element pairs (pair_solver.h), kept when the contact
@@ -46,6 +47,9 @@ struct Analysis {
 // kAnalyseMemoSize answers per thread and starts afresh when full.
 Analysis analyse(const ContactModel& model, const Pose& pose);
 constexpr size_t kAnalyseMemoSize = 1 << 16;
+// analyse() computations on the calling thread so far (memo hits not counted, as in
+// ContactModel::analyseCalls): the cost of one search on a thread that others share the model with.
+std::uint64_t analyseCallsOnThisThread();
 // Forgets this thread's memo (benchmarks that time analyse() itself on one pose over and over).
 void clearAnalyseMemo();
 

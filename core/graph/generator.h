@@ -4,6 +4,7 @@
 // callback (from that thread) and the run stops early, leaving a consistent partial graph, when the
 // cancel flag is set.
 #include <atomic>
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
@@ -28,8 +29,26 @@ struct GenerationProgress {
   std::string phase;  // what runs now when it is not node expansion, e.g. a completion round's sampling
 };
 
+// One tested hypothesis of an expanded node (Alg. 1 lines 4-21), as `catlas generate
+// --hypothesis-log` writes it: which CF was hypothesised from which state, whether a transition motion
+// was found and by which search (or why not), the node its arc goes to, and what the search cost.
+struct HypothesisOutcome {
+  int from = -1;            // the expanded node
+  ContactFormation fromCf;  // its CF, CF_i
+  ContactFormation cf;      // CF_h
+  bool removal = false;     // action set 2 (PCs removed) or 1 (PCs changed)
+  bool feasible = false;
+  int to = -1;              // the node the arc goes to (-1 when infeasible)
+  bool newNode = false;     // that node was added for this hypothesis
+  std::string search, kind, whyNot;
+  std::uint64_t analyseCalls = 0;
+  double seconds = 0;
+};
+
 struct GenerationControl {
   std::atomic<bool> cancel{false};
+  // Called for every hypothesis of an expanded node, in node and hypothesis order (optional).
+  std::function<void(const HypothesisOutcome&)> hypothesis;
   // Called after every expanded node with the graph so far (copy what you need).
   std::function<void(const GenerationProgress&, const ContactGraph&)> progress;
 };

@@ -115,7 +115,11 @@ struct Generation {
       if (cancelled()) return false;
       const Hypothesis& h = hyps[k];
       const TransitionResult& tr = results[k];
-      if (!tr.feasible) continue;
+      HypothesisOutcome outcome{i, g.states[size_t(i)].cf, h.cf, h.removal, tr.feasible, -1, false, tr.search, tr.kind, tr.whyNot, tr.analyseCalls, tr.seconds};
+      if (!tr.feasible) {
+        tell(outcome);
+        continue;
+      }
       bool linked = false;
       for (const GraphState& s : std::vector<GraphState>(g.states)) {
         if (!(s.cf == h.cf)) continue;
@@ -126,6 +130,7 @@ struct Generation {
         motion.push_back(s.pose);
         addArc(i, s.id, tr, motion);
         linked = true;
+        outcome.to = s.id;
         break;
       }
       if (cancelled()) return false;  // an interrupted connection test proves nothing: add no node
@@ -133,10 +138,16 @@ struct Generation {
         // No node of CF_h yet, or a new CF_h-connected region (Alg. 1 lines 8-9 and 17-18).
         const int id = addState(h.cf, tr.reached, tr.analysis, false, graphIndex);
         addArc(i, id, tr, tr.motion);
+        outcome.to = id, outcome.newNode = true;
       }
+      tell(outcome);
     }
     g.stats.hypothesized += long(hyps.size());  // counted once the node is done: a resumed run redoes a cut-short one
     return true;
+  }
+
+  void tell(const HypothesisOutcome& outcome) const {
+    if (control && control->hypothesis) control->hypothesis(outcome);
   }
 
   // Alg. 1's loop over the queue (lines 2-3), from its head.

@@ -1,5 +1,9 @@
 #include "graph/transition_pool.h"
 
+#include <chrono>
+
+#include "contact/analyse.h"
+
 namespace catlas {
 
 TransitionPool::TransitionPool(const ContactModel& m, const TransitionSettings& settings, int workers)
@@ -35,9 +39,14 @@ void TransitionPool::run(const Task& t, std::unique_lock<std::mutex>& lock) {
   lock.unlock();
   TransitionResult r;
   if (!cancelled()) {
+    // The cost includes the state's CF curve for the hypothesis whose thread traces it.
+    const std::uint64_t calls = analyseCallsOnThisThread();
+    const auto start = std::chrono::steady_clock::now();
     if (w.from.dof == 1 && !w.hyps[t.k].removal)
       std::call_once(w.curveTraced, [&] { w.curve = std::make_unique<CfCurve>(traceCfCurve(m_, w.from, settings_)); });
     r = findTransition(m_, w.from, w.hyps[t.k], settings_, w.curve.get());
+    r.analyseCalls = analyseCallsOnThisThread() - calls;
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
   lock.lock();
   w.transitions[t.k] = std::move(r);

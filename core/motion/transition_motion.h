@@ -15,6 +15,7 @@
 //  - immediate rejection (Fig. 14): a kept vertex-vertex PC allows only pure rotation, which cannot
 //    slide another PC from an edge onto one of its vertices.
 #include <atomic>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,9 @@ struct TransitionResult {
   std::string kind;                 // motion type (App. B names), "remove", ...
   std::string search;               // which search found it: here, pivot, curve, guided, tracing, remove
   std::string whyNot;
+  // The search's cost (set by the transition pool): analyse() computations and seconds on its thread.
+  std::uint64_t analyseCalls = 0;
+  double seconds = 0;
 };
 
 struct TransitionSettings {

@@ -7,8 +7,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "test_helpers.h"
 
@@ -42,6 +45,71 @@ TEST(GenerateCli, ASignalCancelsTheRunAndTheGraphIsStillWritten) {
         << "SIG" << sig;
     std::filesystem::remove(out);
   }
+}
+
+std::vector<std::vector<std::string>> readTsv(const std::string& path) {
+  std::vector<std::vector<std::string>> rows;
+  std::ifstream in(path);
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells;
+    size_t start = 0;
+    for (size_t tab; (tab = line.find('\t', start)) != std::string::npos; start = tab + 1) cells.push_back(line.substr(start, tab - start));
+    cells.push_back(line.substr(start));
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+// --hypothesis-log: one line per tested hypothesis; every arc of the graph joins the two nodes of a
+// feasible line, and every feasible line's nodes are joined by an arc.
+TEST(GenerateCli, TheHypothesisLogHasALinePerHypothesisAndItsFeasibleOnesAreTheArcs) {
+  const std::string dir = ::testing::TempDir() + "catlas_hypothesis_log_test";
+  std::filesystem::create_directories(dir);
+  const std::string out = dir + "/sphere.json", tsv = dir + "/hyps.tsv";
+  const std::string scene = test::samplePath("sphere_on_slab/scene.yaml");
+  ASSERT_EQ(runShell(std::string("\"") + CATLAS_CLI + "\" generate \"" + scene + "\" --threads 2 --out \"" + out +
+                     "\" --hypothesis-log \"" + tsv + "\" > /dev/null"),
+            0);
+  std::ifstream in(out);
+  const nlohmann::json g = nlohmann::json::parse(in);
+  const auto rows = readTsv(tsv);
+  ASSERT_GE(rows.size(), 2u);
+  const std::vector<std::string> header{"from", "from_cf", "cf", "action", "feasible", "search", "motion", "to",
+                                        "new_node", "analyse_calls", "seconds", "why_not"};
+  EXPECT_EQ(rows[0], header);
+  EXPECT_EQ(long(rows.size() - 1), g["stats"]["hypothesized"].get<long>());
+  size_t feasible = 0, newNodes = 0;
+  std::set<std::pair<int, int>> pairs;
+  long calls = 0;
+  for (size_t r = 1; r < rows.size(); ++r) {
+    const auto& row = rows[r];
+    ASSERT_EQ(row.size(), header.size()) << "line " << r + 1;
+    const int from = std::stoi(row[0]), to = std::stoi(row[7]);
+    EXPECT_EQ(row[1], g["states"][size_t(from)]["cf"].get<std::string>()) << "line " << r + 1;
+    calls += std::stol(row[9]);
+    if (row[4] == "1") {
+      ++feasible;
+      newNodes += row[8] == "1";
+      ASSERT_GE(to, 0) << "line " << r + 1;
+      EXPECT_EQ(row[2], g["states"][size_t(to)]["cf"].get<std::string>()) << "line " << r + 1;
+      EXPECT_FALSE(row[5].empty()) << "line " << r + 1;
+      pairs.insert({std::min(from, to), std::max(from, to)});
+      bool arc = false;  // arcs are undirected: the way back of an arc found first is not added again
+      for (const auto& a : g["arcs"])
+        arc |= std::minmax(a["from"].get<int>(), a["to"].get<int>()) == std::minmax(from, to);
+      EXPECT_TRUE(arc) << "line " << r + 1 << ": no arc " << from << " - " << to;
+    } else {
+      EXPECT_EQ(to, -1) << "line " << r + 1;
+      EXPECT_FALSE(row[11].empty()) << "line " << r + 1 << ": an infeasible hypothesis says why";
+    }
+  }
+  EXPECT_EQ(pairs.size(), g["arcs"].size());
+  EXPECT_GE(feasible, pairs.size());
+  size_t seeds = 0;
+  for (const auto& s : g["states"]) seeds += s.value("seed", false);
+  EXPECT_EQ(newNodes, g["states"].size() - seeds);
+  EXPECT_GT(calls, 0);
+  EXPECT_LE(calls, g["stats"]["analyse_calls"].get<long>());  // the rest: seeds, connection tests
 }
 
 }  // namespace
