@@ -73,8 +73,7 @@ void tileSamples(const std::vector<SurfaceSample>& samples, const std::vector<Pa
             order.push_back(g.at(i, j));
             lo = lo.cwiseMin(samples[size_t(g.at(i, j))].p), hi = hi.cwiseMax(samples[size_t(g.at(i, j))].p);
           }
-        t.end = int(order.size());
-        std::sort(order.begin() + t.first, order.end());
+        t.end = int(order.size());  // pushed row by row: ascending sample indices
         t.centre = 0.5 * (lo + hi);
         for (int k = t.first; k < t.end; ++k) t.radius = std::max(t.radius, (samples[size_t(order[size_t(k)])].p - t.centre).norm());
         tiles.push_back(t);

@@ -62,6 +62,9 @@ TEST(ContactModelTiles, EveryASampleIsInOneTileWithinItsRadius) {
       for (int k = t.first; k < t.end; ++k) {
         const SurfaceSample& a = SA[size_t(m.tileSamplesA()[size_t(k)])];
         ++inTiles[size_t(m.tileSamplesA()[size_t(k)])];
+        if (k > t.first) {
+          EXPECT_LT(m.tileSamplesA()[size_t(k - 1)], m.tileSamplesA()[size_t(k)]) << sample << ": index order";
+        }
         EXPECT_EQ(a.patch, t.patch) << sample;
         EXPECT_LE((a.p - t.centre).norm(), t.radius * (1 + 1e-12)) << sample;
         const SurfaceSample& first = SA[size_t(m.tileSamplesA()[size_t(t.first)])];
