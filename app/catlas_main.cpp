@@ -43,12 +43,14 @@ constexpr const char* kUsage =
     "  generate SCENE [--seed CF]... [--out graph.json] [--graphml F] [--dot F]\n"
     "           [--angular-step X] [--parametric-step X] [--M m] [--N n] [--threads t] [--auto-seeds K]\n"
     "           [--complete SAMPLES] [--complete-rounds R] [--time-limit SECONDS]\n"
-    "           [--multi-change-motions] [--resume PARTIAL.json [--drop-stale]]\n"
+    "           [--multi-change-motions] [--met-contacts] [--resume PARTIAL.json [--drop-stale]]\n"
     "           [--hypothesis-log FILE.tsv] [--verbose]\n"
     "                            grow the contact state graph from the seeds (Alg. 1), merged;\n"
     "                            --complete: then seed every CF that SAMPLES random contacts find\n"
     "                            missing, up to R rounds (default 3); --multi-change-motions: search\n"
-    "                            finite motions for changes of several PCs at once too; --resume: go on\n"
+    "                            finite motions for changes of several PCs at once too; --met-contacts:\n"
+    "                            a contact a keep motion runs into (CF_i and a new PC) becomes a state;\n"
+    "                            --resume: go on\n"
     "                            with a partial graph (a time-limited run's; its parameters);\n"
     "                            --drop-stale: drop its states and arcs verify would fail (an older\n"
     "                            build's reading) and expand again the nodes at both ends of each\n"
@@ -269,6 +271,7 @@ catlas::GenerationParameters parametersFor(const catlas::Scene& s, std::vector<s
   p.completionSamples = countOption(args, "--complete", 0, 0);
   p.completionRounds = countOption(args, "--complete-rounds", p.completionRounds, 1);
   p.multiChangeMotions = hasFlag(args, "--multi-change-motions");
+  p.metContacts = hasFlag(args, "--met-contacts");
   return p;
 }
 
@@ -338,7 +341,7 @@ int generateCommand(std::vector<std::string> args) {
   const catlas::Scene s = catlas::loadSceneFile(scenePath);
   std::optional<catlas::ContactGraph> partial;
   if (!resumeFrom.empty()) {
-    for (const char* fixed : {"--angular-step", "--parametric-step", "--M", "--N", "--multi-change-motions"})
+    for (const char* fixed : {"--angular-step", "--parametric-step", "--M", "--N", "--multi-change-motions", "--met-contacts"})
       if (std::find(args.begin(), args.end(), fixed) != args.end())
         return usage(std::string("--resume takes ") + fixed + " from the graph file's parameters");
     partial = catlas::loadGraphFile(resumeFrom, s.a, s.b);

@@ -157,6 +157,7 @@ bool MainWindow::offerRecovery(RecoveryChoice choice) {
 void MainWindow::showGenerationSettings() {
   stepSizeDock_->setCurrentSettings(parameters_);
   multiChangeAction_->setChecked(parameters_.multiChangeMotions);
+  metContactsAction_->setChecked(parameters_.metContacts);
 }
 
 void MainWindow::setGenerationParameters(const GenerationParameters& p, const QString& what) {
@@ -245,6 +246,17 @@ void MainWindow::createActions() {
     p.multiChangeMotions = on;
     setGenerationParameters(p, on ? tr("Search several-PC changes") : tr("Check several-PC changes at C_i only"));
   });
+  metContactsAction_ = new QAction(tr("Add the &contacts motions run into as states"), this);
+  metContactsAction_->setCheckable(true);
+  metContactsAction_->setToolTip(tr("Where a keep motion is blocked by a further contact (the state's PCs and a new "
+                                    "one), make that configuration a state too: beyond the paper's hypotheses, "
+                                    "which never add a PC (generate --met-contacts)"));
+  connect(metContactsAction_, &QAction::toggled, this, [this](bool on) {
+    if (on == parameters_.metContacts) return;
+    GenerationParameters p = parameters_;
+    p.metContacts = on;
+    setGenerationParameters(p, on ? tr("Add met contacts as states") : tr("The paper's hypotheses only"));
+  });
   cancelAction_ = new QAction(QIcon::fromTheme(QStringLiteral("process-stop")), tr("&Cancel generation"), this);
   cancelAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Period));
   cancelAction_->setEnabled(false);
@@ -310,6 +322,7 @@ void MainWindow::createMenus() {
   graph->addAction(cancelAction_);
   graph->addSeparator();
   graph->addAction(multiChangeAction_);
+  graph->addAction(metContactsAction_);
   viewMenu_ = menuBar()->addMenu(tr("&View"));
   viewMenu_->addAction(fitAction_);
   viewMenu_->addAction(fitGraphAction_);

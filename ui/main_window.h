@@ -244,6 +244,7 @@ class MainWindow : public QMainWindow {
   QAction* continueAction_ = nullptr;
   QAction* continueDroppingStaleAction_ = nullptr;
   QAction* multiChangeAction_ = nullptr;
+  QAction* metContactsAction_ = nullptr;
   QAction* fitAction_ = nullptr;
   QAction* fitGraphAction_ = nullptr;
   QAction* screenshotAction_ = nullptr;

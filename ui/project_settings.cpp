@@ -67,7 +67,8 @@ QByteArray projectSettingsToJson(const std::vector<SeedEntry>& seeds, const Gene
                                {QStringLiteral("faceParametric"), faceMap(p.faceParametric)},
                                {QStringLiteral("M"), p.M},
                                {QStringLiteral("N"), p.N},
-                               {QStringLiteral("multiChangeMotions"), p.multiChangeMotions}};
+                               {QStringLiteral("multiChangeMotions"), p.multiChangeMotions},
+                               {QStringLiteral("metContacts"), p.metContacts}};
   const QJsonObject root{{QStringLiteral("version"), kVersion},
                          {QStringLiteral("seeds"), seedArray},
                          {QStringLiteral("generation"), generation}};
@@ -115,6 +116,7 @@ bool projectSettingsFromJson(const QByteArray& json, const QString& file, const 
   p.M = g.value(QStringLiteral("M")).toInt(defaults.M);
   p.N = g.value(QStringLiteral("N")).toInt(defaults.N);
   p.multiChangeMotions = g.value(QStringLiteral("multiChangeMotions")).toBool(defaults.multiChangeMotions);
+  p.metContacts = g.value(QStringLiteral("metContacts")).toBool(defaults.metContacts);
   if (!positive(p.angularStep) || !positive(p.parametricStep) || p.M < 1 || p.N < 1)
     return fail(QStringLiteral("generation steps must be positive numbers and M, N positive integers"));
   QString why;

@@ -53,6 +53,12 @@ struct GenerationParameters {
   // Changes of several PCs at once from a state with >= 2 DOF: also search finite keep motions
   // (TransitionSettings::multiChangeMotions; off: at C_i and by pivot rotations only).
   bool multiChangeMotions = false;
+  // Contacts met on the way become states: where a keep motion for a change is blocked by a further
+  // contact (CF_i and one or more new PCs, nothing penetrating), that configuration is a state of
+  // its own, neighbouring CF_i (Def. 3.4: the new contact is made without passing through another
+  // state). The paper's hypotheses never add a PC, so such states (the lens wedged in the dish with
+  // its rim on the bottom as well) are otherwise reached only from seeds. Off: the paper's LN graph.
+  bool metContacts = false;
 };
 
 struct GenerationStats {

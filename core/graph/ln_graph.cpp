@@ -106,6 +106,42 @@ struct Generation {
     addState(seed.cf, r.pose, r.analysis, true, index);
   }
 
+  // The node of cf that `reached` belongs to, linked from node i by `motion` (then on to that node's
+  // pose); a new node when none holds it (Alg. 1 lines 8-9 and 17-18). -1 when a cancel cut the
+  // connection tests short (which proves nothing: no node is added). *isNew: whether it was added.
+  int linkOrAdd(int i, int graphIndex, const ContactFormation& cf, const Pose& reached, const Analysis& an,
+                const TransitionResult& tr, const std::vector<Pose>& motion, bool* isNew) {
+    *isNew = false;
+    for (const GraphState& s : std::vector<GraphState>(g.states)) {
+      if (!(s.cf == cf)) continue;
+      std::vector<Pose> path;
+      if (!connectedTo(s, reached, an, &path)) continue;
+      std::vector<Pose> full = motion;
+      full.insert(full.end(), path.begin(), path.end());
+      full.push_back(s.pose);
+      addArc(i, s.id, tr, full);
+      return s.id;
+    }
+    if (cancelled()) return -1;
+    const int id = addState(cf, reached, an, false, graphIndex);
+    addArc(i, id, tr, motion);
+    *isNew = true;
+    return id;
+  }
+
+  // The contacts the searches of node i's hypotheses ran into (GenerationParameters::metContacts):
+  // each a neighbour of node i, linked as a feasible hypothesis's configuration is.
+  void linkMetContacts(int i, int graphIndex, const TransitionResult& tr) {
+    for (const MetContact& c : tr.met) {
+      if (cancelled()) return;
+      TransitionResult arc;
+      arc.kind = c.kind;
+      arc.search = "met";
+      bool isNew = false;
+      linkOrAdd(i, graphIndex, c.analysis.cf, c.motion.back(), c.analysis, arc, c.motion, &isNew);
+    }
+  }
+
   // Alg. 1 lines 4-21 for one node; false when a cancel cut it short.
   bool expand(int i, int graphIndex) {
     const TransitionPool::Results searched = pool->take(i);
@@ -116,31 +152,12 @@ struct Generation {
       const Hypothesis& h = hyps[k];
       const TransitionResult& tr = results[k];
       HypothesisOutcome outcome{i, g.states[size_t(i)].cf, h.cf, h.removal, tr.feasible, -1, false, tr.search, tr.kind, tr.whyNot, tr.analyseCalls, tr.seconds};
-      if (!tr.feasible) {
-        tell(outcome);
-        continue;
-      }
-      bool linked = false;
-      for (const GraphState& s : std::vector<GraphState>(g.states)) {
-        if (!(s.cf == h.cf)) continue;
-        std::vector<Pose> path;
-        if (!connectedTo(s, tr.reached, tr.analysis, &path)) continue;
-        std::vector<Pose> motion = tr.motion;
-        motion.insert(motion.end(), path.begin(), path.end());
-        motion.push_back(s.pose);
-        addArc(i, s.id, tr, motion);
-        linked = true;
-        outcome.to = s.id;
-        break;
-      }
-      if (cancelled()) return false;  // an interrupted connection test proves nothing: add no node
-      if (!linked) {
-        // No node of CF_h yet, or a new CF_h-connected region (Alg. 1 lines 8-9 and 17-18).
-        const int id = addState(h.cf, tr.reached, tr.analysis, false, graphIndex);
-        addArc(i, id, tr, tr.motion);
-        outcome.to = id, outcome.newNode = true;
+      if (tr.feasible) {
+        outcome.to = linkOrAdd(i, graphIndex, h.cf, tr.reached, tr.analysis, tr, tr.motion, &outcome.newNode);
+        if (outcome.to < 0) return false;
       }
       tell(outcome);
+      linkMetContacts(i, graphIndex, tr);
     }
     g.stats.hypothesized += long(hyps.size());  // counted once the node is done: a resumed run redoes a cut-short one
     return true;
@@ -223,6 +240,7 @@ struct Generation {
     settings.M = params.M;
     settings.N = params.N;
     settings.multiChangeMotions = params.multiChangeMotions;
+    settings.metContacts = params.metContacts;
     settings.cancel = control ? &control->cancel : nullptr;
     pool = std::make_unique<TransitionPool>(m, settings, m.usableThreads(params.threads) - 1);
   }

@@ -48,6 +48,14 @@ struct StepResult {
 // Move to `target`, project onto cf, analyse.
 StepResult compliantStep(const ContactModel& m, const ContactFormation& cf, const Pose& target, const Analysis* hint);
 
+// A configuration a keep motion ran into: CF_i's PCs and one or more new ones, no penetration
+// (TransitionSettings::metContacts). motion: from C_i to it, every pose but the last holding CF_i.
+struct MetContact {
+  Analysis analysis;
+  std::vector<Pose> motion;
+  std::string kind;  // motion type (App. B names)
+};
+
 // Names the motion from how the contacts moved (App. B's types): slidingA (B's contact point moves,
 // A's stays), slidingB, rotation, translation and their combinations.
 std::string motionKind(const Analysis& start, const Analysis& end, const Pose& a, const Pose& b);

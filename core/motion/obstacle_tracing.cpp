@@ -32,20 +32,34 @@ Pose sideways(const Pose& p, const Pose& goal, const Analysis& an, int sense, co
 
 bool sameElement(const ElementRef& a, const ElementRef& b) { return a.kind == b.kind && a.index == b.index; }
 
+// Does an analysis show CF_i with a new contact besides (every PC of keep, as often, and more)?
+bool keepsAndMeets(const Analysis& an, const ContactFormation& keep) {
+  if (an.penetration || an.cf.card() <= keep.card()) return false;
+  for (const auto& [pc, n] : keep.entries())
+    if (an.cf.count(pc) < n) return false;
+  return true;
+}
+
 // A step from `from` (compliant) to `to` ended inside B: the element of B that A ran into, found by
 // bisecting the step for the first pose with a contact outside keep. None when the overlap is with a
 // kept element only (the step left the CF's region: an edge of f_B, not an obstacle).
-ElementRef obstacleAlong(const ContactModel& m, const ContactFormation& keep, const Pose& from, const Pose& to) {
+// met: set to that first pose when CF_i still holds there besides the new contact.
+ElementRef obstacleAlong(const ContactModel& m, const ContactFormation& keep, const Pose& from, const Pose& to,
+                         std::optional<TracePoint>& met) {
   double lo = 0, hi = 1;
   for (int it = 0; it < 16; ++it) {
     const double mid = 0.5 * (lo + hi);
-    const Analysis an = analyse(m, poseBetween(from, to, mid));
+    const Pose q = poseBetween(from, to, mid);
+    const Analysis an = analyse(m, q);
     if (an.penetration) {
       hi = mid;
       continue;
     }
     const ElementRef hit = obstacleOf(an, keep);
-    if (hit.index >= 0) return hit;
+    if (hit.index >= 0) {
+      if (!met && keepsAndMeets(an, keep)) met = TracePoint{q, an};
+      return hit;
+    }
     lo = mid;
   }
   return {};
@@ -75,7 +89,7 @@ StepOutcome tryPossibleStepMotions(const TraceProblem& pb, const TracePoint& p, 
     const Analysis an = analyse(m, *q);
     if (an.penetration) {
       // Ran into something: name it (once; the turned variants run into the same element).
-      if (out.obstacle.index < 0 && variant == 0) out.obstacle = obstacleAlong(m, pb.keep, p.pose, *q);
+      if (out.obstacle.index < 0 && variant == 0) out.obstacle = obstacleAlong(m, pb.keep, p.pose, *q, out.met);
       continue;
     }
     if (an.cf == pb.target && !pb.connecting()) {
@@ -89,6 +103,7 @@ StepOutcome tryPossibleStepMotions(const TraceProblem& pb, const TracePoint& p, 
       return out;
     }
     if (out.obstacle.index < 0) out.obstacle = obstacleOf(an, pb.keep);
+    if (!out.met && keepsAndMeets(an, pb.keep)) out.met = TracePoint{*q, an};
   }
   return out;
 }

@@ -7,6 +7,7 @@
 // the manifold direction across tau. Loop bounds: M re-encounters of the first obstacle after others,
 // N collisions with the first obstacle alone. FindNewStart turns A about the contact normal.
 #include <atomic>
+#include <optional>
 #include <vector>
 
 #include "motion/compliant_motion.h"
@@ -44,6 +45,9 @@ struct StepOutcome {
   bool ok = false, reached = false;
   TracePoint next;
   ElementRef obstacle;  // the element of B that blocked the step (when neither)
+  // A blocked step's configuration that holds CF_i and a new contact besides, nothing penetrating
+  // (the contact the step ran into), when one of the variants gave such.
+  std::optional<TracePoint> met;
 };
 StepOutcome tryPossibleStepMotions(const TraceProblem& pb, const TracePoint& p, const Pose& to);
 

@@ -318,8 +318,21 @@ std::optional<Twist> guidedStep(const ContactModel& m, const TracePoint& p, cons
 
 namespace {
 
+// A blocked step's met contact, with the motion to it (path from the motion's start), when its CF is
+// not one recorded already.
+void noteMet(const StepOutcome& o, const std::vector<Pose>& path, std::vector<MetContact>* met) {
+  if (!met || !o.met || met->size() >= kMaxMetContacts) return;
+  for (const MetContact& c : *met)
+    if (c.analysis.cf == o.met->analysis.cf) return;
+  MetContact c;
+  c.analysis = o.met->analysis;
+  c.motion = path;
+  c.motion.push_back(o.met->pose);
+  met->push_back(std::move(c));
+}
+
 bool guidedKeepMotionTurned(const ContactModel& m, const TraceProblem& pb, const Hypothesis& h, TracePoint& p,
-                            std::vector<Pose>& path, double turn) {
+                            std::vector<Pose>& path, double turn, std::vector<MetContact>* met) {
   const PrincipalContact& f = h.changedFrom.front();
   const PrincipalContact& t = h.changedTo.front();
   const int maxSteps = std::min(pb.N, 200);
@@ -349,6 +362,7 @@ bool guidedKeepMotionTurned(const ContactModel& m, const TraceProblem& pb, const
       held = 0;
     }
     if (!o.ok) {
+      noteMet(o, path, met);
       if (changeHere(pb, p, path)) return true;
       // Blocked by another contact: as FindNewStart does, slide one step back or sideways (slidingA
       // along the contact plane) and aim again from there.
@@ -369,7 +383,10 @@ bool guidedKeepMotionTurned(const ContactModel& m, const TraceProblem& pb, const
         Twist back;
         back.translation = pb.step.length * dir;
         const StepOutcome e = tryPossibleStepMotions(pb, p, applyTwist(p.pose, back));
-        if (!e.ok) continue;
+        if (!e.ok) {
+          noteMet(e, path, met);
+          continue;
+        }
         p = e.next, path.push_back(p.pose);
         moved = true;
         ++escapes;
@@ -385,14 +402,15 @@ bool guidedKeepMotionTurned(const ContactModel& m, const TraceProblem& pb, const
 
 }  // namespace
 
-bool guidedKeepMotion(const ContactModel& m, const TraceProblem& pb, const Hypothesis& h, TracePoint& p, std::vector<Pose>& path) {
+bool guidedKeepMotion(const ContactModel& m, const TraceProblem& pb, const Hypothesis& h, TracePoint& p, std::vector<Pose>& path,
+                      std::vector<MetContact>* met) {
   if (h.changedFrom.empty()) return false;
   // An A-side change may head for any part of A's new element: the nearest first, then others.
   const bool aSide = !(h.changedTo.front().a == h.changedFrom.front().a) && h.changedTo.front().b == h.changedFrom.front().b;
   for (double turn : {0.0, M_PI / 2, -M_PI / 2, M_PI}) {
     TracePoint q = p;
     std::vector<Pose> steps;
-    if (guidedKeepMotionTurned(m, pb, h, q, steps, turn)) {
+    if (guidedKeepMotionTurned(m, pb, h, q, steps, turn, met)) {
       p = q;
       path.insert(path.end(), steps.begin(), steps.end());
       return true;
@@ -533,7 +551,12 @@ TransitionResult findTransition(const ContactModel& m, const GraphState& from, c
   {
     std::vector<Pose> path;
     TracePoint p{from.pose, startAn};
-    if (guidedKeepMotion(m, pb, h, p, path)) return found(p, path, "guided");
+    const bool reached = guidedKeepMotion(m, pb, h, p, path, settings.metContacts ? &r.met : nullptr);
+    for (MetContact& c : r.met) {
+      c.motion.insert(c.motion.begin(), from.pose);
+      c.kind = motionKind(startAn, c.analysis, from.pose, c.motion.back());
+    }
+    if (reached) return found(p, path, "guided");
   }
   // The same keep motion towards a fixed goal, along tau, tracing obstacles (Alg. 2-3): the goal from
   // the geometry of the change, else (or when that fails) the configuration of CF_h nearest C_i (realise).

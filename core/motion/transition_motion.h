@@ -36,7 +36,11 @@ struct TransitionResult {
   // The search's cost (set by the transition pool): analyse() computations and seconds on its thread.
   std::uint64_t analyseCalls = 0;
   double seconds = 0;
+  // With settings.metContacts: the first configuration of each CF the guided keep motion ran into
+  // (at most kMaxMetContacts), feasible or not.
+  std::vector<MetContact> met;
 };
+inline constexpr size_t kMaxMetContacts = 3;
 
 struct TransitionSettings {
   StepSize step;
@@ -45,6 +49,7 @@ struct TransitionSettings {
   // A change of two or more PCs at once from a CF_i with two or more DOF: also search the finite keep
   // motions (guided, then obstacle tracing), not only the change at C_i and the pivot rotations.
   bool multiChangeMotions = false;
+  bool metContacts = false;  // record the contacts a keep motion runs into (TransitionResult::met)
   const std::atomic<bool>* cancel = nullptr;  // generation's cancel flag, checked at every step
 };
 
@@ -64,7 +69,10 @@ struct TraceProblem;
 struct TracePoint;
 // The keep motion for a change, re-aimed at every step at the changed PC's new element (slide on B,
 // turn on A, roll over B's edge); ends with the change itself where CF_i gives way. p and path advance.
-bool guidedKeepMotion(const ContactModel& m, const TraceProblem& pb, const Hypothesis& h, TracePoint& p, std::vector<Pose>& path);
+// met: when given, the first configuration of each CF with a new contact that a step ran into, with
+// the motion from p to it (at most kMaxMetContacts over the vector).
+bool guidedKeepMotion(const ContactModel& m, const TraceProblem& pb, const Hypothesis& h, TracePoint& p, std::vector<Pose>& path,
+                      std::vector<MetContact>* met = nullptr);
 
 // The rotation onto an element bounding the contact (a face tipping onto its edge or vertex, an edge
 // onto its vertex or face), by an angular step or two about axes through the new element.

@@ -117,6 +117,7 @@ class MainWindowTests : public QObject {
   void continueGoesOnWithACancelledRun();
   void continueDroppingStaleGoesOnWhereContinueRefuses();
   void severalPcChangeSettingIsUndoableAndRecorded();
+  void metContactsSettingIsUndoableSavedAndRecorded();
   void screenshotWritesNonUniformPng();
   void openGraphFileShowsItsStates();
   void badGraphFileShowsDialogAndKeepsGraph_data();
@@ -453,6 +454,40 @@ void MainWindowTests::severalPcChangeSettingIsUndoableAndRecorded() {
   QVERIFY(finished.count() == 1 || finished.wait(60000));
   QVERIFY(window_->graph());
   QVERIFY(window_->graph()->parameters.multiChangeMotions);
+}
+
+// Graph > Add the contacts motions run into as states: undoable, saved with the project, recorded.
+void MainWindowTests::metContactsSettingIsUndoableSavedAndRecorded() {
+  QVERIFY(window_->openScene(samplePath(QStringLiteral("sphere_on_slab"))));
+  QAction* action = nullptr;
+  for (QAction* a : window_->findChildren<QAction*>())
+    if (a->text().contains(QStringLiteral("contacts motions run into"))) action = a;
+  QVERIFY(action);
+  QVERIFY(!action->isChecked());
+  action->trigger();
+  QVERIFY(window_->generationParameters().metContacts);
+  window_->undoStack()->undo();
+  QVERIFY(!window_->generationParameters().metContacts);
+  QVERIFY(!action->isChecked());
+  window_->undoStack()->redo();
+  QVERIFY(action->isChecked());
+  QTemporaryDir dir;
+  const QString bundle = dir.filePath(QStringLiteral("met.catlas"));
+  window_->setErrorReporting(MainWindow::ErrorReporting::StandardError);  // a failure must not wait on a dialog
+  const bool saved = window_->saveBundle(bundle);
+  window_->setErrorReporting(MainWindow::ErrorReporting::Dialog);
+  QVERIFY2(saved, qPrintable(window_->lastError()));
+  QVERIFY(window_->openScene(samplePath(QStringLiteral("cube_on_slab"))));
+  QVERIFY(!window_->generationParameters().metContacts);
+  QVERIFY2(window_->openScene(bundle), qPrintable(window_->lastError()));
+  QVERIFY(window_->generationParameters().metContacts);
+  QVERIFY(action->isChecked());
+  QSignalSpy finished(window_.get(), &MainWindow::generationFinished);
+  QVERIFY(window_->startGeneration());
+  window_->cancelGeneration();
+  QVERIFY(finished.count() == 1 || finished.wait(60000));
+  QVERIFY(window_->graph());
+  QVERIFY(window_->graph()->parameters.metContacts);
 }
 
 void MainWindowTests::screenshotWritesNonUniformPng() {
