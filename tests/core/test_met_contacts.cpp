@@ -10,6 +10,7 @@
 #include "graph/audit.h"
 #include "graph/generator.h"
 #include "graph/ln_hypothesis.h"
+#include "io/graph_json.h"
 #include "motion/step_size.h"
 #include "motion/transition_motion.h"
 #include "test_helpers.h"
@@ -104,6 +105,42 @@ TEST(MetContacts, FromTheCornersFloorTheMotionsReachTheCornerAndEveryArcVerifies
   const VerifyReport v = verifyGraph(model, g);
   EXPECT_TRUE(v.failures.empty()) << (v.failures.empty() ? "" : v.failures.front());
   EXPECT_TRUE(g.parameters.metContacts);
+}
+
+// The setting travels with the graph: a run stopped early, written to JSON and resumed with the
+// file's parameters, goes on with met contacts to the graph the run would have given.
+TEST(MetContacts, AResumedRunKeepsTheSettingAndGivesTheUninterruptedGraph) {
+  Scene s = test::loadSample("sphere_in_corner");
+  const ContactModel model(s.a, s.b, s.tolerance);
+  const std::vector<SeedState> seeds{{parseContactFormation("{(fA0-P-fB2,1)}", s.a, s.b), poseFromVector({1.3, 1.2, 1, 0, 0, 0})}};
+  GenerationParameters params;
+  params.threads = 1;
+  params.metContacts = true;
+  auto grow = [&](const ContactGraph* partial, int nodes) {
+    GenerationControl control;
+    control.progress = [&control, nodes](const GenerationProgress& p, const ContactGraph&) {
+      if (p.states - p.queue >= nodes) control.cancel = true;
+    };
+    return partial ? resumeGraph(model, *partial, seeds, partial->parameters, &control) : generateGraph(model, seeds, params, &control);
+  };
+  const ContactGraph reference = grow(nullptr, 3);
+  const ContactGraph early = graphFromJson(graphToJson(grow(nullptr, 1), s.name, s.a, s.b), s.a, s.b, "early");
+  ASSERT_TRUE(early.parameters.metContacts) << "met_contacts read back from the file";
+  const ContactGraph resumed = grow(&early, 3);
+  ASSERT_EQ(resumed.states.size(), reference.states.size());
+  for (size_t i = 0; i < reference.states.size(); ++i) {
+    EXPECT_EQ(resumed.states[i].cf, reference.states[i].cf) << "state " << i;
+    EXPECT_EQ(resumed.states[i].pose.matrix(), reference.states[i].pose.matrix()) << "state " << i;
+  }
+  ASSERT_EQ(resumed.arcs.size(), reference.arcs.size());
+  int met = 0;
+  for (size_t k = 0; k < reference.arcs.size(); ++k) {
+    EXPECT_EQ(resumed.arcs[k].from, reference.arcs[k].from) << "arc " << k;
+    EXPECT_EQ(resumed.arcs[k].to, reference.arcs[k].to) << "arc " << k;
+    EXPECT_EQ(resumed.arcs[k].search, reference.arcs[k].search) << "arc " << k;
+    met += reference.arcs[k].search == "met";
+  }
+  EXPECT_GE(met, 2) << "the floor meets both walls";
 }
 
 }  // namespace
