@@ -238,6 +238,29 @@ TEST(Analyse, Example1LensAtTheBottomOfTheDish) {
   EXPECT_TRUE(analyse(model, parsePose("0 0 0.42505 0 0 0")).penetration);
 }
 
+// Example 2's elliptic edge eA2 (radius of curvature up to 3.125) lying along the dish's circles
+// (3.1 across the meridian there): over 0.6 of the edge the gap stays within 5e-5, against
+// eps = 2.3e-4, and has three stationary points in that stretch. It is one contact region, so one PC
+// (it read as {(eA2-P-fB0,3)} before the joined-within-eps test); A lowered by 2 eps enters B, raised
+// by 2 eps leaves it, as for any contact within eps.
+TEST(Analyse, ACurvedEdgeLyingAlmostConformallyAlongAFaceTouchesItOnce) {
+  const Scene s = test::loadSample("example2");
+  const ContactModel model(s.a, s.b, s.tolerance);
+  const Pose along = parsePose("0.138821813679 -0.972077403904 5.45607649671 -1.90650590707 -0.664893830123 2.07556948842");
+  const Analysis an = analyse(model, along);
+  ASSERT_FALSE(an.penetration);
+  EXPECT_EQ(an.cf.text(s.a, s.b), "{(eA2-P-fB0,1)}");
+  ASSERT_EQ(an.regions.size(), 1u);
+  const Vec3 n = an.regions.front().normal;
+  Pose lower = along, higher = along;
+  lower.translation() -= 2 * model.epsilon() * n;
+  higher.translation() += 2 * model.epsilon() * n;
+  EXPECT_TRUE(analyse(model, lower).penetration);
+  const Analysis off = analyse(model, higher);
+  EXPECT_FALSE(off.penetration);
+  EXPECT_EQ(off.cf.text(s.a, s.b), "{}");
+}
+
 // The candidate search pairs an A sample with a B sample when they are within the candidate radius;
 // a contact point must have such a pair near it. That holds when every surface point has a sample of
 // its own patch within the covering distance c, and c_A + c_B <= radius. Checked on random points of
