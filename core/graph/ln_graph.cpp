@@ -158,6 +158,9 @@ struct Generation {
       }
       tell(outcome);
       linkMetContacts(i, graphIndex, tr);
+      // A cancel inside the links may have left a met contact unlinked: the node is not done (a
+      // resumed run expands it again, finding what it had added).
+      if (cancelled()) return false;
     }
     g.stats.hypothesized += long(hyps.size());  // counted once the node is done: a resumed run redoes a cut-short one
     return true;
