@@ -809,18 +809,23 @@ struct Analyser {
 
   // Two point contacts of the same element pair in one region: A's element stays within eps of B's
   // all the way from one contact point to the other (the chord between them put back onto A's
-  // element, at kSteps points). A curved edge or face lying almost conformally along B (Example 2's
-  // elliptic edge along the dish's circles, where the gap varies by 5e-5 over 0.6 against
-  // eps = 2.3e-4) has several stationary points of the gap within eps; the pair touches in one
-  // region there, which counts once ("the same pair touching in two separate regions counts twice").
+  // element, at the 15 inner points of 16 equal steps). A curved edge or face lying almost
+  // conformally along B (Example 2's elliptic edge along the dish's circles, where the gap varies by
+  // 5e-5 over 0.6 against eps = 2.3e-4) has several stationary points of the gap within eps; the pair
+  // touches in one region there, which counts once ("the same pair touching in two separate regions
+  // counts twice"). Only where the chord runs close along A's element (within a quarter of its
+  // length): across a rim's diameter every rim point is as near its middle, and the point put back
+  // there is arbitrary.
   bool joinedWithinEps(const Candidate& x, const Candidate& y) const {
     const ElementRef ea = x.fa.element(), eb = x.fb.element();
     if (ea.kind == ElementKind::Vertex || eb.kind == ElementKind::Vertex) return false;
     constexpr int kSteps = 16;
+    const double alongA = 0.25 * (y.sol.pa - x.sol.pa).norm();
     for (int k = 1; k < kSteps; ++k) {
       const Vec3 chord = x.sol.pa + (y.sol.pa - x.sol.pa) * (double(k) / kSteps);
-      const Vec3 onA = pose * project(true, ea, chord).foot;
-      if (project(false, eb, onA).distance > eps) return false;
+      const Projection back = project(true, ea, chord);
+      if (back.distance > alongA) return false;
+      if (project(false, eb, pose * back.foot).distance > eps) return false;
     }
     return true;
   }
@@ -911,18 +916,19 @@ struct Analyser {
     for (const Candidate& c : typed) {
       bool absorbed = false;
       for (Candidate& k : kept) {
-        if (c.regionDim == 0 && k.regionDim == 0 && c.fa.element() == k.fa.element() && c.fb.element() == k.fb.element() &&
-            joinedWithinEps(k, c)) {
-          if (c.sol.gap < k.sol.gap) k = c;  // the region at its closest point
-          absorbed = true;
-          break;
-        }
         const bool relA = related(m.a(), k.fa.element(), c.fa.element()) || related(m.a(), c.fa.element(), k.fa.element());
         const bool relB = related(m.b(), k.fb.element(), c.fb.element()) || related(m.b(), c.fb.element(), k.fb.element());
         if (!relA || !relB) continue;
         bool inside = true;
         for (const Vec3& p : c.points) inside = inside && withinRegion(k, p);
         if (c.regionDim == 0 ? withinRegion(k, c.points[0]) : inside) {
+          absorbed = true;
+          break;
+        }
+        // Farther apart than one point's tolerance, but one region of the same pair all the same.
+        if (c.regionDim == 0 && k.regionDim == 0 && c.fa.element() == k.fa.element() && c.fb.element() == k.fb.element() &&
+            joinedWithinEps(k, c)) {
+          if (c.sol.gap < k.sol.gap) k = c;  // the region at its closest point
           absorbed = true;
           break;
         }

@@ -55,8 +55,7 @@ struct GenerationParameters {
   bool multiChangeMotions = false;
   // Contacts met on the way become states: where a keep motion for a change is blocked by a further
   // contact (CF_i and one or more new PCs, nothing penetrating), that configuration is a state of
-  // its own, neighbouring CF_i (Def. 3.4: the new contact is made without passing through another
-  // state). The paper's hypotheses never add a PC, so such states (the lens wedged in the dish with
+  // its own, neighbouring CF_i (the motion holds CF_i up to the step that makes the new contact). The paper's hypotheses never add a PC, so such states (the lens wedged in the dish with
   // its rim on the bottom as well) are otherwise reached only from seeds. Off: the paper's LN graph.
   bool metContacts = false;
 };

@@ -70,7 +70,7 @@ struct TracePoint;
 // The keep motion for a change, re-aimed at every step at the changed PC's new element (slide on B,
 // turn on A, roll over B's edge); ends with the change itself where CF_i gives way. p and path advance.
 // met: when given, the first configuration of each CF with a new contact that a step ran into, with
-// the motion from p to it (at most kMaxMetContacts over the vector).
+// the motion to it: the poses after p up to it (at most kMaxMetContacts over the vector).
 bool guidedKeepMotion(const ContactModel& m, const TraceProblem& pb, const Hypothesis& h, TracePoint& p, std::vector<Pose>& path,
                       std::vector<MetContact>* met = nullptr);
 

@@ -261,6 +261,19 @@ TEST(Analyse, ACurvedEdgeLyingAlmostConformallyAlongAFaceTouchesItOnce) {
   EXPECT_EQ(off.cf.text(s.a, s.b), "{}");
 }
 
+// The same elliptic edge across the dish, touching it near both ends: two separate regions (the
+// edge rises far above eps between them), which count twice.
+TEST(Analyse, TwoSeparateContactsOfAnEdgeOnAFaceCountTwice) {
+  const Scene s = test::loadSample("example2");
+  const ContactModel model(s.a, s.b, s.tolerance);
+  const Analysis an =
+      analyse(model, parsePose("-0.0132632506871 -0.540639507515 4.78910401096 -1.51143214502 -0.94899300909 1.53179007465"));
+  ASSERT_FALSE(an.penetration);
+  EXPECT_EQ(an.cf.text(s.a, s.b), "{(eA2-P-fB0,2)}");
+  ASSERT_EQ(an.regions.size(), 2u);
+  EXPECT_GT((an.regions[0].points.front() - an.regions[1].points.front()).norm(), 1.0);
+}
+
 // The candidate search pairs an A sample with a B sample when they are within the candidate radius;
 // a contact point must have such a pair near it. That holds when every surface point has a sample of
 // its own patch within the covering distance c, and c_A + c_B <= radius. Checked on random points of
