@@ -100,6 +100,10 @@ TEST(MetContacts, FromTheCornersFloorTheMotionsReachTheCornerAndEveryArcVerifies
     const ContactFormation& to = g.states[size_t(arc.to)].cf;
     EXPECT_GT(to.card(), from.card());
     for (const auto& [pc, n] : from.entries()) EXPECT_GE(to.count(pc), n);
+    // The motion runs from the one node's pose to the other's.
+    ASSERT_GE(arc.poses.size(), 2u);
+    EXPECT_TRUE(arc.poses.front().isApprox(g.states[size_t(arc.from)].pose, 0.0));
+    EXPECT_TRUE(arc.poses.back().isApprox(g.states[size_t(arc.to)].pose, 0.0));
   }
   EXPECT_GE(metArcs, 3) << "floor to floor+wall, twice, and on to the corner";
   const VerifyReport v = verifyGraph(model, g);
@@ -141,6 +145,37 @@ TEST(MetContacts, AResumedRunKeepsTheSettingAndGivesTheUninterruptedGraph) {
     met += reference.arcs[k].search == "met";
   }
   EXPECT_GE(met, 2) << "the floor meets both walls";
+}
+
+// The met contacts come with each hypothesis's search, which the transition pool runs ahead on other
+// threads: one or two threads give the same graph.
+TEST(MetContacts, OneAndTwoThreadsGiveTheSameGraph) {
+  Scene s = test::loadSample("sphere_in_corner");
+  const ContactModel model(s.a, s.b, s.tolerance);
+  const std::vector<SeedState> seeds{{parseContactFormation("{(fA0-P-fB2,1)}", s.a, s.b), poseFromVector({1.3, 1.2, 1, 0, 0, 0})}};
+  auto grow = [&](int threads) {
+    GenerationParameters params;
+    params.threads = threads;
+    params.metContacts = true;
+    GenerationControl control;
+    control.progress = [&control](const GenerationProgress& p, const ContactGraph&) {
+      if (p.states - p.queue >= 3) control.cancel = true;
+    };
+    return generateGraph(model, seeds, params, &control);
+  };
+  const ContactGraph one = grow(1), two = grow(2);
+  ASSERT_EQ(one.states.size(), two.states.size());
+  for (size_t i = 0; i < one.states.size(); ++i) {
+    EXPECT_EQ(one.states[i].cf, two.states[i].cf) << "state " << i;
+    EXPECT_EQ(one.states[i].pose.matrix(), two.states[i].pose.matrix()) << "state " << i;
+  }
+  ASSERT_EQ(one.arcs.size(), two.arcs.size());
+  for (size_t k = 0; k < one.arcs.size(); ++k) {
+    EXPECT_EQ(one.arcs[k].from, two.arcs[k].from) << "arc " << k;
+    EXPECT_EQ(one.arcs[k].to, two.arcs[k].to) << "arc " << k;
+    EXPECT_EQ(one.arcs[k].search, two.arcs[k].search) << "arc " << k;
+    EXPECT_EQ(one.arcs[k].poses.size(), two.arcs[k].poses.size()) << "arc " << k;
+  }
 }
 
 }  // namespace
