@@ -153,6 +153,22 @@ bool MainWindow::offerRecovery(RecoveryChoice choice) {
   return true;
 }
 
+// A checkable action for one on/off generation setting: toggling it is an undoable edit named by
+// onText / offText (the action shows the setting again after an undo or a load).
+QAction* MainWindow::settingToggle(const QString& text, const QString& tip, bool GenerationParameters::*setting,
+                                   const QString& onText, const QString& offText) {
+  auto* action = new QAction(text, this);
+  action->setCheckable(true);
+  action->setToolTip(tip);
+  connect(action, &QAction::toggled, this, [this, setting, onText, offText](bool on) {
+    if (on == parameters_.*setting) return;
+    GenerationParameters p = parameters_;
+    p.*setting = on;
+    setGenerationParameters(p, on ? onText : offText);
+  });
+  return action;
+}
+
 // The settings the next run takes, where the window shows them (after an edit, its undo, a load).
 void MainWindow::showGenerationSettings() {
   stepSizeDock_->setCurrentSettings(parameters_);
@@ -235,28 +251,18 @@ void MainWindow::createActions() {
          "(a graph an older build wrote) and expanding again the nodes at either end of the arcs dropped"));
   continueDroppingStaleAction_->setEnabled(false);
   connect(continueDroppingStaleAction_, &QAction::triggered, this, [this] { continueGeneration(true); });
-  multiChangeAction_ = new QAction(tr("Search finite motions for &several-PC changes"), this);
-  multiChangeAction_->setCheckable(true);
-  multiChangeAction_->setToolTip(tr("Also search guided motions and obstacle tracing for hypotheses that change two or "
-                                    "more PCs at once from a state with two or more DOF (slow; generate "
-                                    "--multi-change-motions)"));
-  connect(multiChangeAction_, &QAction::toggled, this, [this](bool on) {
-    if (on == parameters_.multiChangeMotions) return;
-    GenerationParameters p = parameters_;
-    p.multiChangeMotions = on;
-    setGenerationParameters(p, on ? tr("Search several-PC changes") : tr("Check several-PC changes at C_i only"));
-  });
-  metContactsAction_ = new QAction(tr("Add the &contacts motions run into as states"), this);
-  metContactsAction_->setCheckable(true);
-  metContactsAction_->setToolTip(tr("Where a keep motion is blocked by a further contact (the state's PCs and a new "
-                                    "one), make that configuration a state too: beyond the paper's hypotheses, "
-                                    "which never add a PC (generate --met-contacts)"));
-  connect(metContactsAction_, &QAction::toggled, this, [this](bool on) {
-    if (on == parameters_.metContacts) return;
-    GenerationParameters p = parameters_;
-    p.metContacts = on;
-    setGenerationParameters(p, on ? tr("Add met contacts as states") : tr("The paper's hypotheses only"));
-  });
+  multiChangeAction_ = settingToggle(tr("Search finite motions for &several-PC changes"),
+                                     tr("Also search guided motions and obstacle tracing for hypotheses that change two or "
+                                        "more PCs at once from a state with two or more DOF (slow; generate "
+                                        "--multi-change-motions)"),
+                                     &GenerationParameters::multiChangeMotions, tr("Search several-PC changes"),
+                                     tr("Check several-PC changes at C_i only"));
+  metContactsAction_ = settingToggle(tr("Add the &contacts motions run into as states"),
+                                     tr("Where a keep motion is blocked by a further contact (the state's PCs and a new "
+                                        "one), make that configuration a state too: beyond the paper's hypotheses, "
+                                        "which never add a PC (generate --met-contacts)"),
+                                     &GenerationParameters::metContacts, tr("Add met contacts as states"),
+                                     tr("The paper's hypotheses only"));
   cancelAction_ = new QAction(QIcon::fromTheme(QStringLiteral("process-stop")), tr("&Cancel generation"), this);
   cancelAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Period));
   cancelAction_->setEnabled(false);

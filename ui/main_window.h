@@ -152,6 +152,8 @@ class MainWindow : public QMainWindow {
  private:
   void createActions();
   void showGenerationSettings();
+  QAction* settingToggle(const QString& text, const QString& tip, bool GenerationParameters::*setting, const QString& onText,
+                         const QString& offText);
   void showRunStarted();
   void createMenus();
   void createToolBar();

@@ -93,6 +93,14 @@ bool uniformColour(const QImage& image, const QRect& region) {
   return true;
 }
 
+// The window's action whose text contains `text` (the last such), or null.
+QAction* actionContaining(MainWindow& window, const QString& text) {
+  QAction* found = nullptr;
+  for (QAction* a : window.findChildren<QAction*>())
+    if (a->text().contains(text)) found = a;
+  return found;
+}
+
 }  // namespace
 
 class MainWindowTests : public QObject {
@@ -437,9 +445,7 @@ void MainWindowTests::continueDroppingStaleGoesOnWhereContinueRefuses() {
 // Graph > Search finite motions for several-PC changes: an undoable setting the next run records.
 void MainWindowTests::severalPcChangeSettingIsUndoableAndRecorded() {
   QVERIFY(window_->openScene(samplePath(QStringLiteral("sphere_on_slab"))));
-  QAction* action = nullptr;
-  for (QAction* a : window_->findChildren<QAction*>())
-    if (a->text().contains(QStringLiteral("several-PC"))) action = a;
+  QAction* action = actionContaining(*window_, QStringLiteral("several-PC"));
   QVERIFY(action);
   QVERIFY(!action->isChecked());
   action->trigger();
@@ -459,9 +465,7 @@ void MainWindowTests::severalPcChangeSettingIsUndoableAndRecorded() {
 // Graph > Add the contacts motions run into as states: undoable, saved with the project, recorded.
 void MainWindowTests::metContactsSettingIsUndoableSavedAndRecorded() {
   QVERIFY(window_->openScene(samplePath(QStringLiteral("sphere_on_slab"))));
-  QAction* action = nullptr;
-  for (QAction* a : window_->findChildren<QAction*>())
-    if (a->text().contains(QStringLiteral("contacts motions run into"))) action = a;
+  QAction* action = actionContaining(*window_, QStringLiteral("contacts motions run into"));
   QVERIFY(action);
   QVERIFY(!action->isChecked());
   action->trigger();
