@@ -93,6 +93,14 @@ bool uniformColour(const QImage& image, const QRect& region) {
   return true;
 }
 
+// Starts a run and cancels it at once; true when it finished (within a minute) with a graph shown.
+bool generatedAndCancelled(MainWindow& window) {
+  QSignalSpy finished(&window, &MainWindow::generationFinished);
+  if (!window.startGeneration()) return false;
+  window.cancelGeneration();
+  return (finished.count() == 1 || finished.wait(60000)) && window.graph();
+}
+
 // The window's action whose text contains `text` (the last such), or null.
 QAction* actionContaining(MainWindow& window, const QString& text) {
   QAction* found = nullptr;
@@ -454,11 +462,7 @@ void MainWindowTests::severalPcChangeSettingIsUndoableAndRecorded() {
   QVERIFY(!window_->generationParameters().multiChangeMotions);
   QVERIFY(!action->isChecked());
   action->trigger();
-  QSignalSpy finished(window_.get(), &MainWindow::generationFinished);
-  QVERIFY(window_->startGeneration());
-  window_->cancelGeneration();
-  QVERIFY(finished.count() == 1 || finished.wait(60000));
-  QVERIFY(window_->graph());
+  QVERIFY(generatedAndCancelled(*window_));
   QVERIFY(window_->graph()->parameters.multiChangeMotions);
 }
 
@@ -486,11 +490,7 @@ void MainWindowTests::metContactsSettingIsUndoableSavedAndRecorded() {
   QVERIFY2(window_->openScene(bundle), qPrintable(window_->lastError()));
   QVERIFY(window_->generationParameters().metContacts);
   QVERIFY(action->isChecked());
-  QSignalSpy finished(window_.get(), &MainWindow::generationFinished);
-  QVERIFY(window_->startGeneration());
-  window_->cancelGeneration();
-  QVERIFY(finished.count() == 1 || finished.wait(60000));
-  QVERIFY(window_->graph());
+  QVERIFY(generatedAndCancelled(*window_));
   QVERIFY(window_->graph()->parameters.metContacts);
 }
 
