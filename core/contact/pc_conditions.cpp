@@ -97,17 +97,19 @@ void projectParams(const ContactModel& m, const ElementRef& e, const Vec3& q, in
 }
 
 // Parameters spread along a line element (straight edge or ruling) over the part that faces the other
-// element at this pose; fractions of that part.
+// element at this pose (A's pose: the line's points, in B's frame, are projected onto the other element
+// in its own object's frame); fractions of that part.
 std::vector<double> spreadAlong(const Feature& line, int k, const std::array<double, 2>& at, const ContactModel& m,
-                                const ElementRef& other, bool otherIsB, const std::vector<double>& fractions) {
+                                const ElementRef& other, bool otherIsB, const Pose& pose, const std::vector<double>& fractions) {
   const Interval r = line.range(k);
+  const Pose toOther = otherIsB ? Pose::Identity() : pose.inverse();
   double lo = r.hi, hi = r.lo;
   for (int i = 0; i <= 32; ++i) {
     std::array<double, 2> x = at;
     x[k] = r.lo + r.length() * i / 32;
     const Vec3 q = line.point(x.data());
     const Object& o = otherIsB ? m.b() : m.a();
-    const Vec3 ql = otherIsB ? q : Vec3(line.pose().inverse() * q);
+    const Vec3 ql = toOther * q;
     const Projection pr = other.kind == ElementKind::Face ? projectToFace(o, other.index, ql) : projectToEdge(o, other.index, ql);
     if (!pr.onBoundary) lo = std::min(lo, x[k]), hi = std::max(hi, x[k]);
   }
@@ -143,7 +145,7 @@ PCCondition lineCondition(const ContactModel& m, const PrincipalContact& pc, con
   const int ruling = lineEl.kind == ElementKind::Face ? m.rulings(lineOnA)[line.patch()] : 0;
   const int along = lineEl.kind == ElementKind::Edge ? 0 : (ruling == 1 ? 1 : 0);  // parameter along the line
   const std::array<double, 2> at = lineOnA ? np.a.x : np.b.x;
-  const std::vector<double> ts = spreadAlong(line, along, at, m, lineOnA ? pc.b : pc.a, lineOnA, {0.2, 0.8});
+  const std::vector<double> ts = spreadAlong(line, along, at, m, lineOnA ? pc.b : pc.a, lineOnA, pose, {0.2, 0.8});
   for (int k = 0; k < 2; ++k) {
     PointPair pp;
     pp.featureA = np.a.feature, pp.featureB = np.b.feature;
@@ -200,7 +202,7 @@ PCCondition planeCondition(const ContactModel& m, const PrincipalContact& pc, co
   // A planar curved edge on a planar face: three of its points.
   const bool edgeOnA = pc.a.kind == ElementKind::Edge;
   const Feature fe = edgeOnA ? makeFeature(A, pc.a, np.a.feature, pose) : makeFeature(m.b(), pc.b, np.b.feature, Pose::Identity());
-  const std::vector<double> ts = spreadAlong(fe, 0, edgeOnA ? np.a.x : np.b.x, m, edgeOnA ? pc.b : pc.a, edgeOnA, {0.1, 0.5, 0.9});
+  const std::vector<double> ts = spreadAlong(fe, 0, edgeOnA ? np.a.x : np.b.x, m, edgeOnA ? pc.b : pc.a, edgeOnA, pose, {0.1, 0.5, 0.9});
   for (double t : ts) {
     PointPair pp;
     pp.featureA = np.a.feature, pp.featureB = np.b.feature, pp.xa = np.a.x, pp.xb = np.b.x;

@@ -1,0 +1,72 @@
+// Line contacts whose line is B's (a straight edge of B, a ruling of B's curved face) under a planar
+// face of A: compliant steps must keep them. The conditions place two points of B's line under A's
+// face; those points have to lie on the part of the line that A's face covers.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "contact/analyse.h"
+#include "motion/compliant_motion.h"
+#include "test_helpers.h"
+
+namespace catlas {
+namespace {
+
+Pose turned(const Pose& p, const Vec3& rotation, const Vec3& pivot) {
+  Twist t;
+  t.rotation = rotation;
+  t.pivot = pivot;
+  return applyTwist(p, t);
+}
+
+void expectCompliant(const ContactModel& m, const ContactFormation& cf, const Pose& from, const Pose& target,
+                     const char* what) {
+  const Analysis at = analyse(m, from);
+  const StepResult s = compliantStep(m, cf, target, &at);
+  EXPECT_TRUE(s.ok) << what << ": " << (s.analysis.penetration ? "penetration" : s.analysis.cf.text(m.a(), m.b()));
+}
+
+TEST(LineConditions, CubeFaceAcrossTheSlabsEdgeSlidesAndTurnsOnIt) {
+  // The unit cube tipped 30 degrees about y, its bottom face's middle line on the slab's edge at
+  // x = 5, z = 0 (10 long: B's line runs far beyond A's face).
+  const Scene s = test::loadSample("cube_on_slab");
+  const ContactModel m(s.a, s.b, s.tolerance);
+  const double th = M_PI / 6;
+  const Pose pose = poseFromVector({5 + 0.5 * std::sin(th), 0, 0.5 * std::cos(th), 0, th, 0});
+  const Analysis an = analyse(m, pose);
+  ASSERT_EQ(an.cf.text(s.a, s.b), "{(fA1-L-eB1,1)}");
+  const ContactFormation& cf = an.cf;
+  Pose along = pose;
+  along.translation().y() += 0.1;
+  expectCompliant(m, cf, pose, along, "slid along the edge");
+  expectCompliant(m, cf, pose, turned(pose, Vec3(0, 0.05, 0), Vec3(5, 0, 0)), "turned about the edge");
+  expectCompliant(m, cf, pose, turned(pose, Vec3(0, 0, 0.1), Vec3(5, 0, 0)), "turned about the face's normal");
+  Pose lifted = pose;
+  lifted.translation().z() += 0.01;
+  expectCompliant(m, cf, pose, lifted, "lifted off and put back");
+}
+
+TEST(LineConditions, CubeFaceOnACylinderSlidesAlongAndRollsOverIt) {
+  // The cube's bottom face (z = -0.5) on the top ruling of a cylinder of radius 1 lying along x, the
+  // cube turned 0.4 about z and off the middle (A's frame far from B's).
+  const Scene s = loadSceneFile(std::string(CATLAS_FIXTURES_DIR) + "/cube_on_cylinder.scene.yaml");
+  const ContactModel m(s.a, s.b, s.tolerance);
+  const Pose pose = poseFromVector({1.2, 0, 1.5, 0, 0, 0.4});
+  const Analysis an = analyse(m, pose);
+  ASSERT_EQ(an.cf.text(s.a, s.b), "{(fA1-L-fB0,1)}");
+  const ContactFormation& cf = an.cf;
+  Pose along = pose;
+  along.translation().x() += 0.2;
+  expectCompliant(m, cf, pose, along, "slid along the ruling");
+  expectCompliant(m, cf, pose, turned(pose, Vec3(0, 0, 0.1), Vec3(1.2, 0, 1)), "turned about the normal");
+  expectCompliant(m, cf, pose, turned(pose, Vec3(0.1, 0, 0), Vec3(1.2, 0, 1)), "rolled onto the next ruling");
+  // Rolled: the contact is still a segment of a ruling, now at the angle rolled.
+  const Analysis at = analyse(m, pose);
+  const StepResult rolled = compliantStep(m, cf, turned(pose, Vec3(0.1, 0, 0), Vec3(1.2, 0, 1)), &at);
+  ASSERT_TRUE(rolled.ok);
+  ASSERT_EQ(rolled.analysis.regions.size(), 1u);
+  for (const Vec3& q : rolled.analysis.regions[0].points) EXPECT_NEAR(std::hypot(q.y(), q.z()), 1.0, 1e-4);
+}
+
+}  // namespace
+}  // namespace catlas
