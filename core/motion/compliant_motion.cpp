@@ -71,6 +71,46 @@ std::vector<Pose> interpolate(const Pose& a, const Pose& b, const StepSize& step
 
 Pose stepToward(const Pose& a, const Pose& b, const StepSize& step) { return poseBetween(a, b, 1.0 / stepsBetween(a, b, step)); }
 
+namespace {
+Eigen::Matrix3d hat(const Vec3& w) {
+  Eigen::Matrix3d h;
+  h << 0, -w.z(), w.y(), w.z(), 0, -w.x(), -w.y(), w.x(), 0;
+  return h;
+}
+// V(w) of SE(3)'s exponential: exp([w, v]) translates by V(w) v.
+Eigen::Matrix3d expTranslationMap(const Vec3& w) {
+  const double th = w.norm();
+  const Eigen::Matrix3d W = hat(w), I = Eigen::Matrix3d::Identity();
+  if (th < 1e-8) return I + 0.5 * W;
+  return I + (1 - std::cos(th)) / (th * th) * W + (th - std::sin(th)) / (th * th * th) * W * W;
+}
+}  // namespace
+
+Pose screwBetween(const Pose& a, const Pose& b, double t) {
+  const Pose d = b * a.inverse();
+  const Eigen::AngleAxisd turn(d.linear());
+  const Vec3 w = turn.angle() * turn.axis();
+  const Vec3 v = expTranslationMap(w).inverse() * d.translation();  // log(d) = [w, v]; angle <= pi
+  Pose e = Pose::Identity();
+  e.linear() = Eigen::AngleAxisd(t * turn.angle(), turn.axis()).toRotationMatrix();
+  e.translation() = expTranslationMap(t * w) * (t * v);
+  return e * a;
+}
+
+Pose screwToward(const Pose& a, const Pose& b, const StepSize& step) {
+  // A's origin travels on a helix, farther than the chord stepDistance measures: shorten the fraction
+  // until the first step's own chord is one step.
+  int n = stepsBetween(a, b, step);
+  for (int it = 0; it < 4; ++it) {
+    if (n <= 1) return b;
+    const Pose q = screwBetween(a, b, 1.0 / n);
+    const double k = stepDistance(a, q, step);
+    if (k <= 1.0 + 1e-9) return q;
+    n = int(std::ceil(n * k));
+  }
+  return screwBetween(a, b, 1.0 / n);
+}
+
 StepResult compliantStep(const ContactModel& m, const ContactFormation& cf, const Pose& target, const Analysis* hint) {
   StepResult r;
   const std::optional<Pose> p = projectOntoCF(m, cf, target, hint);

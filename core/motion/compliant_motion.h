@@ -39,6 +39,13 @@ Pose poseBetween(const Pose& a, const Pose& b, double t);
 // The first pose of interpolate(a, b, step): one step from a towards b, or b itself when nearer.
 Pose stepToward(const Pose& a, const Pose& b, const StepSize& step);
 double stepDistance(const Pose& a, const Pose& b, const StepSize& step);  // in steps
+// The pose a fraction t along the screw motion from a to b, exp(t log(b a^-1)) a. Unlike poseBetween
+// it does not depend on the frame, and two poses related by a turn about an axis are joined by the
+// turn itself: A's points go round the axis on circles instead of cutting across (a contact round a
+// rotationally symmetric B stays near its circle).
+Pose screwBetween(const Pose& a, const Pose& b, double t);
+// One step from a along the screw to b (at most one step in angle and in A's origin's travel), or b.
+Pose screwToward(const Pose& a, const Pose& b, const StepSize& step);
 
 struct StepResult {
   bool ok = false;      // the step keeps cf (compliant)

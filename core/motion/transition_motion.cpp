@@ -72,6 +72,28 @@ TransitionResult tryRemove(const ContactModel& m, const GraphState& from, const 
   return r;
 }
 
+namespace {
+
+// Steps from p towards b on cf, each `toward` (stepToward or screwToward) projected back onto cf and
+// checked by analyse(), while they keep cf; true within a step of b. p and steps: where it got.
+template <class Toward>
+bool walkOnCF(const ContactModel& m, const ContactFormation& cf, TracePoint& p, const Pose& b, const StepSize& step,
+              int budget, const std::atomic<bool>* cancel, Toward toward, std::vector<Pose>& steps) {
+  while (budget-- > 0) {
+    if (cancel && cancel->load()) return false;
+    if (stepDistance(p.pose, b, step) <= 1.0) return true;
+    const std::optional<Pose> q = projectOntoCF(m, cf, toward(p.pose, b, step), &p.analysis);
+    if (!q) return false;
+    const Analysis an = analyse(m, *q);
+    if (an.penetration || !(an.cf == cf)) return false;
+    p = {*q, an};
+    steps.push_back(*q);
+  }
+  return false;
+}
+
+}  // namespace
+
 bool cfConnected(const ContactModel& m, const ContactFormation& cf, const Pose& a, const Analysis& anA, const Pose& b,
                  const TransitionSettings& settings, std::vector<Pose>* path) {
   TraceProblem pb;
@@ -85,30 +107,31 @@ bool cfConnected(const ContactModel& m, const ContactFormation& cf, const Pose& 
   // Follow tau to b; reaching within a step of b on cf means connected.
   TracePoint p{a, anA};
   std::vector<Pose> steps;
-  int budget = settings.N;
-  while (budget-- > 0) {
-    if (settings.cancel && settings.cancel->load()) return false;
-    if (stepDistance(p.pose, b, pb.step) <= 1.0) {
-      if (path) *path = steps;
-      return true;
-    }
-    const Pose to = stepToward(p.pose, b, pb.step);
-    const std::optional<Pose> q = projectOntoCF(m, cf, to, &p.analysis);
-    if (!q) break;
-    const Analysis an = analyse(m, *q);
-    if (an.penetration || !(an.cf == cf)) break;
-    p = {*q, an};
-    steps.push_back(*q);
+  if (walkOnCF(m, cf, p, b, pb.step, settings.N, settings.cancel, stepToward, steps)) {
+    if (path) *path = steps;
+    return true;
   }
+  if (settings.cancel && settings.cancel->load()) return false;
   // Blocked on the straight way (another contact, the edge of a face): trace around it (Alg. 2 with
   // the goal itself as target), from where the straight way stopped.
   pb.cancel = settings.cancel;
   const TraceResult r = obstacleTracing(pb, p);
-  if (!r.reached) return false;
-  if (path) {
-    steps.insert(steps.end(), r.path.begin(), r.path.end());
-    *path = steps;
+  if (r.reached) {
+    if (path) {
+      steps.insert(steps.end(), r.path.begin(), r.path.end());
+      *path = steps;
+    }
+    return true;
   }
+  // The straight way cuts across where the two configurations lie round an axis from each other (a
+  // contact on the far side of a rotationally symmetric B): follow the screw between them instead,
+  // from a, for a few times its length in steps (Example 2's edge on the dish's rim, inside and
+  // outside of it, joined so).
+  TracePoint s{a, anA};
+  std::vector<Pose> round;
+  const int budget = 20 + 4 * int(std::ceil(stepDistance(a, b, pb.step)));
+  if (!walkOnCF(m, cf, s, b, pb.step, std::min(budget, settings.N), settings.cancel, screwToward, round)) return false;
+  if (path) *path = round;
   return true;
 }
 

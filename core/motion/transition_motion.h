@@ -80,6 +80,7 @@ bool pivotChange(const ContactModel& m, const TraceProblem& pb, const GraphState
                  TracePoint& p, std::vector<Pose>& path);
 
 // Is there a CF-compliant motion between two configurations of the same CF (same CF-connected region)?
+// The straight way, obstacle tracing from where it stops, then the screw way (screwToward).
 bool cfConnected(const ContactModel& m, const ContactFormation& cf, const Pose& a, const Analysis& anA, const Pose& b,
                  const TransitionSettings& settings, std::vector<Pose>* path = nullptr);
 
