@@ -232,8 +232,6 @@ bool pivotChange(const ContactModel& m, const TraceProblem& pb, const GraphState
   return false;
 }
 
-namespace {
-
 // Where the keep motion should take A for the change: the contact moved onto the new element.
 // A B-side change slides A along B's tangent plane until its contact point lies on the new element of
 // B; an A-side change turns A about the contact point until the new element of A faces B there.
@@ -269,8 +267,9 @@ std::optional<Pose> keepMotionGoal(const ContactModel& m, const GraphState& from
     const Vec3 target = nearestPointOf(m, true, t.a, from.pose, p);
     Vec3 d = target - p;
     if (d.norm() < 1e-12) return std::nullopt;
-    // Turn about the contact point, the new element towards B: axis across the direction to it.
-    const Vec3 axis = d.cross(n);
+    // Turn about the contact point, the new element towards B: axis across the direction to it, the
+    // way that carries d's end along -n (n points from B to A), as guidedStep turns.
+    const Vec3 axis = n.cross(d);
     if (axis.norm() < 1e-12) return std::nullopt;
     const double angle = std::atan2(d.norm(), std::max(1e-12, std::abs(d.dot(n)) + 0.5 * d.norm()));
     Twist tw;
@@ -280,6 +279,8 @@ std::optional<Pose> keepMotionGoal(const ContactModel& m, const GraphState& from
   }
   return std::nullopt;
 }
+
+namespace {
 
 // One guided step of the keep motion for the change f -> t: the contact of f moves towards t's new
 // element. On B's side A slides (a translation along B's tangent plane, slidingA); on A's side A turns

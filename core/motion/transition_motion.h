@@ -59,6 +59,11 @@ struct CfCurve;
 TransitionResult findTransition(const ContactModel& m, const GraphState& from, const Hypothesis& h,
                                 const TransitionSettings& settings, const CfCurve* curve = nullptr);
 
+// Where the keep motion for a change should take A (obstacle tracing's goal): a B-side change slides A
+// along B's tangent plane onto the new element of B; an A-side change turns A about the contact point
+// so that the new element of A comes down towards B. nullopt when the change gives no direction.
+std::optional<Pose> keepMotionGoal(const ContactModel& m, const GraphState& from, const Hypothesis& h);
+
 // Fig. 14: true when the hypothesis can be rejected without constructing any motion.
 bool immediatelyInfeasible(const Hypothesis& h, const Object& a, const Object& b);
 

@@ -1,0 +1,46 @@
+// The goal obstacle tracing heads for in a change of A's element (Sec. 4.4: the keep motion takes the
+// contact to where the change can happen): A turned about the contact point so that the new element
+// comes down towards B, never away from it.
+#include <gtest/gtest.h>
+
+#include "contact/analyse.h"
+#include "contact/projection.h"
+#include "graph/ln_hypothesis.h"
+#include "motion/transition_motion.h"
+#include "test_helpers.h"
+
+namespace catlas {
+namespace {
+
+TEST(KeepMotionGoal, AnASideChangeTurnsTheNewElementDownTowardsB) {
+  // Example 1's lens resting on its lower cap at the bottom of the dish; the change to the rim on the
+  // dish, {(eA0-P-fB0,1)}.
+  const Scene s = test::loadSample("example1");
+  const ContactModel m(s.a, s.b, s.tolerance);
+  GraphState from;
+  // Tilted a little and off the middle, lowered onto the dish (bisection on the height).
+  const auto at = [](double z) { return poseFromVector({0.3, -0.2, z, 0.2, 0.1, 0}); };
+  double lo = -1, hi = 3;
+  for (int k = 0; k < 60 && hi - lo > 0.3 * m.epsilon(); ++k) (analyse(m, at(0.5 * (lo + hi))).penetration ? lo : hi) = 0.5 * (lo + hi);
+  from.pose = at(hi);
+  const Analysis an = analyse(m, from.pose);
+  ASSERT_EQ(an.cf.text(s.a, s.b), "{(fA1-P-fB0,1)}");
+  from.cf = an.cf;
+  from.regions = an.regions;
+  const Hypothesis* change = nullptr;
+  const std::vector<Hypothesis> hs = hypothesiseLN(from.cf, s.a, s.b);
+  for (const Hypothesis& h : hs)
+    if (h.cf.text(s.a, s.b) == "{(eA0-P-fB0,1)}") change = &h;
+  ASSERT_NE(change, nullptr);
+  const std::optional<Pose> goal = keepMotionGoal(m, from, *change);
+  ASSERT_TRUE(goal.has_value());
+  // The rim's point nearest the contact, measured along the contact normal from the contact point.
+  const Vec3 p = an.regions.front().points.front(), n = an.regions.front().normal;
+  const Vec3 rim = projectToEdge(s.a, change->changedTo.front().a.index, from.pose.inverse() * p).foot;
+  const double before = (from.pose * rim - p).dot(n), after = (*goal * rim - p).dot(n);
+  EXPECT_GT(before, 0.1);
+  EXPECT_LT(after, 0.5 * before);
+}
+
+}  // namespace
+}  // namespace catlas
