@@ -1,5 +1,6 @@
 #include "motion/transition_motion.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
@@ -232,6 +233,18 @@ bool pivotChange(const ContactModel& m, const TraceProblem& pb, const GraphState
   return false;
 }
 
+namespace {
+// Does element e of o (an edge or vertex) bound face `face`?
+bool boundsFace(const Object& o, const ElementRef& e, int face) {
+  if (e.kind == ElementKind::Edge) return o.edges[e.index].faces[0] == face || o.edges[e.index].faces[1] == face;
+  if (e.kind == ElementKind::Vertex) {
+    const std::vector<int>& fs = o.vertices[e.index].faces;
+    return std::find(fs.begin(), fs.end(), face) != fs.end();
+  }
+  return false;
+}
+}  // namespace
+
 // Where the keep motion should take A for the change: the contact moved onto the new element.
 // A B-side change slides A along B's tangent plane until its contact point lies on the new element of
 // B; an A-side change turns A about the contact point until the new element of A faces B there.
@@ -266,6 +279,19 @@ std::optional<Pose> keepMotionGoal(const ContactModel& m, const GraphState& from
   if (!(t.a == f.a)) {
     const Vec3 target = nearestPointOf(m, true, t.a, from.pose, p);
     Vec3 d = target - p;
+    if (t.a.kind == ElementKind::Face && boundsFace(m.a(), f.a, t.a.index)) {
+      // The contact point is on the new face already (A's edge or vertex onto a face it bounds): d
+      // is rounding noise, its direction arbitrary. Roll A about the contact until that face's normal
+      // there is -n, the face lying along B's tangent plane.
+      const Projection pr = projectToFace(m.a(), t.a.index, from.pose.inverse() * p);
+      const Vec3 nf = from.pose.linear() * m.a().patches[pr.patch].normal(pr.uv.x(), pr.uv.y());
+      const Vec3 axis = nf.cross(-n);
+      if (axis.norm() < 1e-9) return std::nullopt;
+      Twist tw;
+      tw.rotation = std::atan2(axis.norm(), -nf.dot(n)) * axis.normalized();
+      tw.pivot = p;
+      return applyTwist(from.pose, tw);
+    }
     if (d.norm() < 1e-12) return std::nullopt;
     // Turn about the contact point, the new element towards B: axis across the direction to it, the
     // way that carries d's end along -n (n points from B to A), as guidedStep turns.

@@ -42,5 +42,34 @@ TEST(KeepMotionGoal, AnASideChangeTurnsTheNewElementDownTowardsB) {
   EXPECT_LT(after, 0.5 * before);
 }
 
+TEST(KeepMotionGoal, AnEdgeOntoAFaceItBoundsRollsThatFaceOntoBsTangentPlane) {
+  // The lens tipped steeply, resting on its rim in the dish; the changes to either cap. The rim point
+  // is on both caps already, so the goal is the roll about it that lays the cap along the dish there.
+  const Scene s = test::loadSample("example1");
+  const ContactModel m(s.a, s.b, s.tolerance);
+  const auto at = [](double z) { return poseFromVector({1.0, 0.1, z, 1.4, 0, 0}); };
+  double lo = -1, hi = 3;
+  for (int k = 0; k < 60 && hi - lo > 0.3 * m.epsilon(); ++k) (analyse(m, at(0.5 * (lo + hi))).penetration ? lo : hi) = 0.5 * (lo + hi);
+  GraphState from;
+  from.pose = at(hi);
+  const Analysis an = analyse(m, from.pose);
+  ASSERT_EQ(an.cf.text(s.a, s.b), "{(eA0-P-fB0,1)}");
+  from.cf = an.cf;
+  from.regions = an.regions;
+  const Vec3 p = an.regions.front().points.front(), n = an.regions.front().normal;
+  int checked = 0;
+  for (const Hypothesis& h : hypothesiseLN(from.cf, s.a, s.b)) {
+    if (h.removal || h.changedTo.size() != 1 || h.changedTo.front().a.kind != ElementKind::Face) continue;
+    const std::optional<Pose> goal = keepMotionGoal(m, from, h);
+    ASSERT_TRUE(goal.has_value()) << h.cf.text(s.a, s.b);
+    EXPECT_LT((*goal * (from.pose.inverse() * p) - p).norm(), 1e-9) << "the contact point stays";
+    const Projection pr = projectToFace(s.a, h.changedTo.front().a.index, goal->inverse() * p);
+    const Vec3 nf = goal->linear() * s.a.patches[pr.patch].normal(pr.uv.x(), pr.uv.y());
+    EXPECT_NEAR(nf.dot(n), -1.0, 1e-6) << h.cf.text(s.a, s.b);
+    ++checked;
+  }
+  EXPECT_EQ(checked, 2);  // fA0 and fA1
+}
+
 }  // namespace
 }  // namespace catlas
