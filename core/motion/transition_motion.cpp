@@ -347,6 +347,18 @@ std::optional<Twist> guidedStep(const ContactModel& m, const TracePoint& p, cons
   if (!(t.a == f.a)) {
     const Pose inv = p.pose.inverse();
     const Vec3 local = inv * c;
+    if (t.a.kind == ElementKind::Face && boundsFace(m.a(), f.a, t.a.index)) {
+      // Onto a face the contact is on already (the nearest point of it is the contact itself): roll
+      // about the contact towards laying that face along B's tangent plane, as keepMotionGoal does.
+      const Projection pr = projectToFace(m.a(), t.a.index, local);
+      const Vec3 nf = p.pose.linear() * m.a().patches[pr.patch].normal(pr.uv.x(), pr.uv.y());
+      const Vec3 axis = nf.cross(-n);
+      if (axis.norm() < 1e-9) return std::nullopt;
+      const double angle = std::atan2(axis.norm(), -nf.dot(n));
+      remaining = angle / step.angular;
+      tw.rotation = std::min(step.angular, angle) * axis.normalized();
+      return tw;
+    }
     Vec3 target;
     if (t.a.kind == ElementKind::Vertex) target = m.a().vertices[t.a.index].position;
     else if (t.a.kind == ElementKind::Edge) target = projectToEdge(m.a(), t.a.index, local).foot;
@@ -455,8 +467,10 @@ bool guidedKeepMotionTurned(const ContactModel& m, const TraceProblem& pb, const
 bool guidedKeepMotion(const ContactModel& m, const TraceProblem& pb, const Hypothesis& h, TracePoint& p, std::vector<Pose>& path,
                       std::vector<MetContact>* met) {
   if (h.changedFrom.empty()) return false;
-  // An A-side change may head for any part of A's new element: the nearest first, then others.
-  const bool aSide = !(h.changedTo.front().a == h.changedFrom.front().a) && h.changedTo.front().b == h.changedFrom.front().b;
+  // An A-side change may head for any part of A's new element: the nearest first, then others. (Not
+  // onto a face the contact is on already: guidedStep rolls that face down, whatever the turn.)
+  const PrincipalContact &f = h.changedFrom.front(), &t = h.changedTo.front();
+  const bool aSide = !(t.a == f.a) && t.b == f.b && !(t.a.kind == ElementKind::Face && boundsFace(m.a(), f.a, t.a.index));
   for (double turn : {0.0, M_PI / 2, -M_PI / 2, M_PI}) {
     TracePoint q = p;
     std::vector<Pose> steps;
