@@ -98,24 +98,48 @@ void projectParams(const ContactModel& m, const ElementRef& e, const Vec3& q, in
 
 // Parameters spread along a line element (straight edge or ruling) over the part that faces the other
 // element at this pose (A's pose: the line's points, in B's frame, are projected onto the other element
-// in its own object's frame); fractions of that part.
+// in its own object's frame); fractions of that part. Along a closed edge (periodic parameter) the part
+// is the longest run of facing samples round the seam, which may wrap past the parameter's end.
 std::vector<double> spreadAlong(const Feature& line, int k, const std::array<double, 2>& at, const ContactModel& m,
                                 const ElementRef& other, bool otherIsB, const Pose& pose, const std::vector<double>& fractions) {
+  constexpr int kSamples = 32;
   const Interval r = line.range(k);
   const Pose toOther = otherIsB ? Pose::Identity() : pose.inverse();
-  double lo = r.hi, hi = r.lo;
-  for (int i = 0; i <= 32; ++i) {
+  const Object& o = otherIsB ? m.b() : m.a();
+  std::array<bool, kSamples + 1> facing{};
+  for (int i = 0; i <= kSamples; ++i) {
     std::array<double, 2> x = at;
-    x[k] = r.lo + r.length() * i / 32;
-    const Vec3 q = line.point(x.data());
-    const Object& o = otherIsB ? m.b() : m.a();
-    const Vec3 ql = toOther * q;
+    x[k] = r.lo + r.length() * i / kSamples;
+    const Vec3 ql = toOther * line.point(x.data());
     const Projection pr = other.kind == ElementKind::Face ? projectToFace(o, other.index, ql) : projectToEdge(o, other.index, ql);
-    if (!pr.onBoundary) lo = std::min(lo, x[k]), hi = std::max(hi, x[k]);
+    facing[i] = !pr.onBoundary;
+  }
+  double lo = r.hi, hi = r.lo;
+  const bool wraps = line.periodic(k) && !std::all_of(facing.begin(), facing.end() - 1, [](bool f) { return f; });
+  if (wraps) {
+    // Longest circular run of facing samples 0..kSamples-1 (sample kSamples is sample 0 again).
+    int bestStart = -1, bestLen = 0;
+    for (int s0 = 0; s0 < kSamples; ++s0) {
+      if (!facing[s0] || facing[(s0 + kSamples - 1) % kSamples]) continue;  // runs start after a gap
+      int len = 0;
+      while (len < kSamples && facing[(s0 + len) % kSamples]) ++len;
+      if (len > bestLen) bestStart = s0, bestLen = len;
+    }
+    if (bestLen > 0) {
+      const double h = r.length() / kSamples;
+      lo = r.lo + bestStart * h, hi = lo + (bestLen - 1) * h;
+    }
+  } else {
+    for (int i = 0; i <= kSamples; ++i)
+      if (facing[i]) lo = std::min(lo, r.lo + r.length() * i / kSamples), hi = std::max(hi, r.lo + r.length() * i / kSamples);
   }
   if (!(hi > lo)) lo = r.lo, hi = r.hi;
   std::vector<double> out;
-  for (double f : fractions) out.push_back(lo + f * (hi - lo));
+  for (double f : fractions) {
+    double t = lo + f * (hi - lo);
+    if (t > r.hi) t -= r.length();  // past the seam: the same point of the closed edge
+    out.push_back(t);
+  }
   return out;
 }
 

@@ -68,5 +68,19 @@ TEST(LineConditions, CubeFaceOnACylinderSlidesAlongAndRollsOverIt) {
   for (const Vec3& q : rolled.analysis.regions[0].points) EXPECT_NEAR(std::hypot(q.y(), q.z()), 1.0, 1e-4);
 }
 
+TEST(LineConditions, AHalfDiscUnderExample2sLowerRimSlidesAndTurnsUnderIt) {
+  // Example 2's planar half-disc fA1 facing up in the plane of the lower rim eB1 (z = -3), under part
+  // of the rim: a planar curved edge of B lying in A's plane (PL), held by three points of B's edge.
+  const Scene s = test::loadSample("example2");
+  const ContactModel m(s.a, s.b, s.tolerance);
+  const Pose pose = poseFromVector({2.2, 0.3, -3, -M_PI / 2, 0, 0});
+  const Analysis an = analyse(m, pose);
+  ASSERT_EQ(an.cf.text(s.a, s.b), "{(fA1-PL-eB1,1)}");
+  Pose slid = pose;
+  slid.translation() += Vec3(0.1, -0.1, 0);
+  expectCompliant(m, an.cf, pose, slid, "slid under the rim");
+  expectCompliant(m, an.cf, pose, turned(pose, Vec3(0, 0, 0.1), Vec3(3, 0, -3)), "turned about the vertical");
+}
+
 }  // namespace
 }  // namespace catlas
