@@ -57,7 +57,12 @@ int stepsBetween(const Pose& a, const Pose& b, const StepSize& step) {
 
 Pose poseBetween(const Pose& a, const Pose& b, double t) {
   Pose p = Pose::Identity();
-  p.linear() = Eigen::Quaterniond(a.linear()).slerp(t, Eigen::Quaterniond(b.linear())).toRotationMatrix();
+  // Unit quaternions in and out: a matrix a little off orthonormal gives a quaternion a little off unit
+  // length, and slerp and toRotationMatrix assume unit length. Unnormalised, a motion of many steps
+  // fed back into poseBetween grew the rotation's error from 1e-15 to 1e-7 in 40 steps (Example 2),
+  // and a graph file, which re-orthonormalises such rotations, then held poses that read another CF.
+  const Eigen::Quaterniond qa = Eigen::Quaterniond(a.linear()).normalized(), qb = Eigen::Quaterniond(b.linear()).normalized();
+  p.linear() = qa.slerp(t, qb).normalized().toRotationMatrix();
   p.translation() = (1 - t) * a.translation() + t * b.translation();
   return p;
 }
