@@ -1,10 +1,12 @@
 #include "contact/realise.h"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <sstream>
 
+#include "contact/element_feature.h"
 #include "contact/pc_conditions.h"
 
 namespace catlas {
@@ -157,6 +159,73 @@ RealiseResult realise(const ContactModel& m, const ContactFormation& cf, const P
   return best;
 }
 
+namespace {
+
+struct ElementPoint {
+  Vec3 p;    // on the element, in its object's frame
+  Vec3 out;  // away from the object there: a face's normal; for an edge or vertex, from the box centre
+};
+
+// Up to `count` points spread over element e of object o (A when ofA).
+std::vector<ElementPoint> pointsOf(const ContactModel& m, bool ofA, const ElementRef& e, int count) {
+  const Object& o = ofA ? m.a() : m.b();
+  const Vec3 centre = 0.5 * (o.boxMin + o.boxMax);
+  const auto outward = [&](const Vec3& q) {
+    const Vec3 d = q - centre;
+    return d.norm() > 1e-12 ? Vec3(d.normalized()) : Vec3::UnitZ();
+  };
+  std::vector<ElementPoint> out;
+  if (e.kind == ElementKind::Vertex) {
+    out.push_back({o.vertices[e.index].position, outward(o.vertices[e.index].position)});
+  } else if (e.kind == ElementKind::Edge) {
+    const Edge& ed = o.edges[e.index];
+    for (int k = 0; k < count; ++k) {
+      const double f = (k + 0.5) / count * double(ed.pieces.size());
+      const int piece = std::min(int(f), int(ed.pieces.size()) - 1);
+      const Feature fe = Feature::edgePiece(o, e.index, piece, Pose::Identity());
+      const double t = fe.range(0).lo + (f - piece) * fe.range(0).length();
+      const Vec3 q = fe.point(&t);
+      out.push_back({q, outward(q)});
+    }
+  } else {
+    std::vector<const SurfaceSample*> mine;
+    for (const SurfaceSample& smp : m.samples(ofA))
+      if (o.patchFace[smp.patch] == e.index) mine.push_back(&smp);
+    for (int k = 0; k < count && !mine.empty(); ++k) {
+      const SurfaceSample& smp = *mine[(size_t(k) * mine.size() + mine.size() / 2) / size_t(count) % mine.size()];
+      out.push_back({smp.p, smp.n});
+    }
+  }
+  return out;
+}
+
+// Starts with A's element of the CF's first PC brought to its element of B from outside, at points
+// spread over B's element, A turned so that its element faces B's there, four turns about that
+// direction: for contacts on B's sides or underside, which starts above B do not reach.
+RealiseResult realiseBeside(const ContactModel& m, const ContactFormation& cf, const RealiseOptions& opt) {
+  RealiseResult last;
+  if (cf.empty()) return last;
+  const PrincipalContact& pc = cf.entries().begin()->first;
+  const std::vector<ElementPoint> onA = pointsOf(m, true, pc.a, 1), onB = pointsOf(m, false, pc.b, 8);
+  if (onA.empty()) return last;
+  const ElementPoint& a = onA.front();
+  for (const ElementPoint& b : onB)
+    for (int k = 0; k < 4; ++k) {
+      const Eigen::Matrix3d face = Eigen::Quaterniond::FromTwoVectors(a.out, -b.out).toRotationMatrix();
+      const Eigen::Matrix3d R = Eigen::AngleAxisd(M_PI / 2 * k, b.out).toRotationMatrix() * face;
+      Pose p = Pose::Identity();
+      p.linear() = R;
+      p.translation() = b.p + 0.02 * m.lengthScale() * b.out - R * a.p;
+      RealiseOptions one = opt;
+      one.starts = 1;
+      last = realise(m, cf, p, one);
+      if (last.ok) return last;
+    }
+  return last;
+}
+
+}  // namespace
+
 RealiseResult realiseAnywhere(const ContactModel& m, const ContactFormation& cf, const RealiseOptions& opt) {
   // Orientations: the 24 rotations of a cube, then A is put just above B.
   RealiseResult last;
@@ -181,7 +250,9 @@ RealiseResult realiseAnywhere(const ContactModel& m, const ContactFormation& cf,
     last = realise(m, cf, p, one);
     if (last.ok) return last;
   }
-  last.message = "no pose found for " + cf.text(m.a(), m.b()) + " from 24 orientations above B";
+  const RealiseResult beside = realiseBeside(m, cf, opt);
+  if (beside.ok) return beside;
+  last.message = "no pose found for " + cf.text(m.a(), m.b()) + " from 24 orientations above B nor 32 starts at its element of B";
   return last;
 }
 

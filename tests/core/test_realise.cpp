@@ -71,6 +71,20 @@ TEST(Realise, Example1SeedFromTheScene) {
   EXPECT_EQ(r.analysis.cf, cf);
 }
 
+TEST(Realise, ContactsOnTheSideAndUndersideOfBAreRealisedWithoutAStart) {
+  // Starts above B cannot reach a contact on the cylinder's side or under the lower rim; starts with
+  // A's element brought to B's from outside do.
+  const Scene s = test::loadSample("example2");
+  const ContactModel model(s.a, s.b, s.tolerance);
+  for (const char* text : {"{(fA1-L-fB1,1)}", "{(vA2-P-fB1,1)}", "{(fA1-PL-eB1,1)}", "{(vA1-P-eB1,1)}"}) {
+    const ContactFormation cf = parseContactFormation(text, s.a, s.b);
+    const RealiseResult r = realiseAnywhere(model, cf);
+    ASSERT_TRUE(r.ok) << text << ": " << r.message;
+    EXPECT_EQ(r.analysis.cf, cf) << text;
+    EXPECT_FALSE(analyse(model, r.pose).penetration) << text;
+  }
+}
+
 TEST(Realise, ReportsWhyNotWhenImpossible) {
   // The sphere cannot touch the slab's top face twice.
   const Scene s = test::loadSample("sphere_on_slab");
