@@ -102,17 +102,24 @@ void projectParams(const ContactModel& m, const ElementRef& e, const Vec3& q, in
 // is the longest run of facing samples round the seam, which may wrap past the parameter's end.
 std::vector<double> spreadAlong(const Feature& line, int k, const std::array<double, 2>& at, const ContactModel& m,
                                 const ElementRef& other, bool otherIsB, const Pose& pose, const std::vector<double>& fractions) {
-  constexpr int kSamples = 32;
   const Interval r = line.range(k);
   const Pose toOther = otherIsB ? Pose::Identity() : pose.inverse();
   const Object& o = otherIsB ? m.b() : m.a();
-  std::array<bool, kSamples + 1> facing{};
-  for (int i = 0; i <= kSamples; ++i) {
-    std::array<double, 2> x = at;
-    x[k] = r.lo + r.length() * i / kSamples;
-    const Vec3 ql = toOther * line.point(x.data());
-    const Projection pr = other.kind == ElementKind::Face ? projectToFace(o, other.index, ql) : projectToEdge(o, other.index, ql);
-    facing[i] = !pr.onBoundary;
+  // 33 samples along the line; where fewer than two face the other element (a contact shorter than
+  // the sample spacing, as a half-disc across the end of a cylinder's ruling), 257.
+  int kSamples = 32;
+  std::vector<bool> facing;
+  for (int pass = 0; pass < 2; ++pass) {
+    facing.assign(size_t(kSamples) + 1, false);
+    for (int i = 0; i <= kSamples; ++i) {
+      std::array<double, 2> x = at;
+      x[k] = r.lo + r.length() * i / kSamples;
+      const Vec3 ql = toOther * line.point(x.data());
+      const Projection pr = other.kind == ElementKind::Face ? projectToFace(o, other.index, ql) : projectToEdge(o, other.index, ql);
+      facing[size_t(i)] = !pr.onBoundary;
+    }
+    if (std::count(facing.begin(), facing.end(), true) >= 2) break;
+    kSamples = 256;
   }
   double lo = r.hi, hi = r.lo;
   const bool wraps = line.periodic(k) && !std::all_of(facing.begin(), facing.end() - 1, [](bool f) { return f; });
@@ -120,9 +127,9 @@ std::vector<double> spreadAlong(const Feature& line, int k, const std::array<dou
     // Longest circular run of facing samples 0..kSamples-1 (sample kSamples is sample 0 again).
     int bestStart = -1, bestLen = 0;
     for (int s0 = 0; s0 < kSamples; ++s0) {
-      if (!facing[s0] || facing[(s0 + kSamples - 1) % kSamples]) continue;  // runs start after a gap
+      if (!facing[size_t(s0)] || facing[size_t((s0 + kSamples - 1) % kSamples)]) continue;  // runs start after a gap
       int len = 0;
-      while (len < kSamples && facing[(s0 + len) % kSamples]) ++len;
+      while (len < kSamples && facing[size_t((s0 + len) % kSamples)]) ++len;
       if (len > bestLen) bestStart = s0, bestLen = len;
     }
     if (bestLen > 0) {
@@ -131,9 +138,15 @@ std::vector<double> spreadAlong(const Feature& line, int k, const std::array<dou
     }
   } else {
     for (int i = 0; i <= kSamples; ++i)
-      if (facing[i]) lo = std::min(lo, r.lo + r.length() * i / kSamples), hi = std::max(hi, r.lo + r.length() * i / kSamples);
+      if (facing[size_t(i)]) lo = std::min(lo, r.lo + r.length() * i / kSamples), hi = std::max(hi, r.lo + r.length() * i / kSamples);
   }
-  if (!(hi > lo)) lo = r.lo, hi = r.hi;
+  if (!(hi > lo)) {
+    // Nothing (or one sample) faces it: around where the contact was (the hint's parameter), else the
+    // whole line.
+    const double h = r.length() / 64;
+    lo = std::max(r.lo, at[k] - h), hi = std::min(r.hi, at[k] + h);
+    if (!(hi > lo)) lo = r.lo, hi = r.hi;
+  }
   std::vector<double> out;
   for (double f : fractions) {
     double t = lo + f * (hi - lo);

@@ -68,6 +68,20 @@ TEST(LineConditions, CubeFaceOnACylinderSlidesAlongAndRollsOverIt) {
   for (const Vec3& q : rolled.analysis.regions[0].points) EXPECT_NEAR(std::hypot(q.y(), q.z()), 1.0, 1e-4);
 }
 
+TEST(LineConditions, AContactShorterThanTheSampleSpacingAtARulingsEndIsKept) {
+  // The cube's face over the end of the cylinder: it touches the top ruling along its last 0.043,
+  // a third of the spacing of the 33 samples along the ruling (4 / 32).
+  const Scene s = loadSceneFile(std::string(CATLAS_FIXTURES_DIR) + "/cube_on_cylinder.scene.yaml");
+  const ContactModel m(s.a, s.b, s.tolerance);
+  const Pose pose = poseFromVector({2.45, 0.1, 1.5, 0, 0, 0.3});
+  const Analysis an = analyse(m, pose);
+  ASSERT_EQ(an.cf.text(s.a, s.b), "{(fA1-L-fB0,1)}");
+  Pose back = pose;
+  back.translation().x() -= 0.02;
+  expectCompliant(m, an.cf, pose, back, "slid back onto the cylinder");
+  expectCompliant(m, an.cf, pose, turned(pose, Vec3(0, 0, 0.05), Vec3(1.98, 0, 1)), "turned about the normal");
+}
+
 TEST(LineConditions, AHalfDiscUnderExample2sLowerRimSlidesAndTurnsUnderIt) {
   // Example 2's planar half-disc fA1 facing up in the plane of the lower rim eB1 (z = -3), under part
   // of the rim: a planar curved edge of B lying in A's plane (PL), held by three points of B's edge.
