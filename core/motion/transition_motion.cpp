@@ -236,12 +236,9 @@ bool pivotChange(const ContactModel& m, const TraceProblem& pb, const GraphState
 namespace {
 // Does element e of o (an edge or vertex) bound face `face`?
 bool boundsFace(const Object& o, const ElementRef& e, int face) {
-  if (e.kind == ElementKind::Edge) return o.edges[e.index].faces[0] == face || o.edges[e.index].faces[1] == face;
-  if (e.kind == ElementKind::Vertex) {
-    const std::vector<int>& fs = o.vertices[e.index].faces;
-    return std::find(fs.begin(), fs.end(), face) != fs.end();
-  }
-  return false;
+  if (e.kind == ElementKind::Face) return false;
+  const std::vector<ElementRef> adjacent = o.adjacentElements(e);
+  return std::find(adjacent.begin(), adjacent.end(), ElementRef{ElementKind::Face, face}) != adjacent.end();
 }
 }  // namespace
 
