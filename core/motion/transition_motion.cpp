@@ -234,11 +234,27 @@ bool pivotChange(const ContactModel& m, const TraceProblem& pb, const GraphState
 }
 
 namespace {
-// Does element e of o (an edge or vertex) bound face `face`?
-bool boundsFace(const Object& o, const ElementRef& e, int face) {
-  if (e.kind == ElementKind::Face) return false;
-  const std::vector<ElementRef> adjacent = o.adjacentElements(e);
-  return std::find(adjacent.begin(), adjacent.end(), ElementRef{ElementKind::Face, face}) != adjacent.end();
+// Is the change f -> t A's edge or vertex onto a face of A that it bounds? The contact point is on
+// that face already, so the face's nearest point gives no direction to turn in.
+bool ontoBoundedFace(const Object& a, const PrincipalContact& f, const PrincipalContact& t) {
+  if (t.a.kind != ElementKind::Face || f.a.kind == ElementKind::Face) return false;
+  const std::vector<ElementRef> adjacent = a.adjacentElements(f.a);
+  return std::find(adjacent.begin(), adjacent.end(), t.a) != adjacent.end();
+}
+
+// The roll of A about contact point c (B frame; n the contact normal, B towards A) that turns the
+// normal of A's face `face` there to -n, laying the face along B's tangent plane: its unit axis and
+// angle, nullopt where the face lies so already.
+struct Roll {
+  Vec3 axis;
+  double angle;
+};
+std::optional<Roll> rollOntoFace(const ContactModel& m, int face, const Pose& pose, const Vec3& c, const Vec3& n) {
+  const Projection pr = projectToFace(m.a(), face, pose.inverse() * c);
+  const Vec3 nf = pose.linear() * m.a().patches[pr.patch].normal(pr.uv.x(), pr.uv.y());
+  const Vec3 axis = nf.cross(-n);
+  if (axis.norm() < 1e-9) return std::nullopt;
+  return Roll{axis.normalized(), std::atan2(axis.norm(), -nf.dot(n))};
 }
 }  // namespace
 
@@ -273,22 +289,18 @@ std::optional<Pose> keepMotionGoal(const ContactModel& m, const GraphState& from
     g.translation() += d;
     return g;
   }
+  if (!(t.a == f.a) && ontoBoundedFace(m.a(), f, t)) {
+    // The direction to the new face's nearest point would be rounding noise: roll it down instead.
+    const std::optional<Roll> roll = rollOntoFace(m, t.a.index, from.pose, p, n);
+    if (!roll) return std::nullopt;
+    Twist tw;
+    tw.rotation = roll->angle * roll->axis;
+    tw.pivot = p;
+    return applyTwist(from.pose, tw);
+  }
   if (!(t.a == f.a)) {
     const Vec3 target = nearestPointOf(m, true, t.a, from.pose, p);
     Vec3 d = target - p;
-    if (t.a.kind == ElementKind::Face && boundsFace(m.a(), f.a, t.a.index)) {
-      // The contact point is on the new face already (A's edge or vertex onto a face it bounds): d
-      // is rounding noise, its direction arbitrary. Roll A about the contact until that face's normal
-      // there is -n, the face lying along B's tangent plane.
-      const Projection pr = projectToFace(m.a(), t.a.index, from.pose.inverse() * p);
-      const Vec3 nf = from.pose.linear() * m.a().patches[pr.patch].normal(pr.uv.x(), pr.uv.y());
-      const Vec3 axis = nf.cross(-n);
-      if (axis.norm() < 1e-9) return std::nullopt;
-      Twist tw;
-      tw.rotation = std::atan2(axis.norm(), -nf.dot(n)) * axis.normalized();
-      tw.pivot = p;
-      return applyTwist(from.pose, tw);
-    }
     if (d.norm() < 1e-12) return std::nullopt;
     // Turn about the contact point, the new element towards B: axis across the direction to it, the
     // way that carries d's end along -n (n points from B to A), as guidedStep turns.
@@ -344,16 +356,12 @@ std::optional<Twist> guidedStep(const ContactModel& m, const TracePoint& p, cons
   if (!(t.a == f.a)) {
     const Pose inv = p.pose.inverse();
     const Vec3 local = inv * c;
-    if (t.a.kind == ElementKind::Face && boundsFace(m.a(), f.a, t.a.index)) {
-      // Onto a face the contact is on already (the nearest point of it is the contact itself): roll
-      // about the contact towards laying that face along B's tangent plane, as keepMotionGoal does.
-      const Projection pr = projectToFace(m.a(), t.a.index, local);
-      const Vec3 nf = p.pose.linear() * m.a().patches[pr.patch].normal(pr.uv.x(), pr.uv.y());
-      const Vec3 axis = nf.cross(-n);
-      if (axis.norm() < 1e-9) return std::nullopt;
-      const double angle = std::atan2(axis.norm(), -nf.dot(n));
-      remaining = angle / step.angular;
-      tw.rotation = std::min(step.angular, angle) * axis.normalized();
+    if (ontoBoundedFace(m.a(), f, t)) {
+      // Onto a face the contact is on already: roll towards laying it along B, a step at a time.
+      const std::optional<Roll> roll = rollOntoFace(m, t.a.index, p.pose, c, n);
+      if (!roll) return std::nullopt;
+      remaining = roll->angle / step.angular;
+      tw.rotation = std::min(step.angular, roll->angle) * roll->axis;
       return tw;
     }
     Vec3 target;
@@ -467,7 +475,7 @@ bool guidedKeepMotion(const ContactModel& m, const TraceProblem& pb, const Hypot
   // An A-side change may head for any part of A's new element: the nearest first, then others. (Not
   // onto a face the contact is on already: guidedStep rolls that face down, whatever the turn.)
   const PrincipalContact &f = h.changedFrom.front(), &t = h.changedTo.front();
-  const bool aSide = !(t.a == f.a) && t.b == f.b && !(t.a.kind == ElementKind::Face && boundsFace(m.a(), f.a, t.a.index));
+  const bool aSide = !(t.a == f.a) && t.b == f.b && !ontoBoundedFace(m.a(), f, t);
   for (double turn : {0.0, M_PI / 2, -M_PI / 2, M_PI}) {
     TracePoint q = p;
     std::vector<Pose> steps;
