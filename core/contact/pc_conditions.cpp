@@ -96,6 +96,35 @@ void projectParams(const ContactModel& m, const ElementRef& e, const Vec3& q, in
   }
 }
 
+// Which of n + 1 evenly spaced samples along parameter k of the line (the others at `at`) face the
+// other element: project onto it, in its object's frame (toOther), inside rather than at its boundary.
+std::vector<bool> facingSamples(const Feature& line, int k, const std::array<double, 2>& at, const Object& o,
+                                const ElementRef& other, const Pose& toOther, int n) {
+  const Interval r = line.range(k);
+  std::vector<bool> facing(size_t(n) + 1, false);
+  for (int i = 0; i <= n; ++i) {
+    std::array<double, 2> x = at;
+    x[k] = r.lo + r.length() * i / n;
+    const Vec3 ql = toOther * line.point(x.data());
+    const Projection pr = other.kind == ElementKind::Face ? projectToFace(o, other.index, ql) : projectToEdge(o, other.index, ql);
+    facing[size_t(i)] = !pr.onBoundary;
+  }
+  return facing;
+}
+
+// The longest circular run of true among samples 0..n-1 (sample n is sample 0 again): its first
+// sample and length; length 0 when there is none.
+std::pair<int, int> longestCircularRun(const std::vector<bool>& facing, int n) {
+  int bestStart = -1, bestLen = 0;
+  for (int s0 = 0; s0 < n; ++s0) {
+    if (!facing[size_t(s0)] || facing[size_t((s0 + n - 1) % n)]) continue;  // runs start after a gap
+    int len = 0;
+    while (len < n && facing[size_t((s0 + len) % n)]) ++len;
+    if (len > bestLen) bestStart = s0, bestLen = len;
+  }
+  return {bestStart, bestLen};
+}
+
 // Parameters spread along a line element (straight edge or ruling) over the part that faces the other
 // element at this pose (A's pose: the line's points, in B's frame, are projected onto the other element
 // in its own object's frame); fractions of that part. Along a closed edge (periodic parameter) the part
@@ -107,44 +136,22 @@ std::vector<double> spreadAlong(const Feature& line, int k, const std::array<dou
   const Object& o = otherIsB ? m.b() : m.a();
   // 33 samples along the line; where fewer than two face the other element (a contact shorter than
   // the sample spacing, as a half-disc across the end of a cylinder's ruling), 257.
-  int kSamples = 32;
-  std::vector<bool> facing;
-  for (int pass = 0; pass < 2; ++pass) {
-    facing.assign(size_t(kSamples) + 1, false);
-    for (int i = 0; i <= kSamples; ++i) {
-      std::array<double, 2> x = at;
-      x[k] = r.lo + r.length() * i / kSamples;
-      const Vec3 ql = toOther * line.point(x.data());
-      const Projection pr = other.kind == ElementKind::Face ? projectToFace(o, other.index, ql) : projectToEdge(o, other.index, ql);
-      facing[size_t(i)] = !pr.onBoundary;
-    }
-    if (std::count(facing.begin(), facing.end(), true) >= 2) break;
-    kSamples = 256;
-  }
+  int n = 32;
+  std::vector<bool> facing = facingSamples(line, k, at, o, other, toOther, n);
+  if (std::count(facing.begin(), facing.end(), true) < 2) facing = facingSamples(line, k, at, o, other, toOther, n = 256);
+  const double h = r.length() / n;
   double lo = r.hi, hi = r.lo;
-  const bool wraps = line.periodic(k) && !std::all_of(facing.begin(), facing.end() - 1, [](bool f) { return f; });
-  if (wraps) {
-    // Longest circular run of facing samples 0..kSamples-1 (sample kSamples is sample 0 again).
-    int bestStart = -1, bestLen = 0;
-    for (int s0 = 0; s0 < kSamples; ++s0) {
-      if (!facing[size_t(s0)] || facing[size_t((s0 + kSamples - 1) % kSamples)]) continue;  // runs start after a gap
-      int len = 0;
-      while (len < kSamples && facing[size_t((s0 + len) % kSamples)]) ++len;
-      if (len > bestLen) bestStart = s0, bestLen = len;
-    }
-    if (bestLen > 0) {
-      const double h = r.length() / kSamples;
-      lo = r.lo + bestStart * h, hi = lo + (bestLen - 1) * h;
-    }
+  if (line.periodic(k) && !std::all_of(facing.begin(), facing.end() - 1, [](bool f) { return f; })) {
+    const auto [start, len] = longestCircularRun(facing, n);
+    if (len > 0) lo = r.lo + start * h, hi = lo + (len - 1) * h;
   } else {
-    for (int i = 0; i <= kSamples; ++i)
-      if (facing[size_t(i)]) lo = std::min(lo, r.lo + r.length() * i / kSamples), hi = std::max(hi, r.lo + r.length() * i / kSamples);
+    for (int i = 0; i <= n; ++i)
+      if (facing[size_t(i)]) lo = std::min(lo, r.lo + r.length() * i / n), hi = std::max(hi, r.lo + r.length() * i / n);
   }
   if (!(hi > lo)) {
     // Nothing (or one sample) faces it: around where the contact was (the hint's parameter), else the
     // whole line.
-    const double h = r.length() / 64;
-    lo = std::max(r.lo, at[k] - h), hi = std::min(r.hi, at[k] + h);
+    lo = std::max(r.lo, at[k] - r.length() / 64), hi = std::min(r.hi, at[k] + r.length() / 64);
     if (!(hi > lo)) lo = r.lo, hi = r.hi;
   }
   std::vector<double> out;
