@@ -61,8 +61,7 @@ TEST(LineConditions, CubeFaceOnACylinderSlidesAlongAndRollsOverIt) {
   expectCompliant(m, cf, pose, turned(pose, Vec3(0, 0, 0.1), Vec3(1.2, 0, 1)), "turned about the normal");
   expectCompliant(m, cf, pose, turned(pose, Vec3(0.1, 0, 0), Vec3(1.2, 0, 1)), "rolled onto the next ruling");
   // Rolled: the contact is still a segment of a ruling, now at the angle rolled.
-  const Analysis at = analyse(m, pose);
-  const StepResult rolled = compliantStep(m, cf, turned(pose, Vec3(0.1, 0, 0), Vec3(1.2, 0, 1)), &at);
+  const StepResult rolled = compliantStep(m, cf, turned(pose, Vec3(0.1, 0, 0), Vec3(1.2, 0, 1)), &an);
   ASSERT_TRUE(rolled.ok);
   ASSERT_EQ(rolled.analysis.regions.size(), 1u);
   for (const Vec3& q : rolled.analysis.regions[0].points) EXPECT_NEAR(std::hypot(q.y(), q.z()), 1.0, 1e-4);
