@@ -1,6 +1,7 @@
 #include "contact/pair_solver.h"
 
 #include <Eigen/Dense>
+#include <array>
 #include <cmath>
 
 namespace catlas {
@@ -75,6 +76,7 @@ struct Problem {
     bool valid = false;
   };
   mutable Evaluated last = {};
+  mutable int iterations = 0;  // of every phase so far (PairSolution::iterations)
 
   int rows() const {
     if (distanceOnly) return 3;
@@ -201,12 +203,31 @@ bool dampedStep(const Mat& H, const Vec& g, double& lambda, Accept&& accept) {
   return false;
 }
 
+// A gap-phase search whose residual norm is above `stallFloor` and fell by less than 1 % over the last
+// kStallWindow iterations is given up. Its root lies beyond a side of a parameter box, and the
+// clamped steps crawl along that side toward a non-zero residual. On Example 2's generation, 44 % of
+// gap-phase searches ran all 60 iterations, ending at residuals of 0.01-1, 0.1 % lower than 20
+// iterations before.
+// Ending them changes no verdict: at that pace the residual cannot fall to "converged" (1e-6 L) within
+// the 60 iterations. The floor (1e-3 L) is the residual up to which the face-eliminated phase is tried.
+// Of 57 000 searches that converged, 37 had first crawled like this for 20-40 iterations, to roots far
+// from their starts (a pair's nearer starts reach those directly). Re-analysing the 11 500 poses of
+// the kept graphs of Examples 1-3 gave every CF as before, in 0.42-0.58 of the time.
+constexpr int kStallWindow = 10;
+constexpr double kStallProgress = 1e-2;
+
 // Levenberg-Marquardt on P's residual from x, inside the parameter boxes; returns the residual norm.
-double levenbergMarquardt(const Problem& P, VecX& x, int iterations, double tolF) {
+double levenbergMarquardt(const Problem& P, VecX& x, int iterations, double tolF, double stallFloor = 1e300) {
   const int m = P.da + P.db;
   VecX F = P.residual(x);
   double cost = F.squaredNorm(), lambda = 1e-6;
+  std::array<double, kStallWindow> recent{};  // residual norms at the start of the last iterations
   for (int it = 0; it < iterations && std::sqrt(cost) >= tolF; ++it) {
+    const double norm = std::sqrt(cost);
+    double& windowAgo = recent[size_t(it % kStallWindow)];
+    if (it >= kStallWindow && norm > stallFloor && norm > (1 - kStallProgress) * windowAgo) break;
+    windowAgo = norm;
+    ++P.iterations;
     MatX J(P.rows(), m);
     if (!P.jacobian(x, J)) differencedJacobian(P, x, 1e-7, J);
     const MatX JtJ = J.transpose() * J;
@@ -281,6 +302,7 @@ double eliminatedFaceSolve(const Problem& P, VecX& x, int iterations, double tol
   VecX F = P.residual(y);
   double cost = F.squaredNorm(), lambda = 1e-6;
   for (int it = 0; it < iterations && std::sqrt(cost) >= tolF; ++it) {
+    ++P.iterations;
     MatX J(P.rows(), nf);
     for (int k = 0; k < nf; ++k) {
       const double h = 1e-7 * std::max(other.range(k).length(), 1e-9);
@@ -340,7 +362,8 @@ PairSolution solvePair(const Feature& a, const Feature& b, const double* xa0, co
     levenbergMarquardt(P, x, 40, tolF);
     // Phase 2: the stationary gap from there: the touching point, or the deepest point of an overlap.
     P.distanceOnly = false;
-    cost = levenbergMarquardt(P, x, 60, tolF);
+    const double stallFloor = 1e-3 * std::max(1.0, L);
+    cost = levenbergMarquardt(P, x, 60, tolF, stallFloor);
     // A face's pole is no boundary of the surface, only of its rectangle: a solution pinned there may
     // lie just across it, at the other side of the angular parameter, or just off it at another angle
     // (the pole's angular parameter does nothing, so the solver cannot turn it). Try from there: the
@@ -369,7 +392,7 @@ PairSolution solvePair(const Feature& a, const Feature& b, const double* xa0, co
         if (fk < bestF) bestF = fk, best = ring;
       }
       for (VecX* start : {&turned, &best}) {
-        const double c2 = levenbergMarquardt(P, *start, 60, tolF);
+        const double c2 = levenbergMarquardt(P, *start, 60, tolF, stallFloor);
         if (c2 < cost) cost = c2, x = *start;
       }
     }
@@ -382,6 +405,7 @@ PairSolution solvePair(const Feature& a, const Feature& b, const double* xa0, co
   // Near a pole the parametrisation converges slowly; 1e-6 of the size is far inside any tolerance.
   s.converged = std::sqrt(cost) < 1e-6 * std::max(1.0, L);
   s.residual = std::sqrt(cost);
+  s.iterations = P.iterations;
   double xa[2] = {0, 0}, xb[2] = {0, 0};
   P.split(x, xa, xb);
   s.xa = {xa[0], xa[1]};

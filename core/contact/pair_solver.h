@@ -25,6 +25,7 @@ struct PairSolution {
   // common normal): its sense, and so the gap's sign, comes from refNormal alone.
   bool normalFromSeparation = false;
   double residual = 0;
+  int iterations = 0;  // Levenberg-Marquardt iterations over all phases (for tests and profiling)
 };
 
 // refNormal: an outward direction of B's element, orienting the normal when neither element is a face.
