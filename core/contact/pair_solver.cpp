@@ -186,14 +186,19 @@ void differencedJacobian(const Problem& P, const VecX& x, double relative, MatX&
 
 // One Levenberg-Marquardt iteration's damping: solves (H + lambda diag H) step = g with lambda growing
 // tenfold until `accept(step)` takes the step (it forms the new point, and keeps it when its residual
-// is lower), then shrinks lambda fivefold. False when twelve tries fail. Shared by both solvers below,
-// which differ in how a step becomes a point (clamped parameters; the face's foot re-projected).
+// is lower), then shrinks lambda fivefold. False when twelve tries fail, or as soon as the step is
+// shorter than minStep: a larger lambda only shortens it, and a step that short ends the search
+// anyway (levenbergMarquardt's `moved`). Most closest-point searches end so, at a minimum whose
+// residual is not zero, and used to spend twelve solves and residuals on it.
+// Shared by both solvers below, which differ in how a step becomes a point (clamped parameters; the
+// face's foot re-projected).
 template <typename Mat, typename Vec, typename Accept>
-bool dampedStep(const Mat& H, const Vec& g, double& lambda, Accept&& accept) {
+bool dampedStep(const Mat& H, const Vec& g, double& lambda, double minStep, Accept&& accept) {
   for (int tries = 0; tries < 12; ++tries) {
     Mat A = H;
     for (int k = 0; k < H.rows(); ++k) A(k, k) += lambda * (H(k, k) + 1e-12);
     const Vec step = A.ldlt().solve(g);
+    if (!(step.norm() >= minStep)) return false;
     if (accept(step)) {
       lambda = std::max(lambda * 0.2, 1e-12);
       return true;
@@ -213,6 +218,8 @@ bool dampedStep(const Mat& H, const Vec& g, double& lambda, Accept&& accept) {
 // Of 57 000 searches that converged, 37 had first crawled like this for 20-40 iterations, to roots far
 // from their starts (a pair's nearer starts reach those directly). Re-analysing the 11 500 poses of
 // the kept graphs of Examples 1-3 gave every CF as before, in 0.42-0.58 of the time.
+constexpr double kMinStep = 1e-15;
+
 constexpr int kStallWindow = 10;
 constexpr double kStallProgress = 1e-2;
 
@@ -242,7 +249,7 @@ double levenbergMarquardt(const Problem& P, VecX& x, int iterations, double tolF
         H.row(k).setZero(), H.col(k).setZero(), H(k, k) = 1, g[k] = 0;
       }
     double moved = 1;
-    const bool improved = dampedStep(H, g, lambda, [&](const VecX& step) {
+    const bool improved = dampedStep(H, g, lambda, kMinStep, [&](const VecX& step) {
       VecX xn = x - step;
       P.clamp(xn);
       const VecX Fn = P.residual(xn);
@@ -312,7 +319,7 @@ double eliminatedFaceSolve(const Problem& P, VecX& x, int iterations, double tol
     }
     const MatP H = J.transpose() * J;
     const VecP g = J.transpose() * F;
-    const bool improved = dampedStep(H, g, lambda, [&](const VecP& step) {
+    const bool improved = dampedStep(H, g, lambda, kMinStep, [&](const VecP& step) {
       VecX yn = y;
       for (int k = 0; k < nf; ++k) yn[offFree + k] -= step[k];
       yn = withFoot(yn);
