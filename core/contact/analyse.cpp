@@ -56,7 +56,7 @@ double sampledDepth(const ContactModel& m, const Pose& pose, const std::vector<N
     // only when it lies inside that face (near an edge or vertex the stationary points decide).
     std::map<int, const SurfaceSample*> faces;
     m.forSamplesNearB(q, [&](const ContactModel::CellEntry& e) {
-      if ((e.p - q).norm() <= r) faces.emplace(m.b().patchFace[e.patch], &SB[e.sample]);
+      if ((e.p - q).norm() <= r) faces.try_emplace(m.b().patchFace[e.patch], &SB[e.sample]);  // no node unless new
     });
     Projection best;
     for (const auto& [face, smp] : faces) {
