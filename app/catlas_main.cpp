@@ -11,6 +11,7 @@
 #include <mutex>
 #include <thread>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -40,12 +41,13 @@ constexpr const char* kUsage =
     "                            the contact formation at a pose of A in B's frame\n"
     "  realise SCENE --cf \"{...}\" [--pose \"tx ty tz rx ry rz\"] [--json]\n"
     "                            a pose where exactly that contact formation holds\n"
-    "  generate SCENE [--seed CF]... [--out graph.json] [--graphml F] [--dot F]\n"
+    "  generate SCENE [--seed \"CF [at tx ty tz rx ry rz]\"]... [--out graph.json] [--graphml F] [--dot F]\n"
     "           [--angular-step X] [--parametric-step X] [--M m] [--N n] [--threads t] [--auto-seeds K]\n"
     "           [--complete SAMPLES] [--complete-rounds R] [--time-limit SECONDS]\n"
     "           [--multi-change-motions] [--met-contacts] [--resume PARTIAL.json [--drop-stale]]\n"
     "           [--hypothesis-log FILE.tsv] [--verbose]\n"
-    "                            grow the contact state graph from the seeds (Alg. 1), merged;\n"
+    "                            grow the contact state graph from the seeds (Alg. 1), merged; a\n"
+    "                            seed's pose (as audit prints it) is where realise starts;\n"
     "                            --complete: then seed every CF that SAMPLES random contacts find\n"
     "                            missing, up to R rounds (default 3); --multi-change-motions: search\n"
     "                            finite motions for changes of several PCs at once too; --met-contacts:\n"
@@ -290,6 +292,32 @@ catlas::GenerationParameters resumedParameters(const catlas::ContactGraph& parti
   return p;
 }
 
+// A --seed's text: the CF, optionally followed by "at tx ty tz rx ry rz" (or "at pose ...", as
+// `catlas audit` prints a missing CF's line), the configuration to realise it from. A CF that only
+// occurs in rare configurations (two of A's elements against B's wall and rim at once) is not found
+// by realise's generic starts; the audit's pose lets such a CF seed a resumed run.
+std::pair<std::string, std::string> splitSeedText(const std::string& text) {
+  const size_t close = text.rfind('}');
+  if (close == std::string::npos) return {text, ""};
+  std::string rest = text.substr(close + 1);
+  const size_t first = rest.find_first_not_of(" \t");
+  rest = first == std::string::npos ? "" : rest.substr(first);
+  for (const std::string word : {"at pose", "at"})
+    if (rest.compare(0, word.size(), word) == 0) {
+      rest = rest.substr(word.size());
+      break;
+    }
+  return {text.substr(0, close + 1), rest};
+}
+
+catlas::Pose seedPose(const std::string& poseText, const std::string& seedText) {
+  try {
+    return catlas::parsePose(poseText);
+  } catch (const catlas::InputError& e) {
+    throw catlas::InputError({"", 0, "--seed", seedText}, "its pose: " + e.message());
+  }
+}
+
 std::vector<catlas::SeedState> seedsFor(const catlas::Scene& s, const std::vector<std::string>& texts) {
   std::vector<catlas::SeedState> seeds;
   auto poseOf = [&](const catlas::ContactFormation& cf) -> std::optional<catlas::Pose> {
@@ -303,8 +331,9 @@ std::vector<catlas::SeedState> seedsFor(const catlas::Scene& s, const std::vecto
       seeds.push_back({cf, seed.pose ? std::optional<catlas::Pose>(catlas::poseFromVector(*seed.pose)) : std::nullopt});
     }
   for (const std::string& t : texts) {
-    const catlas::ContactFormation cf = catlas::parseContactFormation(t, s.a, s.b);
-    seeds.push_back({cf, poseOf(cf)});
+    const auto [cfText, poseText] = splitSeedText(t);
+    const catlas::ContactFormation cf = catlas::parseContactFormation(cfText, s.a, s.b);
+    seeds.push_back({cf, poseText.empty() ? poseOf(cf) : std::optional<catlas::Pose>(seedPose(poseText, t))});
   }
   for (const auto& seed : seeds) {
     std::string why;
@@ -444,8 +473,12 @@ int auditCommand(std::vector<std::string> args) {
             << " missing from the graph\n";
   for (const auto& mcf : r.missing) {
     const auto v = catlas::poseToVector(mcf.pose);
-    std::cout << "MISSING " << mcf.cf.text(s.a, s.b) << " (seen " << mcf.count << "x) at pose";
-    for (double x : v) std::cout << " " << x;
+    // All 17 digits: a tolerance-thin CF does not hold at a pose rounded to six (and `generate --seed
+    // "CF at pose ..."` takes this line's pose).
+    std::ostringstream pose;
+    pose.precision(17);
+    for (double x : v) pose << " " << x;
+    std::cout << "MISSING " << mcf.cf.text(s.a, s.b) << " (seen " << mcf.count << "x) at pose" << pose.str();
     std::cout << "\n";
   }
   return r.missing.empty() ? 0 : 1;

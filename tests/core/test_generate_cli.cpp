@@ -112,5 +112,37 @@ TEST(GenerateCli, TheHypothesisLogHasALinePerHypothesisAndItsFeasibleOnesAreTheA
   EXPECT_LE(calls, g["stats"]["analyse_calls"].get<long>());  // the rest: seeds, connection tests
 }
 
+// A rare CF that realise's generic starts do not find (two straight edges of Example 2's A against
+// the lower rim at once) seeds a run from the pose `catlas audit` printed for it; a malformed pose is
+// an error naming the seed.
+TEST(GenerateCli, ASeedWithAnAuditsPoseIsRealisedFromThere) {
+  const std::string dir = ::testing::TempDir() + "catlas_seed_pose_test";
+  std::filesystem::create_directories(dir);
+  const std::string out = dir + "/g.json", err = dir + "/err.txt";
+  const std::string scene = test::samplePath("example2/scene.yaml");
+  const std::string cf = "{(eA0-P-eB1,1),(eA1-P-eB1,1)}";
+  const std::string pose = "at pose 2.83999 0.154037 -5.45416 -0.190083 0.0265094 -0.12399";  // the 10⁵ audit's
+  auto generate = [&](const std::string& seed) {
+    return runShell(std::string("\"") + CATLAS_CLI + "\" generate \"" + scene + "\" --seed \"" + seed +
+                    "\" --threads 1 --time-limit 1 --out \"" + out + "\" > /dev/null 2> \"" + err + "\"");
+  };
+  auto seedStates = [&] {
+    std::ifstream in(out);
+    const nlohmann::json g = nlohmann::json::parse(in);
+    int n = 0;
+    for (const auto& s : g["states"]) n += s.value("seed", false) && s["cf"] == cf;
+    return n;
+  };
+  ASSERT_EQ(generate(cf), 0);
+  EXPECT_EQ(seedStates(), 0) << "realised without a pose: the test no longer shows what the pose adds";
+  ASSERT_EQ(generate(cf + " " + pose), 0);
+  EXPECT_EQ(seedStates(), 1);
+  EXPECT_EQ(generate(cf + " at pose 1 2 x 4 5 6"), 2);
+  std::ifstream e(err);
+  const std::string message((std::istreambuf_iterator<char>(e)), std::istreambuf_iterator<char>());
+  EXPECT_NE(message.find("--seed"), std::string::npos) << message;
+  EXPECT_NE(message.find("'x' is not a number"), std::string::npos) << message;
+}
+
 }  // namespace
 }  // namespace catlas
