@@ -47,7 +47,8 @@ constexpr const char* kUsage =
     "           [--multi-change-motions] [--met-contacts] [--resume PARTIAL.json [--drop-stale]]\n"
     "           [--hypothesis-log FILE.tsv] [--verbose]\n"
     "                            grow the contact state graph from the seeds (Alg. 1), merged; a\n"
-    "                            seed's pose (as audit prints it) is where realise starts;\n"
+    "                            seed's pose (as audit prints it) is kept where its CF holds, else\n"
+    "                            realise starts there;\n"
     "                            --complete: then seed every CF that SAMPLES random contacts find\n"
     "                            missing, up to R rounds (default 3); --multi-change-motions: search\n"
     "                            finite motions for changes of several PCs at once too; --met-contacts:\n"
@@ -293,7 +294,7 @@ catlas::GenerationParameters resumedParameters(const catlas::ContactGraph& parti
 }
 
 // A --seed's text: the CF, optionally followed by "at tx ty tz rx ry rz" (or "at pose ...", as
-// `catlas audit` prints a missing CF's line), the configuration to realise it from. A CF that only
+// `catlas audit` prints a missing CF's line), a configuration of it. A CF that only
 // occurs in rare configurations (two of A's elements against B's wall and rim at once) is not found
 // by realise's generic starts; the audit's pose lets such a CF seed a resumed run.
 std::pair<std::string, std::string> splitSeedText(const std::string& text) {
@@ -333,7 +334,11 @@ std::vector<catlas::SeedState> seedsFor(const catlas::Scene& s, const std::vecto
   for (const std::string& t : texts) {
     const auto [cfText, poseText] = splitSeedText(t);
     const catlas::ContactFormation cf = catlas::parseContactFormation(cfText, s.a, s.b);
-    seeds.push_back({cf, poseText.empty() ? poseOf(cf) : std::optional<catlas::Pose>(seedPose(poseText, t))});
+    // A given pose is kept as it is where the CF holds there (as a completion's sampled seed is: a
+    // tolerance-thin CF's region is too thin for realise's least squares to stay in), else realise
+    // starts from it.
+    if (poseText.empty()) seeds.push_back({cf, poseOf(cf)});
+    else seeds.push_back({cf, seedPose(poseText, t), true});
   }
   for (const auto& seed : seeds) {
     std::string why;

@@ -9,3 +9,7 @@ if(EXISTS /usr/include/valgrind/callgrind.h)
   add_executable(catlas_analyse_instructions analyse_instructions.cpp)
   target_link_libraries(catlas_analyse_instructions PRIVATE catlas_core)
 endif()
+
+# Every pose of a graph re-analysed, one CF per line and the time (A/B of analyse() builds).
+add_executable(catlas_reanalyse reanalyse.cpp)
+target_link_libraries(catlas_reanalyse PRIVATE catlas_core)

@@ -113,8 +113,8 @@ TEST(GenerateCli, TheHypothesisLogHasALinePerHypothesisAndItsFeasibleOnesAreTheA
 }
 
 // A rare CF that realise's generic starts do not find (two straight edges of Example 2's A against
-// the lower rim at once) seeds a run from the pose `catlas audit` printed for it; a malformed pose is
-// an error naming the seed.
+// the lower rim at once) seeds a run from the pose `catlas audit` printed for it, and a CF that holds
+// only within tolerance keeps that pose; a malformed pose is an error naming the seed.
 TEST(GenerateCli, ASeedWithAnAuditsPoseIsRealisedFromThere) {
   const std::string dir = ::testing::TempDir() + "catlas_seed_pose_test";
   std::filesystem::create_directories(dir);
@@ -137,6 +137,23 @@ TEST(GenerateCli, ASeedWithAnAuditsPoseIsRealisedFromThere) {
   EXPECT_EQ(seedStates(), 0) << "realised without a pose: the test no longer shows what the pose adds";
   ASSERT_EQ(generate(cf + " " + pose), 0);
   EXPECT_EQ(seedStates(), 1);
+  // A CF only within tolerance (the straight edge on the lower rim, its end vertex on the wall): realise
+  // from its pose lands where analyse reads one PC, so the audit's pose itself, where it holds, is
+  // the seed state's.
+  const std::string thin = "{(eA1-P-eB1,1),(vA1-P-fB1,1)}";
+  const std::vector<double> at{2.8797266613493351, 0.83881274314717613, -5.3884626224920513,
+                               0.0014146828428055094, 0.00057087621434286724, 0.0006283687612206447};
+  char exact[512];
+  std::snprintf(exact, sizeof exact, "%s at pose %.17g %.17g %.17g %.17g %.17g %.17g", thin.c_str(), at[0], at[1], at[2],
+                at[3], at[4], at[5]);
+  ASSERT_EQ(generate(exact), 0);
+  {
+    std::ifstream in(out);
+    const nlohmann::json g = nlohmann::json::parse(in);
+    ASSERT_FALSE(g["states"].empty());
+    EXPECT_EQ(g["states"][0]["cf"], thin);
+    EXPECT_TRUE(g["states"][0].value("seed", false));
+  }
   EXPECT_EQ(generate(cf + " at pose 1 2 x 4 5 6"), 2);
   std::ifstream e(err);
   const std::string message((std::istreambuf_iterator<char>(e)), std::istreambuf_iterator<char>());
