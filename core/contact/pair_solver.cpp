@@ -184,6 +184,8 @@ void differencedJacobian(const Problem& P, const VecX& x, double relative, MatX&
   }
 }
 
+constexpr double kMinStep = 1e-15;  // dampedStep's shortest step (below)
+
 // One Levenberg-Marquardt iteration's damping: solves (H + lambda diag H) step = g with lambda growing
 // tenfold until `accept(step)` takes the step (it forms the new point, and keeps it when its residual
 // is lower), then shrinks lambda fivefold. False when twelve tries fail, or as soon as the step is
@@ -218,8 +220,6 @@ bool dampedStep(const Mat& H, const Vec& g, double& lambda, double minStep, Acce
 // Of 57 000 searches that converged, 37 had first crawled like this for 20-40 iterations, to roots far
 // from their starts (a pair's nearer starts reach those directly). Re-analysing the 11 500 poses of
 // the kept graphs of Examples 1-3 gave every CF as before, in 0.42-0.58 of the time.
-constexpr double kMinStep = 1e-15;
-
 constexpr int kStallWindow = 10;
 constexpr double kStallProgress = 1e-2;
 
