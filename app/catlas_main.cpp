@@ -483,8 +483,7 @@ int auditCommand(std::vector<std::string> args) {
     std::ostringstream pose;
     pose.precision(17);
     for (double x : v) pose << " " << x;
-    std::cout << "MISSING " << mcf.cf.text(s.a, s.b) << " (seen " << mcf.count << "x) at pose" << pose.str();
-    std::cout << "\n";
+    std::cout << "MISSING " << mcf.cf.text(s.a, s.b) << " (seen " << mcf.count << "x) at pose" << pose.str() << "\n";
   }
   return r.missing.empty() ? 0 : 1;
 }

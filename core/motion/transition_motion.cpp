@@ -289,16 +289,16 @@ std::optional<Pose> keepMotionGoal(const ContactModel& m, const GraphState& from
     g.translation() += d;
     return g;
   }
-  if (!(t.a == f.a) && ontoBoundedFace(m.a(), f, t)) {
-    // The direction to the new face's nearest point would be rounding noise: roll it down instead.
-    const std::optional<Roll> roll = rollOntoFace(m, t.a.index, from.pose, p, n);
-    if (!roll) return std::nullopt;
-    Twist tw;
-    tw.rotation = roll->angle * roll->axis;
-    tw.pivot = p;
-    return applyTwist(from.pose, tw);
-  }
   if (!(t.a == f.a)) {
+    if (ontoBoundedFace(m.a(), f, t)) {
+      // The direction to the new face's nearest point would be rounding noise: roll it down instead.
+      const std::optional<Roll> roll = rollOntoFace(m, t.a.index, from.pose, p, n);
+      if (!roll) return std::nullopt;
+      Twist tw;
+      tw.rotation = roll->angle * roll->axis;
+      tw.pivot = p;
+      return applyTwist(from.pose, tw);
+    }
     const Vec3 target = nearestPointOf(m, true, t.a, from.pose, p);
     Vec3 d = target - p;
     if (d.norm() < 1e-12) return std::nullopt;
@@ -354,8 +354,6 @@ std::optional<Twist> guidedStep(const ContactModel& m, const TracePoint& p, cons
     return tw;
   }
   if (!(t.a == f.a)) {
-    const Pose inv = p.pose.inverse();
-    const Vec3 local = inv * c;
     if (ontoBoundedFace(m.a(), f, t)) {
       // Onto a face the contact is on already: roll towards laying it along B, a step at a time.
       const std::optional<Roll> roll = rollOntoFace(m, t.a.index, p.pose, c, n);
@@ -364,6 +362,7 @@ std::optional<Twist> guidedStep(const ContactModel& m, const TracePoint& p, cons
       tw.rotation = std::min(step.angular, roll->angle) * roll->axis;
       return tw;
     }
+    const Vec3 local = p.pose.inverse() * c;
     Vec3 target;
     if (t.a.kind == ElementKind::Vertex) target = m.a().vertices[t.a.index].position;
     else if (t.a.kind == ElementKind::Edge) target = projectToEdge(m.a(), t.a.index, local).foot;

@@ -141,11 +141,8 @@ TEST(GenerateCli, ASeedWithAnAuditsPoseIsRealisedFromThere) {
   // from its pose lands where analyse reads one PC, so the audit's pose itself, where it holds, is
   // the seed state's.
   const std::string thin = "{(eA1-P-eB1,1),(vA1-P-fB1,1)}";
-  const std::vector<double> at{2.8797266613493351, 0.83881274314717613, -5.3884626224920513,
-                               0.0014146828428055094, 0.00057087621434286724, 0.0006283687612206447};
-  char exact[512];
-  std::snprintf(exact, sizeof exact, "%s at pose %.17g %.17g %.17g %.17g %.17g %.17g", thin.c_str(), at[0], at[1], at[2],
-                at[3], at[4], at[5]);
+  const std::string exact = thin + " at pose 2.8797266613493351 0.83881274314717613 -5.3884626224920513 "
+                                   "0.0014146828428055094 0.00057087621434286724 0.0006283687612206447";  // as audit printed it
   ASSERT_EQ(generate(exact), 0);
   {
     std::ifstream in(out);
