@@ -188,39 +188,67 @@ std::vector<ElementPoint> pointsOf(const ContactModel& m, bool ofA, const Elemen
       out.push_back({q, outward(q)});
     }
   } else {
-    std::vector<const SurfaceSample*> mine;
-    for (const SurfaceSample& smp : m.samples(ofA))
-      if (o.patchFace[smp.patch] == e.index) mine.push_back(&smp);
-    for (int k = 0; k < count && !mine.empty(); ++k) {
-      const SurfaceSample& smp = *mine[(size_t(k) * mine.size() + mine.size() / 2) / size_t(count) % mine.size()];
-      out.push_back({smp.p, smp.n});
+    // An interior lattice of each of the face's patch grids: about `count` points in all, the first
+    // at the middle of the first patch. (Not evenly spaced sample indices: the samples are stored row
+    // by row, and such indices all fell on one side of the patch, where its normal may be a
+    // neighbour's; the starts there straddled the next face.)
+    std::vector<int> patches;
+    for (int pi = 0; pi < int(o.patches.size()); ++pi)
+      if (o.patchFace[size_t(pi)] == e.index) patches.push_back(pi);
+    if (patches.empty()) return out;
+    const int perPatch = (count + int(patches.size()) - 1) / int(patches.size());
+    const int side = std::max(1, int(std::ceil(std::sqrt(double(perPatch)))));
+    for (int pi : patches) {
+      const PatchGrid& g = m.grids(ofA)[size_t(pi)];
+      for (int k = 0; k < side * side; ++k) {
+        const int a = (k % side + side / 2) % side, b = (k / side + side / 2) % side;
+        const int i = int(std::lround((a + 0.5) / side * g.nu)), j = int(std::lround((b + 0.5) / side * g.nv));
+        const SurfaceSample& smp = m.samples(ofA)[size_t(g.at(std::clamp(i, 0, g.nu), std::clamp(j, 0, g.nv)))];
+        out.push_back({smp.p, smp.n});
+      }
     }
   }
   return out;
 }
 
-// Starts with A's element of the CF's first PC brought to its element of B from outside, at points
-// spread over B's element, A turned so that its element faces B's there, four turns about that
-// direction: for contacts on B's sides or underside, which starts above B do not reach.
+// Starts with A's element of a PC brought to its element of B from outside, at points spread over
+// B's element, A turned so that its element faces B's there, then turned about that direction: for
+// contacts on B's sides or underside, or in a cavity, which starts above B do not reach. First the
+// CF's first PC at quarter turns; then, as a quarter turn lays A's faces parallel to B's where both
+// are box-like (a cube whose vertical edge is to touch a wall comes flush with it instead), turns
+// halfway between, tilted a little off the contact normal; then the same for the CF's other PCs.
 RealiseResult realiseBeside(const ContactModel& m, const ContactFormation& cf, const RealiseOptions& opt) {
   RealiseResult last;
+  struct Turn {
+    double about, tilt;  // radians: about B's normal at the point, then across it
+  };
+  const std::vector<Turn> quarters = {{0, 0}, {M_PI / 2, 0}, {M_PI, 0}, {3 * M_PI / 2, 0}};
+  const std::vector<Turn> between = {{M_PI / 4, 0.2}, {3 * M_PI / 4, -0.2}, {5 * M_PI / 4, 0.2}, {7 * M_PI / 4, -0.2}};
+  auto tryAt = [&](const PrincipalContact& pc, const std::vector<Turn>& turns) {
+    const std::vector<ElementPoint> onA = pointsOf(m, true, pc.a, 1), onB = pointsOf(m, false, pc.b, 8);
+    if (onA.empty()) return false;
+    const ElementPoint& a = onA.front();
+    for (const ElementPoint& b : onB)
+      for (const Turn& turn : turns) {
+        const Eigen::Matrix3d face = Eigen::Quaterniond::FromTwoVectors(a.out, -b.out).toRotationMatrix();
+        const Vec3 across = b.out.unitOrthogonal();
+        const Eigen::Matrix3d R = Eigen::AngleAxisd(turn.about, b.out).toRotationMatrix() *
+                                  Eigen::AngleAxisd(turn.tilt, across).toRotationMatrix() * face;
+        Pose p = Pose::Identity();
+        p.linear() = R;
+        p.translation() = b.p + 0.02 * m.lengthScale() * b.out - R * a.p;
+        RealiseOptions one = opt;
+        one.starts = 1;
+        last = realise(m, cf, p, one);
+        if (last.ok) return true;
+      }
+    return false;
+  };
   if (cf.empty()) return last;
-  const PrincipalContact& pc = cf.entries().begin()->first;
-  const std::vector<ElementPoint> onA = pointsOf(m, true, pc.a, 1), onB = pointsOf(m, false, pc.b, 8);
-  if (onA.empty()) return last;
-  const ElementPoint& a = onA.front();
-  for (const ElementPoint& b : onB)
-    for (int k = 0; k < 4; ++k) {
-      const Eigen::Matrix3d face = Eigen::Quaterniond::FromTwoVectors(a.out, -b.out).toRotationMatrix();
-      const Eigen::Matrix3d R = Eigen::AngleAxisd(M_PI / 2 * k, b.out).toRotationMatrix() * face;
-      Pose p = Pose::Identity();
-      p.linear() = R;
-      p.translation() = b.p + 0.02 * m.lengthScale() * b.out - R * a.p;
-      RealiseOptions one = opt;
-      one.starts = 1;
-      last = realise(m, cf, p, one);
-      if (last.ok) return last;
-    }
+  const PrincipalContact& first = cf.entries().begin()->first;
+  if (tryAt(first, quarters) || tryAt(first, between)) return last;
+  for (const auto& [pc, n] : cf.entries())
+    if (!(pc == first) && (tryAt(pc, quarters) || tryAt(pc, between))) return last;
   return last;
 }
 
@@ -252,7 +280,7 @@ RealiseResult realiseAnywhere(const ContactModel& m, const ContactFormation& cf,
   }
   const RealiseResult beside = realiseBeside(m, cf, opt);
   if (beside.ok) return beside;
-  last.message = "no pose found for " + cf.text(m.a(), m.b()) + " from 24 orientations above B nor 32 starts at its element of B";
+  last.message = "no pose found for " + cf.text(m.a(), m.b()) + " from 24 orientations above B nor from starts at its PCs' elements of B";
   return last;
 }
 

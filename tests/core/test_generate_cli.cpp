@@ -112,16 +112,18 @@ TEST(GenerateCli, TheHypothesisLogHasALinePerHypothesisAndItsFeasibleOnesAreTheA
   EXPECT_LE(calls, g["stats"]["analyse_calls"].get<long>());  // the rest: seeds, connection tests
 }
 
-// A rare CF that realise's generic starts do not find (two straight edges of Example 2's A against
-// the lower rim at once) seeds a run from the pose `catlas audit` printed for it, and a CF that holds
+// A rare CF that realise's generic starts do not find (Example 2's curved edge eA0 and the elliptic
+// face beside it both against the lower rim) seeds a run from the pose `catlas audit` printed for it, and a CF that holds
 // only within tolerance keeps that pose; a malformed pose is an error naming the seed.
 TEST(GenerateCli, ASeedWithAnAuditsPoseIsRealisedFromThere) {
   const std::string dir = ::testing::TempDir() + "catlas_seed_pose_test";
   std::filesystem::create_directories(dir);
   const std::string out = dir + "/g.json", err = dir + "/err.txt";
   const std::string scene = test::samplePath("example2/scene.yaml");
-  const std::string cf = "{(eA0-P-eB1,1),(eA1-P-eB1,1)}";
-  const std::string pose = "at pose 2.83999 0.154037 -5.45416 -0.190083 0.0265094 -0.12399";  // the 10⁵ audit's
+  const std::string cf = "{(eA0-P-eB1,1),(fA0-P-eB1,1)}";
+  const std::string pose =  // as a 10⁵ audit printed it (eleventh session, --seed 2)
+      "at pose 1.3931958560451196 -0.10914550735941506 -4.2951924067536478 -2.5144564380940655 -0.098477928514339841 "
+      "-0.37259982511562229";
   auto generate = [&](const std::string& seed) {
     return runShell(std::string("\"") + CATLAS_CLI + "\" generate \"" + scene + "\" --seed \"" + seed +
                     "\" --threads 1 --time-limit 1 --out \"" + out + "\" > /dev/null 2> \"" + err + "\"");

@@ -85,6 +85,26 @@ TEST(Realise, ContactsOnTheSideAndUndersideOfBAreRealisedWithoutAStart) {
   }
 }
 
+TEST(Realise, ACubeInACornerIsTurnedBetweenQuarterTurnsWithoutAStart) {
+  // The cube standing on the corner's floor with a vertical edge against one wall, and resting on a
+  // bottom edge with a top vertex against the wall: a quarter-turned start lays a second face flush
+  // (or straddles the wall, where B's face points are all on one side of its grid); each needs A
+  // turned in between. The impossible ones are still refused: a top edge against the wall while the
+  // bottom lies flat, and a vertex in the corner (that contact is with B's vertex).
+  const Scene s = test::loadSample("cube_in_corner");
+  const ContactModel model(s.a, s.b, s.tolerance);
+  for (const char* text : {"{(eA9-L-fB0,1),(fA1-PL-fB2,1)}", "{(eA4-L-fB2,1),(vA0-P-fB0,1)}"}) {
+    const ContactFormation cf = parseContactFormation(text, s.a, s.b);
+    const RealiseResult r = realiseAnywhere(model, cf);
+    ASSERT_TRUE(r.ok) << text << ": " << r.message;
+    const Analysis an = analyse(model, r.pose);
+    EXPECT_FALSE(an.penetration) << text;
+    EXPECT_EQ(an.cf, cf) << text;
+  }
+  for (const char* text : {"{(eA0-L-fB0,1),(fA1-PL-fB2,1)}", "{(vA4-P-fB0,1),(vA4-P-fB1,1),(vA4-P-fB2,1)}"})
+    EXPECT_FALSE(realiseAnywhere(model, parseContactFormation(text, s.a, s.b)).ok) << text;
+}
+
 TEST(Realise, ReportsWhyNotWhenImpossible) {
   // The sphere cannot touch the slab's top face twice.
   const Scene s = test::loadSample("sphere_on_slab");
