@@ -369,6 +369,23 @@ struct Analyser {
     return false;
   }
 
+  // The end of a line contact at parameter t along dir from c0, found within eps of both elements, so
+  // up to eps past the end of one (a cube's edge on a slab read 0.500284 for its end at 0.5): pulled
+  // back to where the elements end, the parameter of each one's nearest point (an edge's end vertex, a
+  // face's side). A pull of more than 2 eps would be a projection gone astray, not the end: ignored.
+  double exactEnd(const ElementRef& ea, const ElementRef& eb, const Vec3& c0, const Vec3& dir, double t) const {
+    const Vec3 q = c0 + t * dir;
+    double end = t;
+    for (const bool ofA : {true, false}) {
+      const ElementRef& e = ofA ? ea : eb;
+      if (e.kind == ElementKind::Vertex) continue;
+      const Vec3 foot = project(ofA, e, q).foot;
+      const double te = ((ofA ? Vec3(pose * foot) : foot) - c0).dot(dir);
+      if (te < end && te >= t - 2 * eps) end = te;
+    }
+    return std::max(0.0, end);
+  }
+
   // Follows the line through c along d while it stays on both elements and within eps: true when the
   // contact runs all the way to the elements' ends (a line contact), with the segment's ends.
   bool followLine(const Candidate& c, const Vec3& d, Vec3& end0, Vec3& end1) const {
@@ -390,7 +407,7 @@ struct Analyser {
             const double mid = 0.5 * (lo + hi);
             (onBoth(c0 + mid * dir) ? lo : hi) = mid;
           }
-          ends[sgn] = c0 + lo * dir;
+          ends[sgn] = c0 + exactEnd(ea, eb, c0, dir, lo) * dir;
           break;
         }
         t = tn;

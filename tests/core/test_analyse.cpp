@@ -57,6 +57,40 @@ TEST(Analyse, CubeEdgeOnAPlaneIsALineContact) {
   expectCase({"cube_on_slab", pose6(0, 0, std::sqrt(0.5), M_PI / 4, 0, 0), -Vec3::UnitZ(), "{(eA4-L-fB0,1)}"});
 }
 
+// A line contact's segment is the part of the line on both elements, ending where the first of them
+// ends: the cube's bottom edge on the slab from x = -0.5 to 0.5 (it read 0.500284, the tolerance past
+// each end), the cylinder's lowest line to its two rims, the cube's vertical edge against the
+// corner's wall from the floor to its top.
+TEST(Analyse, ALineContactsSegmentEndsWhereTheElementsEnd) {
+  struct LineCase {
+    const char* sample;
+    Pose pose;
+    const char* pc;
+    Vec3 end0, end1;  // either order
+  };
+  const double h = std::sqrt(0.5), c = std::cos(M_PI / 6), sn = std::sin(M_PI / 6);
+  const Vec3 corner(0.6830127018922193 - 0.5 * c - 0.5 * sn, 1 + 0.5 * sn - 0.5 * c, 0);  // eA9's foot
+  for (const LineCase& lc : {LineCase{"cube_on_slab", pose6(0, 0, h, M_PI / 4, 0, 0), "eA4-L-fB0", {-0.5, 0, 0}, {0.5, 0, 0}},
+                             LineCase{"cube_on_slab", pose6(2, 1, h, M_PI / 4, 0, 0), "eA4-L-fB0", {1.5, 1, 0}, {2.5, 1, 0}},
+                             LineCase{"cube_in_corner", pose6(0.6830127018922193, 1, 0.5, 0, 0, -M_PI / 6), "eA9-L-fB0",
+                                      corner, corner + Vec3::UnitZ()}}) {
+    const Scene s = test::loadSample(lc.sample);
+    const ContactModel model(s.a, s.b, s.tolerance);
+    const Analysis an = analyse(model, lc.pose);
+    ASSERT_FALSE(an.penetration) << lc.sample;
+    bool found = false;
+    for (const ContactRegion& r : an.regions) {
+      if (pcText(r.pc, s.a, s.b) != lc.pc) continue;
+      found = true;
+      ASSERT_EQ(r.points.size(), 2u) << lc.pc;
+      const bool swapped = (r.points[0] - lc.end0).norm() > (r.points[0] - lc.end1).norm();
+      EXPECT_NEAR((r.points[swapped ? 1 : 0] - lc.end0).norm(), 0, 1e-6) << lc.sample << " " << r.points[0].transpose();
+      EXPECT_NEAR((r.points[swapped ? 0 : 1] - lc.end1).norm(), 0, 1e-6) << lc.sample << " " << r.points[1].transpose();
+    }
+    EXPECT_TRUE(found) << lc.sample << " " << an.cf.text(s.a, s.b);
+  }
+}
+
 // A planar curved edge lies in a plane (a plane contact, the paper's Fig. 7b) only when the whole edge
 // does: a planar curve that is no line lies in a plane only if its own plane is that one. The cone
 // tipped by a onto one point of its rim has a stretch of the rim within the tolerance of the slab
