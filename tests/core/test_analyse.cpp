@@ -59,8 +59,8 @@ TEST(Analyse, CubeEdgeOnAPlaneIsALineContact) {
 
 // A line contact's segment is the part of the line on both elements, ending where the first of them
 // ends: the cube's bottom edge on the slab from x = -0.5 to 0.5 (it read 0.500284, the tolerance past
-// each end), the cylinder's lowest line to its two rims, the cube's vertical edge against the
-// corner's wall from the floor to its top.
+// each end), the cylinder's lowest line from rim to rim, the cube's vertical edge against the
+// corner's wall from the floor to its top (it reached 1.4e-4 below the floor).
 TEST(Analyse, ALineContactsSegmentEndsWhereTheElementsEnd) {
   struct LineCase {
     const char* sample;
@@ -69,11 +69,16 @@ TEST(Analyse, ALineContactsSegmentEndsWhereTheElementsEnd) {
     Vec3 end0, end1;  // either order
   };
   const double h = std::sqrt(0.5), c = std::cos(M_PI / 6), sn = std::sin(M_PI / 6);
-  const Vec3 corner(0.6830127018922193 - 0.5 * c - 0.5 * sn, 1 + 0.5 * sn - 0.5 * c, 0);  // eA9's foot
+  // The cube turned by -30 degrees about z with its vertical edge eA9 (at x = y = -0.5 in the cube)
+  // on the wall x = 0: the cube's centre at x0, the edge's foot on the floor.
+  const double x0 = 0.5 * (c + sn);
+  const Vec3 foot(0, 1 + 0.5 * sn - 0.5 * c, 0);
+  // The cylinder (length 4 along x) turned by 0.3 about z: its lowest line from rim to rim.
+  const Vec3 rim(2 * std::cos(0.3), 2 * std::sin(0.3), 0);
   for (const LineCase& lc : {LineCase{"cube_on_slab", pose6(0, 0, h, M_PI / 4, 0, 0), "eA4-L-fB0", {-0.5, 0, 0}, {0.5, 0, 0}},
                              LineCase{"cube_on_slab", pose6(2, 1, h, M_PI / 4, 0, 0), "eA4-L-fB0", {1.5, 1, 0}, {2.5, 1, 0}},
-                             LineCase{"cube_in_corner", pose6(0.6830127018922193, 1, 0.5, 0, 0, -M_PI / 6), "eA9-L-fB0",
-                                      corner, corner + Vec3::UnitZ()}}) {
+                             LineCase{"cylinder_on_slab", pose6(0, 0, 1, 0, 0, 0.3), "fA0-L-fB0", -rim, rim},
+                             LineCase{"cube_in_corner", pose6(x0, 1, 0.5, 0, 0, -M_PI / 6), "eA9-L-fB0", foot, foot + Vec3::UnitZ()}}) {
     const Scene s = test::loadSample(lc.sample);
     const ContactModel model(s.a, s.b, s.tolerance);
     const Analysis an = analyse(model, lc.pose);

@@ -113,8 +113,9 @@ TEST(GenerateCli, TheHypothesisLogHasALinePerHypothesisAndItsFeasibleOnesAreTheA
 }
 
 // A rare CF that realise's generic starts do not find (Example 2's curved edge eA0 and the elliptic
-// face beside it both against the lower rim) seeds a run from the pose `catlas audit` printed for it, and a CF that holds
-// only within tolerance keeps that pose; a malformed pose is an error naming the seed.
+// face beside it both against the lower rim) seeds a run from the pose `catlas audit` printed for
+// it, and a CF that holds only within tolerance keeps that pose; a malformed pose is an error naming
+// the seed.
 TEST(GenerateCli, ASeedWithAnAuditsPoseIsRealisedFromThere) {
   const std::string dir = ::testing::TempDir() + "catlas_seed_pose_test";
   std::filesystem::create_directories(dir);
