@@ -224,31 +224,34 @@ RealiseResult realiseBeside(const ContactModel& m, const ContactFormation& cf, c
   };
   const std::vector<Turn> quarters = {{0, 0}, {M_PI / 2, 0}, {M_PI, 0}, {3 * M_PI / 2, 0}};
   const std::vector<Turn> between = {{M_PI / 4, 0.2}, {3 * M_PI / 4, -0.2}, {5 * M_PI / 4, 0.2}, {7 * M_PI / 4, -0.2}};
-  auto tryAt = [&](const PrincipalContact& pc, const std::vector<Turn>& turns) {
+  // A's and B's points are found once per PC; the turn sets are tried in order, each at every point.
+  auto tryAt = [&](const PrincipalContact& pc) {
     const std::vector<ElementPoint> onA = pointsOf(m, true, pc.a, 1), onB = pointsOf(m, false, pc.b, 8);
     if (onA.empty()) return false;
     const ElementPoint& a = onA.front();
-    for (const ElementPoint& b : onB)
-      for (const Turn& turn : turns) {
+    for (const std::vector<Turn>* turns : {&quarters, &between})
+      for (const ElementPoint& b : onB) {
         const Eigen::Matrix3d face = Eigen::Quaterniond::FromTwoVectors(a.out, -b.out).toRotationMatrix();
         const Vec3 across = b.out.unitOrthogonal();
-        const Eigen::Matrix3d R = Eigen::AngleAxisd(turn.about, b.out).toRotationMatrix() *
-                                  Eigen::AngleAxisd(turn.tilt, across).toRotationMatrix() * face;
-        Pose p = Pose::Identity();
-        p.linear() = R;
-        p.translation() = b.p + 0.02 * m.lengthScale() * b.out - R * a.p;
-        RealiseOptions one = opt;
-        one.starts = 1;
-        last = realise(m, cf, p, one);
-        if (last.ok) return true;
+        for (const Turn& turn : *turns) {
+          const Eigen::Matrix3d R = Eigen::AngleAxisd(turn.about, b.out).toRotationMatrix() *
+                                    Eigen::AngleAxisd(turn.tilt, across).toRotationMatrix() * face;
+          Pose p = Pose::Identity();
+          p.linear() = R;
+          p.translation() = b.p + 0.02 * m.lengthScale() * b.out - R * a.p;
+          RealiseOptions one = opt;
+          one.starts = 1;
+          last = realise(m, cf, p, one);
+          if (last.ok) return true;
+        }
       }
     return false;
   };
   if (cf.empty()) return last;
   const PrincipalContact& first = cf.entries().begin()->first;
-  if (tryAt(first, quarters) || tryAt(first, between)) return last;
+  if (tryAt(first)) return last;
   for (const auto& [pc, n] : cf.entries())
-    if (!(pc == first) && (tryAt(pc, quarters) || tryAt(pc, between))) return last;
+    if (!(pc == first) && tryAt(pc)) return last;
   return last;
 }
 

@@ -129,9 +129,12 @@ TEST(GenerateCli, ASeedWithAnAuditsPoseIsRealisedFromThere) {
     return runShell(std::string("\"") + CATLAS_CLI + "\" generate \"" + scene + "\" --seed \"" + seed +
                     "\" --threads 1 --time-limit 1 --out \"" + out + "\" > /dev/null 2> \"" + err + "\"");
   };
-  auto seedStates = [&] {
+  auto written = [&] {
     std::ifstream in(out);
-    const nlohmann::json g = nlohmann::json::parse(in);
+    return nlohmann::json::parse(in);
+  };
+  auto seedStates = [&] {
+    const nlohmann::json g = written();  // kept: a range over written()["states"] would dangle
     int n = 0;
     for (const auto& s : g["states"]) n += s.value("seed", false) && s["cf"] == cf;
     return n;
@@ -148,8 +151,7 @@ TEST(GenerateCli, ASeedWithAnAuditsPoseIsRealisedFromThere) {
                                    "0.0014146828428055094 0.00057087621434286724 0.0006283687612206447";  // as audit printed it
   ASSERT_EQ(generate(exact), 0);
   {
-    std::ifstream in(out);
-    const nlohmann::json g = nlohmann::json::parse(in);
+    const nlohmann::json g = written();
     ASSERT_FALSE(g["states"].empty());
     EXPECT_EQ(g["states"][0]["cf"], thin);
     EXPECT_TRUE(g["states"][0].value("seed", false));
