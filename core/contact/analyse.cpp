@@ -265,6 +265,7 @@ struct Candidate {
   std::vector<Vec3> points;
   int regionDim = 0;  // 0 point, 1 line, 2 plane
   bool dropped = false;
+  bool movedToBounding = false;  // its element pair's solution lay on a bounding element (Def. 3.1)
 };
 
 // CATLAS_DEBUG_ANALYSE=1 prints every element pair's solution; read once (getenv scans the whole
@@ -638,6 +639,75 @@ struct Analyser {
     typed.insert(typed.end(), found.begin(), found.end());  // after the loops: c1, c2 refer into typed
   }
 
+  // A line region of a face lying all along one of the face's straight bounding edges is that
+  // edge's (Def. 3.1, elements taken open: the face's interior touches nothing). The cube's edge
+  // lying along the slab's edge, its bisector between the slab's two faces, read as the cube's face
+  // along the slab's edge (fA0-L-eB0) and the cube's edge on the slab's side (eA0-L-fB4): both lie on
+  // the edges' e-e-touch line, eA0-L-eB0, whose own pair solve stalls at an end vertex (the pair's
+  // gap is the same all along) and never becomes a candidate.
+  void lineOntoBoundingEdges(Candidate& c) const {
+    if (c.regionDim != 1) return;
+    const Vec3 mid = 0.5 * (c.points[0] + c.points[1]);
+    for (const bool ofA : {true, false}) {
+      const ElementRef e = ofA ? c.fa.element() : c.fb.element();
+      if (e.kind != ElementKind::Face) continue;
+      const Object& o = ofA ? m.a() : m.b();
+      for (const ElementRef& b : o.boundingElements(e)) {
+        if (b.kind != ElementKind::Edge || !o.edges[b.index].straight) continue;
+        if (!onElement(ofA, b, c.points[0], eps) || !onElement(ofA, b, c.points[1], eps) || !onElement(ofA, b, mid, eps))
+          continue;
+        Feature f;
+        std::array<double, 2> x{};
+        Vec3 foot;
+        if (!featureAt(ofA, b, mid, f, x, foot)) continue;
+        (ofA ? c.fa : c.fb) = f;
+        (ofA ? c.sol.xa : c.sol.xb) = x;
+        (ofA ? c.sol.pa : c.sol.pb) = foot;
+        break;
+      }
+    }
+    if (c.fa.element().kind == ElementKind::Edge && c.fb.element().kind == ElementKind::Edge) c.cross = false;
+  }
+
+  // A point contact on a bounding element of its element (a face's edge or corner, an edge's end
+  // vertex, within eps) is that bounding element's (Def. 3.1: elements are taken open, so the face's
+  // interior touches nothing there). With the cube's edge along the slab's edge, the cube's two edges
+  // ending there crossed the slab's edge at the line contact's ends (eA1-P-eB0 beside eA0-L-eB0); as
+  // the vertices', the line absorbs them. Example 3's octant edge through the notch's corner vertex
+  // read as crossing an edge that ends there (eA5-P-eB5 at vB1); it is the edge on the vertex.
+  void pointOntoBoundingElements(Candidate& c) const {
+    if (c.regionDim != 0) return;
+    for (const bool ofA : {true, false}) {
+      const Object& o = ofA ? m.a() : m.b();
+      const Pose& at = ofA ? pose : Pose::Identity();
+      for (bool moved = true; moved;) {
+        moved = false;
+        const Vec3 q = ofA ? c.sol.pa : c.sol.pb;
+        for (const ElementRef& b : o.boundingElements(ofA ? c.fa.element() : c.fb.element())) {
+          if (b.kind == ElementKind::Vertex) {
+            if ((at * o.vertices[b.index].position - q).norm() > eps) continue;
+            (ofA ? c.fa : c.fb) = Feature::vertex(o, b.index, at);
+          } else {
+            Feature f;
+            std::array<double, 2> x{};
+            Vec3 foot;
+            if (!featureAt(ofA, b, q, f, x, foot)) continue;
+            (ofA ? c.fa : c.fb) = f;
+            (ofA ? c.sol.xa : c.sol.xb) = x;
+            (ofA ? c.sol.pa : c.sol.pb) = foot;
+          }
+          moved = c.movedToBounding = true;
+          break;
+        }
+      }
+    }
+    c.cross = false;
+    if (c.fa.element().kind == ElementKind::Edge && c.fb.element().kind == ElementKind::Edge) {
+      const Vec3 ta = c.fa.eval(c.sol.xa.data()).d[0].normalized(), tb = c.fb.eval(c.sol.xb.data()).d[0].normalized();
+      c.cross = ta.cross(tb).norm() > 1e-6;
+    }
+  }
+
   // Both points already in one line region found: that line is the contact of the two.
   bool inOneLineRegion(const std::vector<Candidate>& typed, const Vec3& q1, const Vec3& q2) const {
     for (const Candidate& t : typed)
@@ -922,12 +992,16 @@ struct Analyser {
     }
     addLinesWithinEps(typed);
     addFacesWithinEps(typed);
+    for (Candidate& c : typed) lineOntoBoundingEdges(c), pointOntoBoundingElements(c);
     // Larger regions first. A line or plane region belongs to the largest elements holding all of it;
     // a point to the smallest (Def. 3.1: a point on an edge belongs to the edge, not to its faces).
     std::stable_sort(typed.begin(), typed.end(), [](const Candidate& x, const Candidate& y) {
       if (x.regionDim != y.regionDim) return x.regionDim > y.regionDim;
       const int dx = dimOf(x.fa.element()) + dimOf(x.fb.element()), dy = dimOf(y.fa.element()) + dimOf(y.fb.element());
-      return x.regionDim > 0 ? dx > dy : dx < dy;
+      if (dx != dy) return x.regionDim > 0 ? dx > dy : dx < dy;
+      // A point moved onto its bounding elements is the bigger pair's solution, which only comes
+      // near the contact point: that pair's own solution, where there is one, is exact.
+      return !x.movedToBounding && y.movedToBounding;
     });
     std::vector<Candidate> kept;
     for (const Candidate& c : typed) {

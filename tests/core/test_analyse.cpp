@@ -6,6 +6,7 @@
 #include <random>
 
 #include "contact/analyse.h"
+#include "contact/realise.h"
 #include "test_helpers.h"
 
 namespace catlas {
@@ -230,15 +231,67 @@ TEST(Analyse, TangentRimsTouchAtTheirCommonPoint) {
 
 // The same normal search must leave edges' ends to their vertices: on a motion of Example 3's graph A's
 // arc eA4 ends at vA2 on the notch face fB1, right beside B's vertex vB3 where the rim eB3 ends, the
-// two arcs nearly parallel there. That is the vertex contact vA2-P-fB1 (with the plane contact), not
-// eA4-P-eB3 (the pose was arc 167-339's 7th in an earlier docs/results/example3.partial.graph.json).
+// two arcs nearly parallel there. That is not eA4-P-eB3 (the pose was arc 167-339's 7th in an earlier
+// docs/results/example3.partial.graph.json). vA2 lies in the notch's crease eB2 there (1e-11 from it),
+// a point of that edge, not of fB1, and vA2 and eB2 bound fA3 and fB2, whose plane region holds the
+// point: no PC of its own (Def. 3.1). It read as vA2-P-fB1 beside the plane contact until 2026-12-18.
 TEST(Analyse, AnEdgeTouchAtAnEdgesEndIsTheVertexContact) {
   const Scene s = test::loadSample("example3");
   const ContactModel model(s.a, s.b, s.tolerance);
   const Analysis an = analyse(model, parsePose("3.2681490503380923e-16 -1.9999999786549425 3.0002803824144779 "
                                                "-0.00011474626348266378 1.5707963237489759 -0.00011474626348239313"));
   EXPECT_FALSE(an.penetration);
-  EXPECT_EQ(an.cf.text(s.a, s.b), "{(fA3-PL-fB2,1),(vA2-P-fB1,1)}");
+  EXPECT_EQ(an.cf.text(s.a, s.b), "{(fA3-PL-fB2,1)}");
+}
+
+// Example 3's octant with its disc fA1 flat on the notch face fB2, its straight edge eA1 along fB1 and
+// its corner vA1 down on fB3: vA1 is a corner of fA1, so it lies in the crease between fB2 and fB3, a
+// point of that edge (Def. 3.1: of the edge, not of fB3), and on the boundary of fA1's plane contact
+// with fB2, whose elements it and the crease bound. The CF is the line and the plane contact; with
+// vA1-P-fB3 it is no CF at all, and realise says so.
+TEST(Analyse, AVertexInACreaseBesideItsFlatFaceIsThePlaneContacts) {
+  const Scene s = test::loadSample("example3");
+  const ContactModel model(s.a, s.b, s.tolerance);
+  const Pose tipped = parsePose("4.00757e-16 3.2089e-16 0.251874 0.099162 0.099162 -1.56852");
+  const RealiseResult r = realise(model, parseContactFormation("{(eA1-L-fB1,1),(fA1-PL-fB2,1)}", s.a, s.b), tipped);
+  ASSERT_TRUE(r.ok) << r.message;
+  const Analysis an = analyse(model, r.pose);
+  EXPECT_FALSE(an.penetration);
+  EXPECT_EQ(an.cf.text(s.a, s.b), "{(eA1-L-fB1,1),(fA1-PL-fB2,1)}");
+  EXPECT_FALSE(realise(model, parseContactFormation("{(eA1-L-fB1,1),(fA1-PL-fB2,1),(vA1-P-fB3,1)}", s.a, s.b), tipped).ok);
+}
+
+// The cube's edge eA0 lying along the slab's edge eB0, the cube turned about it so that neither of its
+// faces lies on the slab's: the two edges' e-e-touch, a line contact (Def. 3.1). The cube's face fA0
+// holds the edge line in its plane, tangent to the slab's edge, and the edge lies on the plane of the
+// slab's side fB4, but each only along its boundary; as those contacts it read {(fA0-L-eB0,1)}, and
+// the cube's edges ending there crossed eB0 (eA1-P-eB0). The line runs the cube edge's length.
+TEST(Analyse, AnEdgeLyingAlongAnEdgeIsTheirTouchLineContact) {
+  const Scene s = test::loadSample("cube_on_slab");
+  const ContactModel model(s.a, s.b, s.tolerance);
+  for (double turn : {-3 * M_PI / 4, -2.8, -1.9}) {
+    // eA0 runs along x at y = -0.5, z = 0.5 in the cube's frame; the slab's eB0 along x at y = -5, z = 0.
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(turn, Vec3::UnitX()).toRotationMatrix();
+    Pose p = Pose::Identity();
+    p.linear() = R;
+    p.translation() = Vec3(0, -5, 0) - R * Vec3(0, -0.5, 0.5);
+    const Vec3 intoSlab = Vec3(0, 1, -1).normalized();  // the slab edge's inward bisector
+    if (turn == -3 * M_PI / 4) {
+      // Symmetric: the overlap is the 1e-3 push's share along either of the slab's face normals.
+      expectCase({"cube_on_slab", p, intoSlab, "{(eA0-L-eB0,1)}", 1e-3 / std::sqrt(2.0)});
+    } else {
+      EXPECT_TRUE(analyse(model, translated(p, 1e-3 * intoSlab)).penetration) << turn;
+      EXPECT_EQ(analyse(model, translated(p, -1e-3 * intoSlab)).cf.text(s.a, s.b), "{}") << turn;
+    }
+    const Analysis an = analyse(model, p);
+    EXPECT_FALSE(an.penetration) << turn;
+    EXPECT_EQ(an.cf.text(s.a, s.b), "{(eA0-L-eB0,1)}") << turn;
+    ASSERT_EQ(an.regions.size(), 1u) << turn;
+    EXPECT_EQ(an.regions[0].pc.type, ContactType::Line);
+    EXPECT_FALSE(an.regions[0].cross);
+    ASSERT_EQ(an.regions[0].points.size(), 2u);
+    EXPECT_NEAR(std::abs(an.regions[0].points[0].x() - an.regions[0].points[1].x()), 1.0, 1e-6) << turn;
+  }
 }
 
 TEST(Analyse, SphereInAConcaveCornerTouchesAllThreeFaces) {

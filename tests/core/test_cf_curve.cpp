@@ -81,49 +81,36 @@ TEST_F(CfCurveTest, TheCurveRunsDownToTheCornerAndUpToTheNotchTop) {
   EXPECT_FALSE(up->closed);
 }
 
-// The tipped state, a 1-DOF state with three PCs: the disc fA1 flat on fB2, A turned in that plane so
-// that its edge eA1 lies on fB1 and its vertex vA1 touches fB3. Lowering A turns it back about vA1
-// until A lies in the notch. The arc eA5, which ends at vA1, comes down on fB3 tangentially there, so
-// the vertex stays A's only contact with fB3 until A comes down flat: the curve ends at the seed, A
-// lying in the notch. (It ended early, at {(eA1-L-fB1,1),(eA5-PL-fB3,1),(fA1-PL-fB2,1)}, while a
-// stretch of the arc within eps of fB3 beside vA1 read as the arc lying in fB3. Then, until a face
-// within eps of a plane read as that face's contact, it ended at a reading of A almost down: more
-// PCs, eA1 still on fB1 among them, where A's faces had not quite come flat.) Every hypothesis is
-// checked with a bounded number of analyse() calls (the curve is shared, not searched again per
-// hypothesis).
-TEST_F(CfCurveTest, ATippedStateChangesWhereItsCurveEnds) {
-  const ContactFormation tipped = cf("{(eA1-L-fB1,1),(fA1-PL-fB2,1),(vA1-P-fB3,1)}");
-  const RealiseResult r = realise(*model_, tipped, poseFromVector({0, 0, 0.251873, 0.099162, 0.099162, -1.568521}));
-  ASSERT_TRUE(r.ok) << r.message;
+// Every hypothesis of a 1-DOF state is checked with a bounded number of analyse() calls: the curve
+// is shared, not searched again per hypothesis. (This used the tipped state, A's disc fA1 flat on fB2,
+// its edge eA1 along fB1 and its corner vA1 on fB3. That is no state: vA1 lies in the crease between
+// fB2 and fB3 there, a point of that edge, on the plane contact's boundary (Def. 3.1; test
+// Analyse.AVertexInACreaseBesideItsFlatFaceIsThePlaneContacts). The octant in the notch's edge is.)
+TEST_F(CfCurveTest, EveryHypothesisOfAOneDofStateIsCheckedAlongItsSharedCurve) {
   GraphState from;
-  from.cf = tipped;
-  from.pose = r.pose;
-  from.regions = r.analysis.regions;
-  from.dof = manifoldDof(*model_, tipped, r.pose, &r.analysis);
+  from.cf = cf("{(fA1-PL-fB2,1),(fA2-PL-fB1,1)}");
+  from.pose = slidUp(1.0);
+  const Analysis an = analyse(*model_, from.pose);
+  ASSERT_EQ(an.cf, from.cf);
+  from.regions = an.regions;
+  from.dof = manifoldDof(*model_, from.cf, from.pose, &an);
   ASSERT_EQ(from.dof, 1);
   TransitionSettings settings;
   settings.step = stepSizeFor(*model_, GenerationParameters{});
   const CfCurve curve = traceCfCurve(*model_, from, settings);
-  const ContactFormation arcTouchingFB3 = cf("{(eA1-L-fB1,1),(eA5-PL-fB3,1),(fA1-PL-fB2,1)}");
-  bool endsAtTheSeed = false;
-  for (const CurveBranch& b : curve.branches) {
-    if (!b.beyond) continue;
-    const ContactFormation& end = b.beyond->analysis.cf;
-    EXPECT_NE(end, arcTouchingFB3);
-    EXPECT_FALSE(b.beyond->analysis.penetration);
-    endsAtTheSeed |= end == cf(scene_->seeds[0].cf);
-  }
-  EXPECT_TRUE(endsAtTheSeed) << curve.branches[0].end << "; " << curve.branches[1].end;
-  int tried = 0;
-  for (const Hypothesis& h : hypothesiseLN(tipped, scene_->a, scene_->b)) {
-    if (h.removal || tried++ % 120 != 0) continue;
+  int tried = 0, feasible = 0;
+  for (const Hypothesis& h : hypothesiseLN(from.cf, scene_->a, scene_->b)) {
+    if (h.removal) continue;
+    ++tried;
     const std::uint64_t before = model_->analyseCalls.load();
     const TransitionResult t = findTransition(*model_, from, h, settings, &curve);
     EXPECT_LT(model_->analyseCalls.load() - before, 400u) << h.cf.text(scene_->a, scene_->b);
     if (t.feasible) {
+      ++feasible;
       EXPECT_EQ(analyse(*model_, t.reached).cf, h.cf);
     }
   }
+  EXPECT_GT(feasible, 0);
 }
 
 }  // namespace
