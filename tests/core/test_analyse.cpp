@@ -292,6 +292,10 @@ TEST(Analyse, AnEdgeLyingAlongAnEdgeIsTheirTouchLineContact) {
     ASSERT_EQ(an.regions[0].points.size(), 2u);
     EXPECT_NEAR(std::abs(an.regions[0].points[0].x() - an.regions[0].points[1].x()), 1.0, 1e-6) << turn;
   }
+  // Upright beside the slab, its bottom face level with the slab's top: the cube's bottom edge along
+  // the slab's edge, each face touching only along its boundary (it read as the cube's bottom face
+  // and its side face each along the slab's edge, two PCs).
+  EXPECT_EQ(analyse(model, parsePose("5.5 0 0.5 0 0 0")).cf.text(s.a, s.b), "{(eA7-L-eB1,1)}");
 }
 
 TEST(Analyse, SphereInAConcaveCornerTouchesAllThreeFaces) {
