@@ -1004,15 +1004,23 @@ struct Analyser {
       return !x.movedToBounding && y.movedToBounding;
     });
     std::vector<Candidate> kept;
+    // Absorbed candidates absorb in turn: a point one of them holds is the same contact. Example 3's
+    // octant corner vA2 in the notch's crease, at the end of its edge eA1 lying on fB2, is eA1's line
+    // contact; the arc eA5 ending at vA2 comes within eps of fB1 just beside it, and that reading
+    // was vA2-P-fB1's before the corner went to the crease (Def. 3.1), so it must go with it.
+    std::vector<const Candidate*> absorbedOnes;
+    auto absorbs = [&](const Candidate& k, const Candidate& c) {
+      const bool relA = related(m.a(), k.fa.element(), c.fa.element()) || related(m.a(), c.fa.element(), k.fa.element());
+      const bool relB = related(m.b(), k.fb.element(), c.fb.element()) || related(m.b(), c.fb.element(), k.fb.element());
+      if (!relA || !relB) return false;
+      bool inside = true;
+      for (const Vec3& p : c.points) inside = inside && withinRegion(k, p);
+      return c.regionDim == 0 ? withinRegion(k, c.points[0]) : inside;
+    };
     for (const Candidate& c : typed) {
       bool absorbed = false;
       for (Candidate& k : kept) {
-        const bool relA = related(m.a(), k.fa.element(), c.fa.element()) || related(m.a(), c.fa.element(), k.fa.element());
-        const bool relB = related(m.b(), k.fb.element(), c.fb.element()) || related(m.b(), c.fb.element(), k.fb.element());
-        if (!relA || !relB) continue;
-        bool inside = true;
-        for (const Vec3& p : c.points) inside = inside && withinRegion(k, p);
-        if (c.regionDim == 0 ? withinRegion(k, c.points[0]) : inside) {
+        if (absorbs(k, c)) {
           absorbed = true;
           break;
         }
@@ -1024,7 +1032,11 @@ struct Analyser {
           break;
         }
       }
-      if (!absorbed) kept.push_back(c);
+      for (size_t i = 0; !absorbed && i < absorbedOnes.size(); ++i) absorbed = absorbs(*absorbedOnes[i], c);
+      if (absorbed)
+        absorbedOnes.push_back(&c);
+      else
+        kept.push_back(c);
     }
     for (const Candidate& c : kept) {
       ContactRegion r;
