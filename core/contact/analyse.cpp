@@ -992,7 +992,10 @@ struct Analyser {
     }
     addLinesWithinEps(typed);
     addFacesWithinEps(typed);
-    for (Candidate& c : typed) lineOntoBoundingEdges(c), pointOntoBoundingElements(c);
+    for (Candidate& c : typed) {
+      lineOntoBoundingEdges(c);
+      pointOntoBoundingElements(c);
+    }
     // Larger regions first. A line or plane region belongs to the largest elements holding all of it;
     // a point to the smallest (Def. 3.1: a point on an edge belongs to the edge, not to its faces).
     std::stable_sort(typed.begin(), typed.end(), [](const Candidate& x, const Candidate& y) {
