@@ -110,6 +110,7 @@ TEST_F(CfCurveTest, EveryHypothesisOfAOneDofStateIsCheckedAlongItsSharedCurve) {
       EXPECT_EQ(analyse(*model_, t.reached).cf, h.cf);
     }
   }
+  EXPECT_GT(tried, 0);
   EXPECT_GT(feasible, 0);
 }
 
