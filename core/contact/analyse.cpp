@@ -555,6 +555,14 @@ struct Analyser {
   }
 
   // P, L or PL, and the region; false when the stationary point stands for no region of its own.
+  // Two edges touching at the candidate's point cross there (e-e-cross) unless their tangents are
+  // parallel (e-e-touch); any other pair is no edge-edge contact.
+  static bool edgesCross(const Candidate& c) {
+    if (c.fa.element().kind != ElementKind::Edge || c.fb.element().kind != ElementKind::Edge) return false;
+    const Vec3 ta = c.fa.eval(c.sol.xa.data()).d[0].normalized(), tb = c.fb.eval(c.sol.xb.data()).d[0].normalized();
+    return ta.cross(tb).norm() > 1e-6;
+  }
+
   bool classify(Candidate& c) const {
     const ElementRef ea = c.fa.element(), eb = c.fb.element();
     const Object& A = m.a();
@@ -563,10 +571,7 @@ struct Analyser {
     c.points = {mid};
     c.type = ContactType::Point;
     c.regionDim = 0;
-    if (ea.kind == ElementKind::Edge && eb.kind == ElementKind::Edge) {
-      const Vec3 ta = c.fa.eval(c.sol.xa.data()).d[0].normalized(), tb = c.fb.eval(c.sol.xb.data()).d[0].normalized();
-      c.cross = ta.cross(tb).norm() > 1e-6;
-    }
+    c.cross = edgesCross(c);
     if (ea.kind == ElementKind::Vertex || eb.kind == ElementKind::Vertex) return true;
     const bool planarA = ea.kind == ElementKind::Face && A.faces[ea.index].planar;
     const bool planarB = eb.kind == ElementKind::Face && B.faces[eb.index].planar;
@@ -639,6 +644,19 @@ struct Analyser {
     typed.insert(typed.end(), found.begin(), found.end());  // after the loops: c1, c2 refer into typed
   }
 
+  // Makes edge or face e of A (ofA) or B the candidate's element on that side, at its point nearest q
+  // (B frame); false, leaving c as it was, when q is farther than eps from e.
+  bool moveOnto(Candidate& c, bool ofA, const ElementRef& e, const Vec3& q) const {
+    Feature f;
+    std::array<double, 2> x{};
+    Vec3 foot;
+    if (!featureAt(ofA, e, q, f, x, foot)) return false;
+    (ofA ? c.fa : c.fb) = f;
+    (ofA ? c.sol.xa : c.sol.xb) = x;
+    (ofA ? c.sol.pa : c.sol.pb) = foot;
+    return true;
+  }
+
   // A line region of a face lying all along one of the face's straight bounding edges is that
   // edge's (Def. 3.1, elements taken open: the face's interior touches nothing). The cube's edge
   // lying along the slab's edge, its bisector between the slab's two faces, read as the cube's face
@@ -656,14 +674,7 @@ struct Analyser {
         if (b.kind != ElementKind::Edge || !o.edges[b.index].straight) continue;
         if (!onElement(ofA, b, c.points[0], eps) || !onElement(ofA, b, c.points[1], eps) || !onElement(ofA, b, mid, eps))
           continue;
-        Feature f;
-        std::array<double, 2> x{};
-        Vec3 foot;
-        if (!featureAt(ofA, b, mid, f, x, foot)) continue;
-        (ofA ? c.fa : c.fb) = f;
-        (ofA ? c.sol.xa : c.sol.xb) = x;
-        (ofA ? c.sol.pa : c.sol.pb) = foot;
-        break;
+        if (moveOnto(c, ofA, b, mid)) break;
       }
     }
     if (c.fa.element().kind == ElementKind::Edge && c.fb.element().kind == ElementKind::Edge) c.cross = false;
@@ -687,25 +698,15 @@ struct Analyser {
           if (b.kind == ElementKind::Vertex) {
             if ((at * o.vertices[b.index].position - q).norm() > eps) continue;
             (ofA ? c.fa : c.fb) = Feature::vertex(o, b.index, at);
-          } else {
-            Feature f;
-            std::array<double, 2> x{};
-            Vec3 foot;
-            if (!featureAt(ofA, b, q, f, x, foot)) continue;
-            (ofA ? c.fa : c.fb) = f;
-            (ofA ? c.sol.xa : c.sol.xb) = x;
-            (ofA ? c.sol.pa : c.sol.pb) = foot;
+          } else if (!moveOnto(c, ofA, b, q)) {
+            continue;
           }
           moved = c.movedToBounding = true;
           break;
         }
       }
     }
-    c.cross = false;
-    if (c.fa.element().kind == ElementKind::Edge && c.fb.element().kind == ElementKind::Edge) {
-      const Vec3 ta = c.fa.eval(c.sol.xa.data()).d[0].normalized(), tb = c.fb.eval(c.sol.xb.data()).d[0].normalized();
-      c.cross = ta.cross(tb).norm() > 1e-6;
-    }
+    c.cross = edgesCross(c);
   }
 
   // Both points already in one line region found: that line is the contact of the two.
