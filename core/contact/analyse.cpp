@@ -554,7 +554,6 @@ struct Analyser {
     return 0.5 * std::abs(a);
   }
 
-  // P, L or PL, and the region; false when the stationary point stands for no region of its own.
   // Two edges touching at the candidate's point cross there (e-e-cross) unless their tangents are
   // parallel (e-e-touch); any other pair is no edge-edge contact.
   static bool edgesCross(const Candidate& c) {
@@ -563,6 +562,7 @@ struct Analyser {
     return ta.cross(tb).norm() > 1e-6;
   }
 
+  // P, L or PL, and the region; false when the stationary point stands for no region of its own.
   bool classify(Candidate& c) const {
     const ElementRef ea = c.fa.element(), eb = c.fb.element();
     const Object& A = m.a();
@@ -672,8 +672,8 @@ struct Analyser {
       const Object& o = ofA ? m.a() : m.b();
       for (const ElementRef& b : o.boundingElements(e)) {
         if (b.kind != ElementKind::Edge || !o.edges[b.index].straight) continue;
-        if (!onElement(ofA, b, c.points[0], eps) || !onElement(ofA, b, c.points[1], eps) || !onElement(ofA, b, mid, eps))
-          continue;
+        // Both ends on the edge, and its middle (moveOnto projects the middle and checks it within eps).
+        if (!onElement(ofA, b, c.points[0], eps) || !onElement(ofA, b, c.points[1], eps)) continue;
         if (moveOnto(c, ofA, b, mid)) break;
       }
     }

@@ -56,9 +56,9 @@ static constexpr std::array<double, 6> kUpPose{0.198884046, 0, 0.259024502, 0.18
 
 TEST_F(MultiChangeTest, TwoPcsChangeAtOnceByAPivot) {
   // eA1 along fB1 becomes its end vA0 on fB1 and vA3 on fB2 becomes the arc eA3 it ends, on fB2: two
-  // changes at once, found by a pivot rotation, without a finite keep motion. (This
-  // used the seed tipping its discs fA2 and fA3 off onto eA1 and vA1; that state is no state, as vA1
-  // then lies in the crease beside fA1's plane contact, Def. 3.1.)
+  // changes at once, found by a pivot rotation, without a finite keep motion. (This used the seed
+  // tipping its discs fA2 and fA3 off onto eA1 and vA1; that state is no state, as vA1 then lies in
+  // the crease beside fA1's plane contact, Def. 3.1.)
   const GraphState up = stateAt(kUp, kUpPose);
   ASSERT_EQ(up.dof, 2);
   const std::string turned = "{(eA3-P-fB2,1),(vA0-P-fB1,1),(vA1-P-fB3,1)}";
