@@ -45,7 +45,7 @@ constexpr const char* kUsage =
     "           [--angular-step X] [--parametric-step X] [--M m] [--N n] [--threads t] [--auto-seeds K]\n"
     "           [--complete SAMPLES] [--complete-rounds R] [--time-limit SECONDS]\n"
     "           [--multi-change-motions] [--met-contacts] [--resume PARTIAL.json [--drop-stale]]\n"
-    "           [--hypothesis-log FILE.tsv] [--verbose]\n"
+    "           [--join-budget CALLS] [--hypothesis-log FILE.tsv] [--verbose]\n"
     "                            grow the contact state graph from the seeds (Alg. 1), merged; a\n"
     "                            seed's pose (as audit prints it) is kept where its CF holds, else\n"
     "                            realise starts there;\n"
@@ -58,6 +58,8 @@ constexpr const char* kUsage =
     "                            --drop-stale: drop its states and arcs verify would fail (an older\n"
     "                            build's reading) and expand again the nodes at both ends of each\n"
     "                            dropped arc; Ctrl-C or SIGTERM stops the run as the time limit does;\n"
+    "                            --join-budget: after the run, nodes of one CF a roadmap of at most\n"
+    "                            CALLS analyses per pair connects are joined (default 3000; 0: off);\n"
     "                            --hypothesis-log: one tab-separated line per tested hypothesis (its\n"
     "                            states, feasible, search, the arc's node, analyse calls, seconds, why not)\n"
     "  verify SCENE graph.json   re-analyse every state, replay every arc (exit 1 on any failure)\n"
@@ -275,6 +277,7 @@ catlas::GenerationParameters parametersFor(const catlas::Scene& s, std::vector<s
   p.completionRounds = countOption(args, "--complete-rounds", p.completionRounds, 1);
   p.multiChangeMotions = hasFlag(args, "--multi-change-motions");
   p.metContacts = hasFlag(args, "--met-contacts");
+  p.joinBudget = countOption(args, "--join-budget", p.joinBudget, 0);
   return p;
 }
 
@@ -290,6 +293,7 @@ catlas::GenerationParameters resumedParameters(const catlas::ContactGraph& parti
   p.threads = countOption(args, "--threads", 0, 0);
   p.completionSamples = countOption(args, "--complete", p.completionSamples, 0);
   p.completionRounds = countOption(args, "--complete-rounds", p.completionRounds, 1);
+  p.joinBudget = countOption(args, "--join-budget", p.joinBudget, 0);
   return p;
 }
 

@@ -68,7 +68,8 @@ QByteArray projectSettingsToJson(const std::vector<SeedEntry>& seeds, const Gene
                                {QStringLiteral("M"), p.M},
                                {QStringLiteral("N"), p.N},
                                {QStringLiteral("multiChangeMotions"), p.multiChangeMotions},
-                               {QStringLiteral("metContacts"), p.metContacts}};
+                               {QStringLiteral("metContacts"), p.metContacts},
+                               {QStringLiteral("joinBudget"), p.joinBudget}};
   const QJsonObject root{{QStringLiteral("version"), kVersion},
                          {QStringLiteral("seeds"), seedArray},
                          {QStringLiteral("generation"), generation}};
@@ -117,8 +118,10 @@ bool projectSettingsFromJson(const QByteArray& json, const QString& file, const 
   p.N = g.value(QStringLiteral("N")).toInt(defaults.N);
   p.multiChangeMotions = g.value(QStringLiteral("multiChangeMotions")).toBool(defaults.multiChangeMotions);
   p.metContacts = g.value(QStringLiteral("metContacts")).toBool(defaults.metContacts);
+  p.joinBudget = g.value(QStringLiteral("joinBudget")).toInt(defaults.joinBudget);
   if (!positive(p.angularStep) || !positive(p.parametricStep) || p.M < 1 || p.N < 1)
     return fail(QStringLiteral("generation steps must be positive numbers and M, N positive integers"));
+  if (p.joinBudget < 0) return fail(QStringLiteral("joinBudget is a number of analyse() calls, 0 or more"));
   QString why;
   if (!readFaceMap(g.value(QStringLiteral("faceAngular")), a, b, p.faceAngular, &why) ||
       !readFaceMap(g.value(QStringLiteral("faceParametric")), a, b, p.faceParametric, &why))

@@ -11,6 +11,7 @@
 #include "graph/audit.h"
 #include "graph/generator.h"
 #include "graph/ln_hypothesis.h"
+#include "graph/region_join.h"
 #include "graph/transition_pool.h"
 #include "motion/transition_motion.h"
 
@@ -360,8 +361,22 @@ struct Generation {
     }
   }
 
+  // Once every node is expanded: nodes of one CF that a roadmap connects are one node (region_join.h).
+  void joinConnectedNodes() {
+    if (params.joinBudget <= 0 || cancelled() || head < queue.size() || !g.stats.expandAgain.empty()) return;
+    if (joinCandidates(g) == 0) return;
+    report("joining nodes of one CF that are one region");
+    // Cancelled halfway, the joins found are made and the graph is partial: a resume finds its queue
+    // empty and joins again.
+    const JoinSummary j = joinRegions(m, g, settings.step, params.joinBudget, settings.cancel);
+    g.stats.expanded = long(g.states.size());
+    g.notes.push_back("join: " + std::to_string(j.pairsTested) + " pairs of nodes of one CF tested, " +
+                      std::to_string(j.nodesJoined) + " nodes joined" + (j.cancelled ? " (cancelled)" : ""));
+  }
+
   ContactGraph finish(int nextGraphIndex, long priorCalls, double priorSeconds, int resumeRound = 0, int firstRound = 1) {
     completeFromAudit(nextGraphIndex, resumeRound, firstRound);
+    joinConnectedNodes();
     if (!cancelled()) g.stats.completionRound = 0;
     g.partial = cancelled();
     g.stats.cancelled = cancelled();

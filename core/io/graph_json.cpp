@@ -46,7 +46,8 @@ nlohmann::json graphToJson(const ContactGraph& g, const std::string& sceneName, 
                            {"face_parametric_steps", p.faceParametric}, {"face_angular_steps", p.faceAngular},
                            {"tolerance", p.tolerance}, {"M", p.M}, {"N", p.N}, {"threads", p.threads},
                            {"completion_samples", p.completionSamples}, {"completion_rounds", p.completionRounds},
-                           {"multi_change_motions", p.multiChangeMotions}, {"met_contacts", p.metContacts}};
+                           {"multi_change_motions", p.multiChangeMotions}, {"met_contacts", p.metContacts},
+                           {"join_budget", p.joinBudget}};
   nlohmann::json states = nlohmann::json::array();
   for (const GraphState& s : g.states) {
     nlohmann::json pcs = nlohmann::json::array();
@@ -97,6 +98,7 @@ ContactGraph graphFromJson(const nlohmann::json& j, const Object& a, const Objec
   g.parameters.completionRounds = params.value("completion_rounds", g.parameters.completionRounds);
   g.parameters.multiChangeMotions = params.value("multi_change_motions", g.parameters.multiChangeMotions);
   g.parameters.metContacts = params.value("met_contacts", g.parameters.metContacts);
+  g.parameters.joinBudget = params.value("join_budget", g.parameters.joinBudget);
   g.parameters.faceParametric = params.value("face_parametric_steps", g.parameters.faceParametric);
   g.parameters.faceAngular = params.value("face_angular_steps", g.parameters.faceAngular);
   g.partial = j.value("partial", false);

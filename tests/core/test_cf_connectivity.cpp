@@ -1,10 +1,13 @@
 // CF-connectivity (Alg. 1's "is this configuration in a node's region?"): the screw interpolation it
-// falls back on, and a pair of Example 2 configurations only the screw way joins.
+// falls back on, a pair of Example 2 configurations only the screw way joins, a pair only the
+// roadmap joins, and the join of a grown graph's nodes that the roadmap connects.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "contact/analyse.h"
+#include "graph/region_join.h"
+#include "motion/cf_roadmap.h"
 #include "motion/compliant_motion.h"
 #include "motion/step_size.h"
 #include "motion/transition_motion.h"
@@ -84,6 +87,119 @@ TEST(CfConnectivity, Example2EdgeOnTheRimInsideAndOutsideIsOneRegion) {
     EXPECT_EQ(an.cf, ai.cf);
   }
   EXPECT_LE(stepDistance(path.back(), outside, set.step), 1.0);
+}
+
+// Example 2 (a)'s nodes 22 and 46 (13th session's graph): A's curved edge eA2 across the dish's
+// lower rim eB1, on two sides of B. The straight way swings A into B at its first step, and neither
+// tracing nor the screw gets round; the roadmap's trees meet.
+const Pose kEdgeOnLowerRimWest = poseFromRowMajor({-0.5061737821900749, 0.74223609944046, 0.4391738549945837, -4.401342020706712,
+                                                   0.4604723955372359, -0.19797587589726598, 0.8653153907743166, -2.935439109361999,
+                                                   0.7292141490478588, 0.6402274012021977, -0.24156903687825096, -3.2778917393451974,
+                                                   0, 0, 0, 1});
+const Pose kEdgeOnLowerRimEast = poseFromRowMajor({0.7529422511160235, -0.39394759137067864, 0.5271463380671215, -2.79914555772956,
+                                                   0.4790388404490888, -0.22113045644929522, -0.8494840260839019, 4.732489174242284,
+                                                   0.4512202963359775, 0.8921359854213731, 0.022217733698675364, -3.058974534976155,
+                                                   0, 0, 0, 1});
+// Example 2 (a)'s node 16, {(fA0-P-eB1,1)}: a neighbour of both.
+const Pose kFaceOnLowerRim = poseFromRowMajor({-0.19077373838155753, 0.7858853581506381, 0.5882087933619883, -4.7083677372925425,
+                                               0.7222114282127243, -0.29346861903773497, 0.626328047111912, -2.515848976884495,
+                                               0.6648428639181301, 0.5442980557420045, -0.5115892813699391, -2.6049187443382333,
+                                               0, 0, 0, 1});
+
+TEST(CfConnectivity, Example2EdgeAcrossTheLowerRimOnTwoSidesIsOneRegionByTheRoadmap) {
+  const Scene s = test::loadSample("example2");
+  const ContactModel m(s.a, s.b, s.tolerance);
+  const Analysis aw = analyse(m, kEdgeOnLowerRimWest), ae = analyse(m, kEdgeOnLowerRimEast);
+  ASSERT_EQ(aw.cf.text(s.a, s.b), "{(eA2-P-eB1,1)}");
+  ASSERT_EQ(ae.cf, aw.cf);
+  TransitionSettings set;
+  set.step = stepSizeFor(m, GenerationParameters{});
+  EXPECT_FALSE(cfConnected(m, aw.cf, kEdgeOnLowerRimWest, aw, kEdgeOnLowerRimEast, set));
+  EXPECT_FALSE(cfConnected(m, aw.cf, kEdgeOnLowerRimEast, ae, kEdgeOnLowerRimWest, set));
+  std::vector<Pose> path;
+  ASSERT_TRUE(cfConnectedByRoadmap(m, aw.cf, kEdgeOnLowerRimWest, aw, kEdgeOnLowerRimEast, ae, set.step, RoadmapBudget{}, nullptr, &path));
+  ASSERT_GE(path.size(), 2u);
+  EXPECT_TRUE(path.back().isApprox(kEdgeOnLowerRimEast));
+  Pose previous = kEdgeOnLowerRimWest;
+  for (const Pose& p : path) {
+    const Analysis an = analyse(m, p);
+    EXPECT_FALSE(an.penetration);
+    EXPECT_EQ(an.cf, aw.cf);
+    EXPECT_LE(stepDistance(previous, p, set.step), 1.5);  // a motion, not a jump
+    previous = p;
+  }
+  // A budget too small to get round finds nothing (and claims nothing).
+  RoadmapBudget tiny;
+  tiny.analyses = 3;
+  EXPECT_FALSE(cfConnectedByRoadmap(m, aw.cf, kEdgeOnLowerRimWest, aw, kEdgeOnLowerRimEast, ae, set.step, tiny));
+}
+
+GraphState stateAt(const ContactModel& m, const Pose& pose, int id, int dof, bool seed) {
+  GraphState s;
+  s.id = id;
+  s.pose = pose;
+  const Analysis an = analyse(m, pose);
+  s.cf = an.cf;
+  s.regions = an.regions;
+  s.dof = dof;
+  s.seed = seed;
+  return s;
+}
+
+// Two nodes of one CF and a neighbour of both: the roadmap joins the two. The arc to the later one
+// ends at the earlier, its motion going on along the joining path to the earlier one's pose; the
+// second arc to the neighbour and the arc between the two are dropped.
+TEST(RegionJoin, NodesOfOneCfThatAreOneRegionBecomeOneNodeWithTheirArcs) {
+  const Scene s = test::loadSample("example2");
+  const ContactModel m(s.a, s.b, s.tolerance);
+  ContactGraph g;
+  g.states = {stateAt(m, kEdgeOnLowerRimWest, 0, 5, false), stateAt(m, kFaceOnLowerRim, 1, 5, false),
+              stateAt(m, kEdgeOnLowerRimEast, 2, 5, true)};
+  ASSERT_EQ(g.states[1].cf.text(s.a, s.b), "{(fA0-P-eB1,1)}");
+  // The motions stand for a transition's: its two ends only.
+  g.arcs = {{1, 2, "slidingB", {kFaceOnLowerRim, kEdgeOnLowerRimEast}, "here"},
+            {0, 1, "slidingA", {kEdgeOnLowerRimWest, kFaceOnLowerRim}, "here"},
+            {0, 2, "remove", {}, "remove"}};
+  const StepSize step = stepSizeFor(m, GenerationParameters{});
+  const JoinSummary j = joinRegions(m, g, step, 3000);
+  EXPECT_EQ(j.pairsTested, 1);
+  EXPECT_EQ(j.nodesJoined, 1);
+  ASSERT_EQ(g.states.size(), 2u);
+  EXPECT_EQ(g.states[0].id, 0);
+  EXPECT_EQ(g.states[1].id, 1);
+  EXPECT_TRUE(g.states[0].pose.isApprox(kEdgeOnLowerRimWest));
+  EXPECT_TRUE(g.states[0].seed);  // the joined node's seed flag
+  ASSERT_EQ(g.arcs.size(), 1u);
+  const GraphArc& arc = g.arcs[0];
+  EXPECT_EQ(arc.from, 1);
+  EXPECT_EQ(arc.to, 0);
+  EXPECT_EQ(arc.motion, "slidingB");
+  ASSERT_GT(arc.poses.size(), 3u);
+  EXPECT_TRUE(arc.poses[1].isApprox(kEdgeOnLowerRimEast));
+  EXPECT_TRUE(arc.poses.back().isApprox(kEdgeOnLowerRimWest));
+  for (size_t k = 2; k < arc.poses.size(); ++k) {
+    const Analysis an = analyse(m, arc.poses[k]);
+    EXPECT_EQ(an.cf, g.states[0].cf) << k;
+    EXPECT_LE(stepDistance(arc.poses[k - 1], arc.poses[k], step), 1.5) << k;
+  }
+  EXPECT_EQ(g.stats.valid, 2);
+  ASSERT_GE(g.notes.size(), 1u);
+  EXPECT_NE(g.notes.back().find("joined node 2 into node 0"), std::string::npos) << g.notes.back();
+  EXPECT_EQ(joinCandidates(g), 0);
+}
+
+// Configurations of a CF without freedom are isolated: nodes of it are never tested, never joined;
+// and a budget of 0 tests nothing.
+TEST(RegionJoin, ZeroDofNodesAndAZeroBudgetJoinNothing) {
+  const Scene s = test::loadSample("example2");
+  const ContactModel m(s.a, s.b, s.tolerance);
+  ContactGraph g;
+  g.states = {stateAt(m, kEdgeOnLowerRimWest, 0, 0, false), stateAt(m, kEdgeOnLowerRimEast, 1, 0, false)};
+  const StepSize step = stepSizeFor(m, GenerationParameters{});
+  EXPECT_EQ(joinRegions(m, g, step, 3000).pairsTested, 0);
+  g.states[0].dof = g.states[1].dof = 5;
+  EXPECT_EQ(joinRegions(m, g, step, 0).pairsTested, 0);
+  EXPECT_EQ(g.states.size(), 2u);
 }
 
 }  // namespace
