@@ -71,11 +71,40 @@ struct Generation {
     return true;
   }
 
+  // Nodes added after the roadmap (below) found no way to any earlier node of their CF: the join
+  // after the run would test the same pairs with the same roadmaps, so it skips them.
+  std::vector<char> roadmapTried;
+
+  // When the straight, traced and screw ways to every node of cf fail: a roadmap to each of them with
+  // freedom, in id order (region_join.h; the join's budget). *path: from `pose` to just before s.pose.
+  int roadmapRegionOf(const ContactFormation& cf, const Pose& pose, const Analysis& an, std::vector<Pose>* path) {
+    if (params.joinBudget <= 0) return -1;
+    bool any = false;
+    for (const GraphState& s : g.states) any |= s.cf == cf && s.dof > 0;
+    if (!any || manifoldDof(m, cf, pose, &an) == 0) return -1;
+    for (const GraphState& s : std::vector<GraphState>(g.states)) {
+      if (!(s.cf == cf) || s.dof == 0 || cancelled()) continue;
+      std::vector<Pose> way;  // from s.pose's first step to pose
+      if (!roadmapJoins(m, cf, s.pose, s.analysis(), pose, an, settings.step, params.joinBudget, settings.cancel, &way)) continue;
+      if (path) {
+        path->assign(way.rbegin(), way.rend());  // pose first: it is where the caller's motion ended
+        if (!path->empty()) path->erase(path->begin());
+      }
+      return s.id;
+    }
+    return -1;
+  }
+
   // The existing node of cf whose region holds `pose` (CF-connected to its representative), or -1.
-  int regionOf(const ContactFormation& cf, const Pose& pose, const Analysis& an, std::vector<Pose>* path) {
+  // *roadmapFailed: the roadmap was tried against every node of cf (none joined).
+  int regionOf(const ContactFormation& cf, const Pose& pose, const Analysis& an, std::vector<Pose>* path,
+               bool* roadmapFailed = nullptr) {
     for (const GraphState& s : g.states)
       if (s.cf == cf && connectedTo(s, pose, an, path)) return s.id;
-    return -1;
+    if (cancelled()) return -1;
+    const int r = roadmapRegionOf(cf, pose, an, path);
+    if (roadmapFailed) *roadmapFailed = r < 0 && !cancelled();
+    return r;
   }
 
   // A sampled seed's pose as it is when the CF holds there (the CF's region may be too thin for
@@ -99,12 +128,13 @@ struct Generation {
       g.notes.push_back("seed " + seed.cf.text(m.a(), m.b()) + " not realised: " + r.message);
       return;
     }
-    const int existing = regionOf(seed.cf, r.pose, r.analysis, nullptr);
+    bool roadmapFailed = false;
+    const int existing = regionOf(seed.cf, r.pose, r.analysis, nullptr, &roadmapFailed);
     if (existing >= 0) {
       g.states[existing].seed = true;
       return;
     }
-    addState(seed.cf, r.pose, r.analysis, true, index);
+    markRoadmapTried(addState(seed.cf, r.pose, r.analysis, true, index), roadmapFailed);
   }
 
   // The node of cf that `reached` belongs to, linked from node i by `motion` (then on to that node's
@@ -113,21 +143,26 @@ struct Generation {
   int linkOrAdd(int i, int graphIndex, const ContactFormation& cf, const Pose& reached, const Analysis& an,
                 const TransitionResult& tr, const std::vector<Pose>& motion, bool* isNew) {
     *isNew = false;
-    for (const GraphState& s : std::vector<GraphState>(g.states)) {
-      if (!(s.cf == cf)) continue;
-      std::vector<Pose> path;
-      if (!connectedTo(s, reached, an, &path)) continue;
+    std::vector<Pose> path;
+    bool roadmapFailed = false;
+    if (const int s = regionOf(cf, reached, an, &path, &roadmapFailed); s >= 0) {
       std::vector<Pose> full = motion;
       full.insert(full.end(), path.begin(), path.end());
-      full.push_back(s.pose);
-      addArc(i, s.id, tr, full);
-      return s.id;
+      full.push_back(g.states[size_t(s)].pose);
+      addArc(i, s, tr, full);
+      return s;
     }
     if (cancelled()) return -1;
     const int id = addState(cf, reached, an, false, graphIndex);
+    markRoadmapTried(id, roadmapFailed);
     addArc(i, id, tr, motion);
     *isNew = true;
     return id;
+  }
+
+  void markRoadmapTried(int id, bool tried) {
+    if (roadmapTried.size() <= size_t(id)) roadmapTried.resize(size_t(id) + 1, 0);
+    roadmapTried[size_t(id)] = tried;
   }
 
   // The contacts the searches of node i's hypotheses ran into (GenerationParameters::metContacts):
@@ -368,7 +403,7 @@ struct Generation {
     report("joining nodes of one CF that are one region");
     // Cancelled halfway, the joins found are made and the graph is partial: a resume finds its queue
     // empty and joins again.
-    const JoinSummary j = joinRegions(m, g, settings.step, params.joinBudget, settings.cancel);
+    const JoinSummary j = joinRegions(m, g, settings.step, params.joinBudget, settings.cancel, &roadmapTried);
     g.stats.expanded = long(g.states.size());
     g.notes.push_back("join: " + std::to_string(j.pairsTested) + " pairs of nodes of one CF tested, " +
                       std::to_string(j.nodesJoined) + " nodes joined" + (j.cancelled ? " (cancelled)" : ""));

@@ -62,6 +62,14 @@ void mergeInto(ContactGraph& g, const std::vector<int>& into, const std::vector<
 
 }  // namespace
 
+bool roadmapJoins(const ContactModel& m, const ContactFormation& cf, const Pose& a, const Analysis& anA, const Pose& b,
+                  const Analysis& anB, const StepSize& step, int budget, const std::atomic<bool>* cancel, std::vector<Pose>* path) {
+  RoadmapBudget rb;
+  rb.analyses = budget;
+  rb.seed = pairSeed(a, b);
+  return cfConnectedByRoadmap(m, cf, a, anA, b, anB, step, rb, cancel, path);
+}
+
 int joinCandidates(const ContactGraph& g) {
   std::map<ContactFormation, int> withFreedom;
   int count = 0;
@@ -71,7 +79,7 @@ int joinCandidates(const ContactGraph& g) {
 }
 
 JoinSummary joinRegions(const ContactModel& m, ContactGraph& g, const StepSize& step, int budget,
-                        const std::atomic<bool>* cancel) {
+                        const std::atomic<bool>* cancel, const std::vector<char>* tested) {
   JoinSummary out;
   std::vector<int> into(g.states.size());
   std::iota(into.begin(), into.end(), 0);
@@ -79,18 +87,16 @@ JoinSummary joinRegions(const ContactModel& m, ContactGraph& g, const StepSize& 
   std::map<ContactFormation, std::vector<int>> standing;  // per CF: the nodes not joined to an earlier one
   for (const GraphState& s : g.states) {
     std::vector<int>& alone = standing[s.cf];
-    if (s.dof > 0 && budget > 0) {
+    const bool done = tested && size_t(s.id) < tested->size() && (*tested)[size_t(s.id)];
+    if (s.dof > 0 && budget > 0 && !done) {
       const Analysis an = analyse(m, s.pose);
       for (int r : alone) {
         const GraphState& rep = g.states[size_t(r)];
         if (rep.dof == 0) continue;
         if (isCancelled(cancel)) break;
-        RoadmapBudget rb;
-        rb.analyses = budget;
-        rb.seed = pairSeed(rep.pose, s.pose);
         ++out.pairsTested;
         std::vector<Pose>& way = path[size_t(s.id)];
-        if (!cfConnectedByRoadmap(m, s.cf, rep.pose, analyse(m, rep.pose), s.pose, an, step, rb, cancel, &way)) continue;
+        if (!roadmapJoins(m, s.cf, rep.pose, analyse(m, rep.pose), s.pose, an, step, budget, cancel, &way)) continue;
         into[size_t(s.id)] = r;
         ++out.nodesJoined;
         g.notes.push_back("joined node " + std::to_string(s.id) + " into node " + std::to_string(r) + " " + s.cf.text(m.a(), m.b()) +

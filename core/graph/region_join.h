@@ -24,10 +24,19 @@ struct JoinSummary {
 // or a second arc between the same two nodes, dropped), seed flags joined. Deterministic: each
 // pair's roadmap is seeded by the two poses. A note per join. Cancelled: the joins found so far are
 // made, the rest not tested.
+// The roadmap between two configurations of cf (a an existing node's, b the other), with at most
+// `budget` analyse() calls and its random targets seeded by the two poses: the same pair, the same
+// answer, whoever asks (Alg. 1 as a node is added, or the join after the run). *path as
+// cfConnectedByRoadmap's: from a's first step to b.
+bool roadmapJoins(const ContactModel& m, const ContactFormation& cf, const Pose& a, const Analysis& anA, const Pose& b,
+                  const Analysis& anB, const StepSize& step, int budget, const std::atomic<bool>* cancel, std::vector<Pose>* path);
+
 // Nodes with freedom whose CF an earlier node with freedom has: what joinRegions would test.
 int joinCandidates(const ContactGraph& g);
 
+// tested: nodes already tested against every earlier node of their CF by roadmapJoins with this
+// budget (Alg. 1 did as it added them): not tested again.
 JoinSummary joinRegions(const ContactModel& m, ContactGraph& g, const StepSize& step, int budget,
-                        const std::atomic<bool>* cancel = nullptr);
+                        const std::atomic<bool>* cancel = nullptr, const std::vector<char>* tested = nullptr);
 
 }  // namespace catlas
