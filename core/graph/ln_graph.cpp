@@ -71,10 +71,6 @@ struct Generation {
     return true;
   }
 
-  // Nodes added after the roadmap (below) found no way to any earlier node of their CF: the join
-  // after the run would test the same pairs with the same roadmaps, so it skips them.
-  std::vector<char> roadmapTried;
-
   // When the straight, traced and screw ways to every node of cf fail: a roadmap to each of them with
   // freedom, in id order (region_join.h; the join's budget). *path: from `pose` to just before s.pose.
   int roadmapRegionOf(const ContactFormation& cf, const Pose& pose, const Analysis& an, std::vector<Pose>* path) {
@@ -96,15 +92,11 @@ struct Generation {
   }
 
   // The existing node of cf whose region holds `pose` (CF-connected to its representative), or -1.
-  // *roadmapFailed: the roadmap was tried against every node of cf (none joined).
-  int regionOf(const ContactFormation& cf, const Pose& pose, const Analysis& an, std::vector<Pose>* path,
-               bool* roadmapFailed = nullptr) {
+  int regionOf(const ContactFormation& cf, const Pose& pose, const Analysis& an, std::vector<Pose>* path) {
     for (const GraphState& s : g.states)
       if (s.cf == cf && connectedTo(s, pose, an, path)) return s.id;
     if (cancelled()) return -1;
-    const int r = roadmapRegionOf(cf, pose, an, path);
-    if (roadmapFailed) *roadmapFailed = r < 0 && !cancelled();
-    return r;
+    return roadmapRegionOf(cf, pose, an, path);
   }
 
   // A sampled seed's pose as it is when the CF holds there (the CF's region may be too thin for
@@ -128,13 +120,12 @@ struct Generation {
       g.notes.push_back("seed " + seed.cf.text(m.a(), m.b()) + " not realised: " + r.message);
       return;
     }
-    bool roadmapFailed = false;
-    const int existing = regionOf(seed.cf, r.pose, r.analysis, nullptr, &roadmapFailed);
+    const int existing = regionOf(seed.cf, r.pose, r.analysis, nullptr);
     if (existing >= 0) {
       g.states[existing].seed = true;
       return;
     }
-    markRoadmapTried(addState(seed.cf, r.pose, r.analysis, true, index), roadmapFailed);
+    addState(seed.cf, r.pose, r.analysis, true, index);
   }
 
   // The node of cf that `reached` belongs to, linked from node i by `motion` (then on to that node's
@@ -144,8 +135,7 @@ struct Generation {
                 const TransitionResult& tr, const std::vector<Pose>& motion, bool* isNew) {
     *isNew = false;
     std::vector<Pose> path;
-    bool roadmapFailed = false;
-    if (const int s = regionOf(cf, reached, an, &path, &roadmapFailed); s >= 0) {
+    if (const int s = regionOf(cf, reached, an, &path); s >= 0) {
       std::vector<Pose> full = motion;
       full.insert(full.end(), path.begin(), path.end());
       full.push_back(g.states[size_t(s)].pose);
@@ -154,15 +144,9 @@ struct Generation {
     }
     if (cancelled()) return -1;
     const int id = addState(cf, reached, an, false, graphIndex);
-    markRoadmapTried(id, roadmapFailed);
     addArc(i, id, tr, motion);
     *isNew = true;
     return id;
-  }
-
-  void markRoadmapTried(int id, bool tried) {
-    if (roadmapTried.size() <= size_t(id)) roadmapTried.resize(size_t(id) + 1, 0);
-    roadmapTried[size_t(id)] = tried;
   }
 
   // The contacts the searches of node i's hypotheses ran into (GenerationParameters::metContacts):
@@ -364,6 +348,7 @@ struct Generation {
       g.arcs.push_back(std::move(arc));
     }
     droppedStates = partial.states.size() - size_t(kept);
+    joinRestored(keptDone);
     std::sort(redo.begin(), redo.end());
     for (int i : redo) pool->submit(g.states[i], hypothesiseLN(g.states[i].cf, m.a(), m.b()));
     for (GraphState& s : g.states) {
@@ -384,6 +369,24 @@ struct Generation {
     g.notes.push_back(note);
   }
 
+  // A resumed graph's nodes of one CF that the roadmap connects are joined before the run goes on
+  // (an older build's Alg. 1 did not ask it; a cancel may have cut its tests short). The expanded
+  // nodes stay the first ids (a node joins an earlier one, and FIFO expanded that one first); the
+  // nodes to expand again are re-pointed at the node they are now part of.
+  void joinRestored(long& keptDone) {
+    if (params.joinBudget <= 0 || joinCandidates(g) == 0) return;
+    const JoinSummary j = joinRegions(m, g, settings.step, params.joinBudget, settings.cancel);
+    g.notes.push_back("join: " + std::to_string(j.pairsTested) + " pairs of nodes of one CF tested, " +
+                      std::to_string(j.nodesJoined) + " nodes joined" + (j.cancelled ? " (cancelled)" : ""));
+    if (j.nodesJoined == 0) return;
+    long done = 0;
+    for (long old = 0; old < keptDone; ++old) done += j.stands[size_t(old)];
+    keptDone = done;
+    for (int& i : redo) i = j.newId[size_t(i)];
+    std::sort(redo.begin(), redo.end());
+    redo.erase(std::unique(redo.begin(), redo.end()), redo.end());
+  }
+
   // The nodes restore chose to expand again, before the queue goes on. A cancel leaves the ones not
   // done in stats.expandAgain, so that a later resume expands them first.
   void expandAgain() {
@@ -396,22 +399,8 @@ struct Generation {
     }
   }
 
-  // Once every node is expanded: nodes of one CF that a roadmap connects are one node (region_join.h).
-  void joinConnectedNodes() {
-    if (params.joinBudget <= 0 || cancelled() || head < queue.size() || !g.stats.expandAgain.empty()) return;
-    if (joinCandidates(g) == 0) return;
-    report("joining nodes of one CF that are one region");
-    // Cancelled halfway, the joins found are made and the graph is partial: a resume finds its queue
-    // empty and joins again.
-    const JoinSummary j = joinRegions(m, g, settings.step, params.joinBudget, settings.cancel, &roadmapTried);
-    g.stats.expanded = long(g.states.size());
-    g.notes.push_back("join: " + std::to_string(j.pairsTested) + " pairs of nodes of one CF tested, " +
-                      std::to_string(j.nodesJoined) + " nodes joined" + (j.cancelled ? " (cancelled)" : ""));
-  }
-
   ContactGraph finish(int nextGraphIndex, long priorCalls, double priorSeconds, int resumeRound = 0, int firstRound = 1) {
     completeFromAudit(nextGraphIndex, resumeRound, firstRound);
-    joinConnectedNodes();
     if (!cancelled()) g.stats.completionRound = 0;
     g.partial = cancelled();
     g.stats.cancelled = cancelled();

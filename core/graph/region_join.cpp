@@ -79,7 +79,7 @@ int joinCandidates(const ContactGraph& g) {
 }
 
 JoinSummary joinRegions(const ContactModel& m, ContactGraph& g, const StepSize& step, int budget,
-                        const std::atomic<bool>* cancel, const std::vector<char>* tested) {
+                        const std::atomic<bool>* cancel) {
   JoinSummary out;
   std::vector<int> into(g.states.size());
   std::iota(into.begin(), into.end(), 0);
@@ -87,8 +87,7 @@ JoinSummary joinRegions(const ContactModel& m, ContactGraph& g, const StepSize& 
   std::map<ContactFormation, std::vector<int>> standing;  // per CF: the nodes not joined to an earlier one
   for (const GraphState& s : g.states) {
     std::vector<int>& alone = standing[s.cf];
-    const bool done = tested && size_t(s.id) < tested->size() && (*tested)[size_t(s.id)];
-    if (s.dof > 0 && budget > 0 && !done) {
+    if (s.dof > 0 && budget > 0) {
       const Analysis an = analyse(m, s.pose);
       for (int r : alone) {
         const GraphState& rep = g.states[size_t(r)];
@@ -110,6 +109,12 @@ JoinSummary joinRegions(const ContactModel& m, ContactGraph& g, const StepSize& 
     }
     if (into[size_t(s.id)] == s.id) alone.push_back(s.id);
   }
+  out.stands.assign(g.states.size(), 0);
+  out.newId.assign(g.states.size(), -1);
+  int next = 0;
+  for (size_t k = 0; k < g.states.size(); ++k)
+    if (into[k] == int(k)) out.stands[k] = 1, out.newId[k] = next++;
+  for (size_t k = 0; k < g.states.size(); ++k) out.newId[k] = out.newId[size_t(into[k])];
   if (out.nodesJoined > 0) mergeInto(g, into, path);
   g.stats.valid = long(g.states.size());
   return out;

@@ -1,10 +1,11 @@
 #pragma once
-// Joining nodes of one CF that are one CF-connected region (Alg. 1's several nodes per CF, checked
-// again once the graph is grown). Alg. 1 adds a node for a configuration of an existing CF when no
-// compliant motion to that CF's nodes is found; the straight, traced and screw ways of cfConnected
-// miss many (a body swinging into B on the straight way: Example 2's contacts round the dish). The
-// roadmap (cf_roadmap.h) searches harder, once per pair, after the run: nodes it connects become
-// one, with their arcs. 0-DOF nodes are isolated configurations and stay apart.
+// Joining nodes of one CF that are one CF-connected region (Alg. 1's several nodes per CF). Alg. 1
+// adds a node for a configuration of an existing CF when no compliant motion to that CF's nodes is
+// found; the straight, traced and screw ways of cfConnected miss many (a body swinging into B on the
+// straight way: Example 2's contacts round the dish), and the generator asks the roadmap
+// (cf_roadmap.h) where they fail. A graph an older build grew, or a run cut short, may still hold
+// such nodes: a resume joins them first (ln_graph.cpp). 0-DOF nodes are isolated configurations and
+// stay apart.
 #include <atomic>
 
 #include "graph/contact_graph.h"
@@ -16,6 +17,10 @@ struct JoinSummary {
   int pairsTested = 0;
   int nodesJoined = 0;  // nodes merged into a lower-numbered node of their CF
   bool cancelled = false;
+  // Per node as it was: its id now (a joined node: the id of the node it joined), and whether it
+  // stands on its own.
+  std::vector<int> newId;
+  std::vector<char> stands;
 };
 
 // Tests each node against the earlier nodes of its CF still standing on their own (each the lowest id
@@ -34,9 +39,7 @@ bool roadmapJoins(const ContactModel& m, const ContactFormation& cf, const Pose&
 // Nodes with freedom whose CF an earlier node with freedom has: what joinRegions would test.
 int joinCandidates(const ContactGraph& g);
 
-// tested: nodes already tested against every earlier node of their CF by roadmapJoins with this
-// budget (Alg. 1 did as it added them): not tested again.
 JoinSummary joinRegions(const ContactModel& m, ContactGraph& g, const StepSize& step, int budget,
-                        const std::atomic<bool>* cancel = nullptr, const std::vector<char>* tested = nullptr);
+                        const std::atomic<bool>* cancel = nullptr);
 
 }  // namespace catlas

@@ -107,6 +107,27 @@ TEST(Resume, WithoutTheExpandedCountTheLastExpandingNodeIsRedone) {
   expectSameGraph(resumed, t.grow(4), false);
 }
 
+// A partial graph holding a second node of an expanded node's CF, in the same region (an older
+// build's Alg. 1 could leave one): the resume joins it into the first before going on, and the run
+// ends with the graph an uninterrupted run gives.
+TEST(Resume, ASecondNodeOfOneRegionIsJoinedBeforeTheRunGoesOn) {
+  SphereOnSlab t;
+  const ContactGraph reference = t.grow(4);
+  ContactGraph early = t.throughJson(t.grow(2));
+  GraphState twin = early.states[0];
+  twin.id = int(early.states.size());
+  twin.seed = false;
+  twin.pose.translation() += Vec3(0.4, -0.3, 0);  // slid along the slab's top face
+  ASSERT_EQ(analyse(t.model, twin.pose).cf, early.states[0].cf);
+  early.states.push_back(twin);
+  ASSERT_GT(twin.dof, 0);
+  const ContactGraph resumed = t.resume(early, 4);
+  expectSameGraph(resumed, reference);
+  bool joined = false;
+  for (const std::string& n : resumed.notes) joined |= n.rfind("joined node " + std::to_string(twin.id) + " into node 0 ", 0) == 0;
+  EXPECT_TRUE(joined) << ::testing::PrintToString(resumed.notes);
+}
+
 TEST(Resume, AStateWhosePoseDoesNotHoldItsCfIsRefusedByName) {
   SphereOnSlab t;
   ContactGraph early = t.throughJson(t.grow(1));
