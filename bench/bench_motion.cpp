@@ -9,6 +9,7 @@
 #include "graph/ln_hypothesis.h"
 #include "io/scene_file.h"
 #include "motion/cf_curve.h"
+#include "motion/cf_roadmap.h"
 #include "motion/compliant_motion.h"
 #include "motion/obstacle_tracing.h"
 #include "motion/step_size.h"
@@ -63,6 +64,28 @@ void BM_ObstacleTrace(benchmark::State& state) {
     benchmark::DoNotOptimize(r);
   }
   state.counters["poses"] = benchmark::Counter(double(steps), benchmark::Counter::kAvgIterations);
+}
+
+// The roadmap (cf_roadmap.h) between two configurations of Example 2's {(eA2-P-eB1,1)} on two sides
+// of B, which Alg. 1's straight / traced / screw test cannot join
+// (tests/fixtures/example2_lower_rim_pair.poses). Counters: analyse() computations, path poses.
+void BM_Roadmap(benchmark::State& state) {
+  Loaded& l = scene(2);
+  const std::vector<catlas::Pose> poses = catlas::readPoseRows(std::string(CATLAS_FIXTURES_DIR) + "/example2_lower_rim_pair.poses");
+  const catlas::StepSize step = catlas::stepSizeFor(*l.model, catlas::GenerationParameters{});
+  const catlas::Analysis a = catlas::analyse(*l.model, poses.at(0)), b = catlas::analyse(*l.model, poses.at(1));
+  long calls = 0, length = 0;
+  for (auto _ : state) {
+    catlas::clearAnalyseMemo();
+    const std::uint64_t before = catlas::analyseCallsOnThisThread();
+    std::vector<catlas::Pose> path;
+    const bool joined = catlas::cfConnectedByRoadmap(*l.model, a.cf, poses[0], a, poses[1], b, step, catlas::RoadmapBudget{}, nullptr, &path);
+    if (!joined) state.SkipWithError("the roadmap did not join the pair");
+    calls += long(catlas::analyseCallsOnThisThread() - before);
+    length += long(path.size());
+  }
+  state.counters["analyse_calls"] = benchmark::Counter(double(calls), benchmark::Counter::kAvgIterations);
+  state.counters["poses"] = benchmark::Counter(double(length), benchmark::Counter::kAvgIterations);
 }
 
 // The transition searches of one state's hypotheses (every 20th of them, in hypothesiseLN's order), on
@@ -138,6 +161,7 @@ void BM_Generate(benchmark::State& state) {
 // 1-3: the paper's examples; 4: sphere on slab; 5: cube on slab.
 BENCHMARK(BM_CompliantStep)->DenseRange(1, 3)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ObstacleTrace)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Roadmap)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StateHypotheses)->DenseRange(1, 2)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_Generate)->ArgsProduct({{1, 2, 3, 4}, {1}})->Iterations(1)->Unit(benchmark::kSecond);
 // Whole graphs take minutes: run.sh leaves them out unless CATLAS_BENCH_WHOLE=1.

@@ -1,6 +1,7 @@
 #include "contact/pose.h"
 
 #include <cmath>
+#include <fstream>
 #include <sstream>
 
 #include "io/input_error.h"
@@ -78,6 +79,27 @@ Pose applyTwist(const Pose& p, const Eigen::Vector3d& dt, const Eigen::Vector3d&
   const Eigen::Vector3d pivot = c + dt;
   step.translation() = pivot - step.linear() * pivot + dt;
   return step * p;
+}
+
+std::vector<Pose> readPoseRows(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError({path, 0, "poses", ""}, "cannot be read");
+  std::vector<Pose> out;
+  int lineNo = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++lineNo;
+    if (line.find_first_not_of(" \t") == std::string::npos || line[line.find_first_not_of(" \t")] == '#') continue;
+    std::istringstream numbers(line);
+    Pose p = Pose::Identity();
+    for (int k = 0; k < 12; ++k) {
+      double v = NAN;
+      if (!(numbers >> v) || !std::isfinite(v))
+        throw InputError({path, lineNo, "pose " + std::to_string(out.size() + 1), line}, "a pose is 12 finite numbers: the first three rows of its 4x4");
+      p.matrix()(k / 4, k % 4) = v;
+    }
+    out.push_back(p);
+  }
+  return out;
 }
 
 }  // namespace catlas

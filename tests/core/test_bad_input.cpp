@@ -5,10 +5,12 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <fstream>
 #include <functional>
 #include <string>
 #include <vector>
 
+#include "contact/pose.h"
 #include "test_helpers.h"
 
 namespace catlas {
@@ -160,6 +162,26 @@ TEST(BadInput, ResumeRefusesNewGenerationParametersAndNamesAMissingGraph) {
 TEST(BadInput, MissingFile) {
   const std::string f = fixture("no_such_file.yaml");
   expectObjectRejected(f, {f, 0, "", "", {"cannot open the file"}});
+}
+
+// The pose rows of test and benchmark fixtures: a short row names the file, its line and the pose.
+TEST(BadInput, APoseRowThatIsShortNamesItsLine) {
+  const std::string path = ::testing::TempDir() + "short_row.poses";
+  {
+    std::ofstream out(path);
+    out << "# two poses\n1 0 0 0 0 1 0 0 0 0 1 0\n\n1 0 0 0 0 1 0 0 0 0 1\n";
+  }
+  try {
+    readPoseRows(path);
+    FAIL() << "a short row was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().file, path);
+    EXPECT_EQ(e.where().line, 4);
+    EXPECT_EQ(e.where().element, "pose 2");
+  }
+  EXPECT_THROW(readPoseRows(path + ".missing"), InputError);
+  std::ofstream(path) << "1 0 0 0 0 1 0 0 0 0 1 2\n";
+  EXPECT_EQ(readPoseRows(path).at(0).translation().z(), 2);
 }
 
 TEST(BadInput, UnknownKeyTypo) {

@@ -89,22 +89,12 @@ TEST(CfConnectivity, Example2EdgeOnTheRimInsideAndOutsideIsOneRegion) {
   EXPECT_LE(stepDistance(path.back(), outside, set.step), 1.0);
 }
 
-// Example 2 (a)'s nodes 22 and 46 (13th session's graph): A's curved edge eA2 across the dish's
-// lower rim eB1, on two sides of B. The straight way swings A into B at its first step, and neither
-// tracing nor the screw gets round; the roadmap's trees meet.
-const Pose kEdgeOnLowerRimWest = poseFromRowMajor({-0.5061737821900749, 0.74223609944046, 0.4391738549945837, -4.401342020706712,
-                                                   0.4604723955372359, -0.19797587589726598, 0.8653153907743166, -2.935439109361999,
-                                                   0.7292141490478588, 0.6402274012021977, -0.24156903687825096, -3.2778917393451974,
-                                                   0, 0, 0, 1});
-const Pose kEdgeOnLowerRimEast = poseFromRowMajor({0.7529422511160235, -0.39394759137067864, 0.5271463380671215, -2.79914555772956,
-                                                   0.4790388404490888, -0.22113045644929522, -0.8494840260839019, 4.732489174242284,
-                                                   0.4512202963359775, 0.8921359854213731, 0.022217733698675364, -3.058974534976155,
-                                                   0, 0, 0, 1});
-// Example 2 (a)'s node 16, {(fA0-P-eB1,1)}: a neighbour of both.
-const Pose kFaceOnLowerRim = poseFromRowMajor({-0.19077373838155753, 0.7858853581506381, 0.5882087933619883, -4.7083677372925425,
-                                               0.7222114282127243, -0.29346861903773497, 0.626328047111912, -2.515848976884495,
-                                               0.6648428639181301, 0.5442980557420045, -0.5115892813699391, -2.6049187443382333,
-                                               0, 0, 0, 1});
+// Example 2 configurations (tests/fixtures/example2_lower_rim_pair.poses): A's curved edge eA2
+// across the dish's lower rim eB1 on two sides of B, and a neighbour of both, {(fA0-P-eB1,1)}. The
+// straight way swings A into B at its first step, and neither tracing nor the screw gets round; the
+// roadmap's trees meet.
+const std::vector<Pose> kLowerRim = readPoseRows(std::string(CATLAS_FIXTURES_DIR) + "/example2_lower_rim_pair.poses");
+const Pose kEdgeOnLowerRimWest = kLowerRim.at(0), kEdgeOnLowerRimEast = kLowerRim.at(1), kFaceOnLowerRim = kLowerRim.at(2);
 
 TEST(CfConnectivity, Example2EdgeAcrossTheLowerRimOnTwoSidesIsOneRegionByTheRoadmap) {
   const Scene s = test::loadSample("example2");
