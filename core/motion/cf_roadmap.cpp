@@ -120,6 +120,7 @@ bool cfConnectedByRoadmap(const ContactModel& m, const ContactFormation& cf, con
     const Pose goal = t[size_t(added)].pose;
     int at = nearest(other, goal, step);
     while (stepDistance(other[size_t(at)].pose, goal, step) > 1.0 && grow.analyses < budget.analyses) {
+      if (cancel && cancel->load()) return false;
       const int next = grow.extend(other, at, goal);
       if (next < 0) break;
       at = next;
