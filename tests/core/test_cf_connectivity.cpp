@@ -3,6 +3,7 @@
 // roadmap joins, and the join of a grown graph's nodes that the roadmap connects.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 
 #include "contact/analyse.h"
@@ -118,6 +119,9 @@ TEST(CfConnectivity, Example2EdgeAcrossTheLowerRimOnTwoSidesIsOneRegionByTheRoad
     EXPECT_LE(stepDistance(previous, p, set.step), 1.5);  // a motion, not a jump
     previous = p;
   }
+  // A cancel stops it at once, and claims nothing.
+  const std::atomic<bool> stop{true};
+  EXPECT_FALSE(cfConnectedByRoadmap(m, aw.cf, kEdgeOnLowerRimWest, aw, kEdgeOnLowerRimEast, ae, set.step, RoadmapBudget{}, &stop));
   // A budget too small to get round finds nothing (and claims nothing).
   RoadmapBudget tiny;
   tiny.analyses = 3;
@@ -179,7 +183,7 @@ TEST(RegionJoin, NodesOfOneCfThatAreOneRegionBecomeOneNodeWithTheirArcs) {
 }
 
 // Configurations of a CF without freedom are isolated: nodes of it are never tested, never joined;
-// and a budget of 0 tests nothing.
+// a budget of 0 tests nothing, and a cancelled join joins nothing.
 TEST(RegionJoin, ZeroDofNodesAndAZeroBudgetJoinNothing) {
   const Scene s = test::loadSample("example2");
   const ContactModel m(s.a, s.b, s.tolerance);
@@ -189,6 +193,12 @@ TEST(RegionJoin, ZeroDofNodesAndAZeroBudgetJoinNothing) {
   EXPECT_EQ(joinRegions(m, g, step, 3000).pairsTested, 0);
   g.states[0].dof = g.states[1].dof = 5;
   EXPECT_EQ(joinRegions(m, g, step, 0).pairsTested, 0);
+  EXPECT_EQ(g.states.size(), 2u);
+  // Cancelled: nothing joined, and the summary says so.
+  const std::atomic<bool> stop{true};
+  const JoinSummary cut = joinRegions(m, g, step, 3000, &stop);
+  EXPECT_TRUE(cut.cancelled);
+  EXPECT_EQ(cut.nodesJoined, 0);
   EXPECT_EQ(g.states.size(), 2u);
 }
 
