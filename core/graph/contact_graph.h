@@ -58,9 +58,10 @@ struct GenerationParameters {
   // its own, neighbouring CF_i (the motion holds CF_i up to the step that makes the new contact). The paper's hypotheses never add a PC, so such states (the lens wedged in the dish with
   // its rim on the bottom as well) are otherwise reached only from seeds. Off: the paper's LN graph.
   bool metContacts = false;
-  // After the run, nodes of one CF are tested again for being one CF-connected region, by a roadmap
-  // of at most this many analyse() calls per pair (region_join.h), and the connected ones merged.
-  // 0: off (Alg. 1's nodes as its connection tests left them).
+  // The roadmap that tells whether two configurations of one CF are one CF-connected region, where
+  // Alg. 1's own test (straight way, tracing, screw) fails: at most this many compliant steps (each
+  // at most one analyse() call) per pair; a resumed graph's nodes of one CF are joined by it first
+  // (region_join.h). 0: off (Alg. 1's nodes as its own test leaves them).
   int joinBudget = 3000;
 };
 

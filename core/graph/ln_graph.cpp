@@ -78,7 +78,7 @@ struct Generation {
     bool any = false;
     for (const GraphState& s : g.states) any |= s.cf == cf && s.dof > 0;
     if (!any || manifoldDof(m, cf, pose, &an) == 0) return -1;
-    for (const GraphState& s : std::vector<GraphState>(g.states)) {
+    for (const GraphState& s : g.states) {
       if (!(s.cf == cf) || s.dof == 0 || cancelled()) continue;
       std::vector<Pose> way;  // from s.pose's first step to pose
       if (!roadmapJoins(m, cf, s.pose, s.analysis(), pose, an, settings.step, params.joinBudget, settings.cancel, &way)) continue;

@@ -65,7 +65,7 @@ void mergeInto(ContactGraph& g, const std::vector<int>& into, const std::vector<
 bool roadmapJoins(const ContactModel& m, const ContactFormation& cf, const Pose& a, const Analysis& anA, const Pose& b,
                   const Analysis& anB, const StepSize& step, int budget, const std::atomic<bool>* cancel, std::vector<Pose>* path) {
   RoadmapBudget rb;
-  rb.analyses = budget;
+  rb.steps = budget;
   rb.seed = pairSeed(a, b);
   return cfConnectedByRoadmap(m, cf, a, anA, b, anB, step, rb, cancel, path);
 }

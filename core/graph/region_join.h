@@ -23,15 +23,9 @@ struct JoinSummary {
   std::vector<char> stands;
 };
 
-// Tests each node against the earlier nodes of its CF still standing on their own (each the lowest id
-// of what it joined), with a roadmap of `budget` analyse() calls per pair, and merges the connected
-// ones into the lower id: ids renumbered in order, arcs re-ended (an arc between two merged nodes,
-// or a second arc between the same two nodes, dropped), seed flags joined. Deterministic: each
-// pair's roadmap is seeded by the two poses. A note per join. Cancelled: the joins found so far are
-// made, the rest not tested.
 // The roadmap between two configurations of cf (a an existing node's, b the other), with at most
 // `budget` analyse() calls and its random targets seeded by the two poses: the same pair, the same
-// answer, whoever asks (Alg. 1 as a node is added, or the join after the run). *path as
+// answer, whoever asks (Alg. 1 as a node is added, or a resume's join). *path as
 // cfConnectedByRoadmap's: from a's first step to b.
 bool roadmapJoins(const ContactModel& m, const ContactFormation& cf, const Pose& a, const Analysis& anA, const Pose& b,
                   const Analysis& anB, const StepSize& step, int budget, const std::atomic<bool>* cancel, std::vector<Pose>* path);
@@ -39,6 +33,12 @@ bool roadmapJoins(const ContactModel& m, const ContactFormation& cf, const Pose&
 // Nodes with freedom whose CF an earlier node with freedom has: what joinRegions would test.
 int joinCandidates(const ContactGraph& g);
 
+// Tests each node against the earlier nodes of its CF still standing on their own (each the lowest id
+// of what it joined), with a roadmap of `budget` analyse() calls per pair, and merges the connected
+// ones into the lower id: ids renumbered in order, arcs re-ended (an arc between two merged nodes,
+// or a second arc between the same two nodes, dropped), seed flags joined. Deterministic: each
+// pair's roadmap is seeded by the two poses. A note per join. Cancelled: the joins found so far are
+// made, the rest not tested.
 JoinSummary joinRegions(const ContactModel& m, ContactGraph& g, const StepSize& step, int budget,
                         const std::atomic<bool>* cancel = nullptr);
 

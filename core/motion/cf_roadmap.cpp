@@ -82,14 +82,16 @@ struct Growth {
   const ContactModel& m;
   const ContactFormation& cf;
   const StepSize& step;
-  int analyses = 0;
+  int tried = 0;
 
   // One projected step from node i towards q; the new node's index, or -1 where cf does not hold.
+  // Every step tried counts against the budget, one the projection refuses too (else a CF whose
+  // projections all fail would never end the search).
   int extend(Tree& t, int i, const Pose& q) {
+    ++tried;
     const Node& from = t[size_t(i)];
     const std::optional<Pose> p = projectOntoCF(m, cf, stepToward(from.pose, q, step), &from.analysis);
     if (!p) return -1;
-    ++analyses;
     Analysis an = analyse(m, *p);
     if (an.penetration || !(an.cf == cf)) return -1;
     // A projection that jumped is not a step; one that came back where it started (a CF without
@@ -109,7 +111,7 @@ bool cfConnectedByRoadmap(const ContactModel& m, const ContactFormation& cf, con
   Tree trees[2] = {{{a, anA, -1}}, {{b, anB, -1}}};
   Targets targets(m, step, budget.localReach, budget.seed);
   Growth grow{m, cf, step};
-  for (int round = 0; grow.analyses < budget.analyses; ++round) {
+  for (int round = 0; grow.tried < budget.steps; ++round) {
     if (cancel && cancel->load()) return false;
     Tree& t = trees[round % 2];
     Tree& other = trees[1 - round % 2];
@@ -119,7 +121,7 @@ bool cfConnectedByRoadmap(const ContactModel& m, const ContactFormation& cf, con
     // Connect: the other tree walks towards the new node while its steps keep cf.
     const Pose goal = t[size_t(added)].pose;
     int at = nearest(other, goal, step);
-    while (stepDistance(other[size_t(at)].pose, goal, step) > 1.0 && grow.analyses < budget.analyses) {
+    while (stepDistance(other[size_t(at)].pose, goal, step) > 1.0 && grow.tried < budget.steps) {
       if (cancel && cancel->load()) return false;
       const int next = grow.extend(other, at, goal);
       if (next < 0) break;

@@ -15,7 +15,8 @@
 namespace catlas {
 
 struct RoadmapBudget {
-  int analyses = 1200;      // compliant steps tried, over both trees
+  int steps = 3000;         // compliant steps tried over both trees (each at most one analyse() call;
+                            // GenerationParameters::joinBudget)
   double localReach = 4;    // a local target lies this many steps from the tree node it is drawn for
   std::uint32_t seed = 1;   // the random targets (the same seed, the same roadmap)
 };

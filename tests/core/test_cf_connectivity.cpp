@@ -124,7 +124,7 @@ TEST(CfConnectivity, Example2EdgeAcrossTheLowerRimOnTwoSidesIsOneRegionByTheRoad
   EXPECT_FALSE(cfConnectedByRoadmap(m, aw.cf, kEdgeOnLowerRimWest, aw, kEdgeOnLowerRimEast, ae, set.step, RoadmapBudget{}, &stop));
   // A budget too small to get round finds nothing (and claims nothing).
   RoadmapBudget tiny;
-  tiny.analyses = 3;
+  tiny.steps = 3;
   EXPECT_FALSE(cfConnectedByRoadmap(m, aw.cf, kEdgeOnLowerRimWest, aw, kEdgeOnLowerRimEast, ae, set.step, tiny));
 }
 
