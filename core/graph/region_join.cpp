@@ -25,21 +25,21 @@ std::uint32_t pairSeed(const Pose& a, const Pose& b) {
   return std::uint32_t(h ^ (h >> 32));
 }
 
-// Renumbers the standing nodes in order and re-ends every arc at the node its end joined; an arc's
-// motion then runs on from (or back to) that node's pose along the joining path, so that it still
-// goes from its from-state's pose to its to-state's. path[j]: from node into[j]'s first step to j's pose.
-void mergeInto(ContactGraph& g, const std::vector<int>& into, const std::vector<std::vector<Pose>>& path) {
+// Keeps the standing nodes under their new ids and re-ends every arc at the node its end joined; an
+// arc's motion then runs on from (or back to) that node's pose along the joining path, so that it
+// still goes from its from-state's pose to its to-state's. path[j]: from node into[j]'s first step to
+// j's pose; newId: JoinSummary::newId.
+void mergeInto(ContactGraph& g, const std::vector<int>& into, const std::vector<int>& newId,
+               const std::vector<std::vector<Pose>>& path) {
   const std::vector<GraphState> old = std::move(g.states);
-  std::vector<int> newId(old.size(), -1);
   g.states.clear();
   for (const GraphState& s : old) {
     if (into[size_t(s.id)] != s.id) continue;
-    newId[size_t(s.id)] = int(g.states.size());
     g.states.push_back(s);
-    g.states.back().id = int(g.states.size()) - 1;
+    g.states.back().id = newId[size_t(s.id)];
   }
   for (const GraphState& s : old)
-    if (into[size_t(s.id)] != s.id && s.seed) g.states[size_t(newId[size_t(into[size_t(s.id)])])].seed = true;
+    if (into[size_t(s.id)] != s.id && s.seed) g.states[size_t(newId[size_t(s.id)])].seed = true;
   std::vector<GraphArc> arcs = std::move(g.arcs);
   g.arcs.clear();
   for (GraphArc& arc : arcs) {
@@ -115,7 +115,7 @@ JoinSummary joinRegions(const ContactModel& m, ContactGraph& g, const StepSize& 
   for (size_t k = 0; k < g.states.size(); ++k)
     if (into[k] == int(k)) out.stands[k] = 1, out.newId[k] = next++;
   for (size_t k = 0; k < g.states.size(); ++k) out.newId[k] = out.newId[size_t(into[k])];
-  if (out.nodesJoined > 0) mergeInto(g, into, path);
+  if (out.nodesJoined > 0) mergeInto(g, into, out.newId, path);
   g.stats.valid = long(g.states.size());
   return out;
 }
