@@ -5,8 +5,11 @@
 
 #include <atomic>
 #include <cmath>
+#include <cstdint>
 
 #include "contact/analyse.h"
+#include "contact/contact_formation.h"
+#include "contact/pose.h"
 #include "graph/region_join.h"
 #include "motion/cf_roadmap.h"
 #include "motion/compliant_motion.h"
@@ -126,6 +129,24 @@ TEST(CfConnectivity, Example2EdgeAcrossTheLowerRimOnTwoSidesIsOneRegionByTheRoad
   RoadmapBudget tiny;
   tiny.steps = 3;
   EXPECT_FALSE(cfConnectedByRoadmap(m, aw.cf, kEdgeOnLowerRimWest, aw, kEdgeOnLowerRimEast, ae, set.step, tiny));
+}
+
+// A CF no configuration near the trees holds (the cube's top and bottom both on the slab): every
+// projection fails, and the budget, which counts refused steps too, still ends the search.
+TEST(CfConnectivity, TheRoadmapEndsWithinItsBudgetWhereEveryProjectionFails) {
+  const Scene s = test::loadSample("cube_on_slab");
+  const ContactModel m(s.a, s.b, s.tolerance);
+  const Pose onFace = poseFromVector({0, 0, 0.5, 0, 0, 0}), beside = poseFromVector({1, 0, 0.5, 0, 0, 0});
+  const Analysis an = analyse(m, onFace), bn = analyse(m, beside);
+  ASSERT_EQ(an.cf.text(s.a, s.b), "{(fA1-PL-fB0,1)}");
+  const ContactFormation impossible = parseContactFormation("{(fA0-PL-fB0,1),(fA1-PL-fB0,1)}", s.a, s.b);
+  const StepSize step = stepSizeFor(m, GenerationParameters{});
+  ASSERT_FALSE(projectOntoCF(m, impossible, onFace, &an).has_value());
+  RoadmapBudget budget;
+  budget.steps = 60;
+  const std::uint64_t before = analyseCallsOnThisThread();
+  EXPECT_FALSE(cfConnectedByRoadmap(m, impossible, onFace, an, beside, bn, step, budget));
+  EXPECT_LE(analyseCallsOnThisThread() - before, 60u);
 }
 
 GraphState stateAt(const ContactModel& m, const Pose& pose, int id, int dof, bool seed) {
