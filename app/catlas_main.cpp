@@ -193,7 +193,7 @@ int classify(std::vector<std::string> args) {
   const catlas::Scene s = catlas::loadSceneFile(args[0]);
   const catlas::Pose pose = catlas::parsePose(poseText);
   const catlas::ContactModel model(s.a, s.b, s.tolerance);
-  const catlas::Analysis an = catlas::analyse(model, pose);
+  const catlas::Analysis an = catlas::analyseDeepest(model, pose);  // the depth is printed
   if (json) std::cout << analysisJson(s, pose, an).dump(2) << "\n";
   else std::cout << analysisText(s, an);
   return 0;

@@ -32,7 +32,7 @@ class SceneDocument {
   const ObjectTessellation& mesh(bool ofA) const { return ofA ? meshA_ : meshB_; }
 
   std::string cfText(const ContactFormation& cf) const { return cf.text(scene_.a, scene_.b); }
-  Analysis analyseAt(const Pose& pose) const { return analyse(*model_, pose); }
+  Analysis analyseAt(const Pose& pose) const { return analyseDeepest(*model_, pose); }  // shown with its depth
   GenerationParameters generationParameters() const;
   // The scene file's seeds, parsed (a malformed seed CF throws InputError).
   std::vector<SeedState> sceneSeeds() const;

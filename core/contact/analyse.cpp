@@ -283,8 +283,10 @@ struct Analyser {
   Pose inv;
   double eps;
   double L;
+  bool deepest;  // on penetration, search on for the deepest overlap (else stop at the first beyond eps)
 
-  Analyser(const ContactModel& model, const Pose& p) : m(model), pose(p), inv(p.inverse()), eps(model.epsilon()), L(model.lengthScale()) {}
+  Analyser(const ContactModel& model, const Pose& p, bool deepestOverlap)
+      : m(model), pose(p), inv(p.inverse()), eps(model.epsilon()), L(model.lengthScale()), deepest(deepestOverlap) {}
 
   // Distance from q (B frame) to element e of A or B, and whether its nearest point is interior.
   Projection project(bool ofA, const ElementRef& e, const Vec3& qB) const {
@@ -933,6 +935,13 @@ struct Analyser {
     const std::vector<Seed> seeds = findSeeds(m, pose, suspects);
     // Surfaces crossing at an angle: samples of A lie inside B though no stationary point is near.
     const double crossingDepth = sampledDepth(m, pose, suspects);
+    // Half the poses a search analyses penetrate; the verdict is known here for a quarter of them,
+    // and the pair solves below (half a call's cost) would only find how deep.
+    if (!deepest && crossingDepth > eps) {
+      out.penetration = true;
+      out.depth = crossingDepth;
+      return out;
+    }
     if (seeds.empty()) {
       // No surfaces near each other: apart, or one solid wholly inside the other.
       const Vec3 a0 = pose * m.samples(true).front().p, b0 = m.samples(false).front().p;
@@ -946,11 +955,14 @@ struct Analyser {
     // all): at Example 3's poses 95 of 262 solves per call were repeats. solvePair is pure, so each
     // is solved once and its solution handed to every seed that asks (the candidates stay as they were).
     std::map<SolveKey, PairSolution> solved;
+    bool overlapFound = false;  // a candidate deeper than eps: penetration, whatever the others say
     for (const Seed& seed : seeds) {
+      if (overlapFound && !deepest) break;
       const std::vector<ElementStart> as = elementsNear(m, true, m.samples(true)[seed.sa], pose);
       const std::vector<ElementStart> bs = elementsNear(m, false, m.samples(false)[seed.sb], Pose::Identity());
       for (const ElementStart& ea : as)
         for (const ElementStart& eb : bs) {
+          if (overlapFound && !deepest) break;
           const auto [at, fresh] = solved.try_emplace(SolveKey::of(ea, eb));
           if (fresh) {
             const Vec3 ref = coneAt(eb.f, eb.x.data(), m.stars(false)).mean();
@@ -973,6 +985,7 @@ struct Analyser {
                       << " inside " << sol.inside << " at " << sol.pa.transpose() << " / " << sol.pb.transpose() << "\n";
           cands.push_back({ea.f, eb.f, sol, ContactType::Point, false, {}, 0, false});
           cands.back().sol.normal = normal;
+          overlapFound |= -sol.gap > eps;
         }
     }
     out.depth = crossingDepth;
@@ -1114,11 +1127,17 @@ Analysis analyse(const ContactModel& model, const Pose& pose) {
   }
   model.analyseCalls.fetch_add(1, std::memory_order_relaxed);
   ++callsOnThisThread;
-  Analyser an(model, pose);
+  Analyser an(model, pose, false);
   Analysis out = an.run();
   if (memo.size() >= kAnalyseMemoSize) memo.clear();
   memo.emplace(key, out);
   return out;
+}
+
+Analysis analyseDeepest(const ContactModel& model, const Pose& pose) {
+  model.analyseCalls.fetch_add(1, std::memory_order_relaxed);
+  ++callsOnThisThread;
+  return Analyser(model, pose, true).run();
 }
 
 }  // namespace catlas

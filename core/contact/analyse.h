@@ -36,7 +36,7 @@ struct ContactRegion {
 
 struct Analysis {
   bool penetration = false;
-  double depth = 0;                // deepest overlap found (0 when none)
+  double depth = 0;                // an overlap deeper than eps (analyse), the deepest (analyseDeepest); 0 when none
   ContactFormation cf;
   std::vector<ContactRegion> regions;  // one per PC occurrence, in CF order
 };
@@ -47,6 +47,10 @@ struct Analysis {
 // kAnalyseMemoSize answers per thread and starts afresh when full.
 Analysis analyse(const ContactModel& model, const Pose& pose);
 constexpr size_t kAnalyseMemoSize = 1 << 16;
+// analyse() for a reader of the depth (classify, verify's messages, the GUI): where A penetrates B,
+// analyse() stops at the first overlap deeper than eps (the verdict is all a search needs), this one
+// searches every candidate for the deepest. The same answer otherwise; not memoised.
+Analysis analyseDeepest(const ContactModel& model, const Pose& pose);
 // analyse() computations on the calling thread so far (memo hits not counted, as in
 // ContactModel::analyseCalls): the cost of one search on a thread that others share the model with.
 std::uint64_t analyseCallsOnThisThread();

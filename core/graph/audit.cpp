@@ -12,7 +12,7 @@ namespace catlas {
 std::string stateFailure(const ContactModel& m, const GraphState& s) {
   const Analysis an = analyse(m, s.pose);
   const std::string head = "state " + std::to_string(s.id) + " " + s.cf.text(m.a(), m.b()) + ": ";
-  if (an.penetration) return head + "penetration (depth " + std::to_string(an.depth) + ")";
+  if (an.penetration) return head + "penetration (depth " + std::to_string(analyseDeepest(m, s.pose).depth) + ")";
   if (!(an.cf == s.cf)) return head + "analyse finds " + an.cf.text(m.a(), m.b());
   return {};
 }

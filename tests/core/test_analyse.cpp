@@ -32,9 +32,14 @@ void expectCase(const Case& c) {
   const Analysis at = analyse(model, c.pose);
   EXPECT_FALSE(at.penetration) << c.sample << " depth " << at.depth;
   EXPECT_EQ(at.cf.text(s.a, s.b), c.cf) << c.sample;
-  const Analysis lower = analyse(model, translated(c.pose, 1e-3 * c.approach));
+  const Analysis lower = analyseDeepest(model, translated(c.pose, 1e-3 * c.approach));
   EXPECT_TRUE(lower.penetration) << c.sample << ": 1e-3 into B must penetrate, got " << lower.cf.text(s.a, s.b);
   EXPECT_NEAR(lower.depth, c.depth, 1e-5) << c.sample;
+  // analyse() gives the same verdict, with an overlap beyond eps that need not be the deepest.
+  const Analysis quick = analyse(model, translated(c.pose, 1e-3 * c.approach));
+  EXPECT_TRUE(quick.penetration) << c.sample;
+  EXPECT_GT(quick.depth, model.epsilon()) << c.sample;
+  EXPECT_LE(quick.depth, lower.depth + 1e-12) << c.sample;
   const Analysis higher = analyse(model, translated(c.pose, -1e-3 * c.approach));
   EXPECT_FALSE(higher.penetration) << c.sample;
   EXPECT_EQ(higher.cf.text(s.a, s.b), "{}") << c.sample;
