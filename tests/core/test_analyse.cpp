@@ -208,6 +208,35 @@ TEST(Analyse, CrossingStraightEdges) {
   EXPECT_LT((an.regions[0].points[0] - Vec3(5, 0, 0)).norm(), 1e-6);
 }
 
+// A cylinder (radius 1, axis x) in a 90-degree V-groove (samples/cylinder_in_vgroove): two line
+// contacts, its axis sqrt(2) above the groove's bottom, the lines at y = -+sqrt(2)/2, z = sqrt(2)/2
+// over the cylinder's length. Lowered by 1e-3 it overlaps each wall by 1e-3 cos 45 degrees. Its
+// configurations slide along the groove and turn about the axis (2 DOF); lifted off one wall, the line
+// on the other has 4 (across the wall, along it, about the axis, about the wall's normal).
+TEST(Analyse, CylinderInAVGrooveTouchesBothWallsAlongALine) {
+  const double h = std::sqrt(2.0), r = std::sqrt(0.5);
+  expectCase({"cylinder_in_vgroove", pose6(0, 0, h, 0, 0, 0), -Vec3::UnitZ(), "{(fA0-L-fB0,1),(fA0-L-fB1,1)}", 1e-3 * r});
+  const Scene s = test::loadSample("cylinder_in_vgroove");
+  const ContactModel model(s.a, s.b, s.tolerance);
+  const Analysis an = analyse(model, pose6(0.7, 0, h, 0.4, 0, 0));  // slid along and turned about its axis
+  ASSERT_EQ(an.cf.text(s.a, s.b), "{(fA0-L-fB0,1),(fA0-L-fB1,1)}");
+  for (const ContactRegion& reg : an.regions) {
+    ASSERT_EQ(reg.points.size(), 2u);
+    const double side = reg.pc.b.index == 0 ? -1 : 1;  // fB0 is the wall y = -z
+    for (const Vec3& p : reg.points) {
+      EXPECT_NEAR(p.y(), side * r, 1e-6);
+      EXPECT_NEAR(p.z(), r, 1e-6);
+    }
+    EXPECT_NEAR(std::abs(reg.points[0].x() - reg.points[1].x()), 4, 1e-6);
+  }
+  EXPECT_EQ(manifoldDof(model, an.cf, pose6(0.7, 0, h, 0.4, 0, 0), &an), 2);
+  // Up the wall fB0 by 0.5: the line on fB1 is gone.
+  const Pose up = pose6(0, -0.5 * r, h + 0.5 * r, 0, 0, 0);
+  const Analysis one = analyse(model, up);
+  ASSERT_EQ(one.cf.text(s.a, s.b), "{(fA0-L-fB0,1)}");
+  EXPECT_EQ(manifoldDof(model, one.cf, up, &one), 4);
+}
+
 // Two circular rims tangent at one point, end to end (samples/cylinder_rims): the contact is the rims'
 // own (Def. 3.1), a touch. Their tangents are parallel there, so the edges' common normal is no
 // contact normal; with A turned by 1e-5..1e-3 about an axis through the point the tangents differ by
