@@ -90,9 +90,18 @@ struct GenerationStats {
   std::vector<int> expandAgain;
 };
 
+// Two nodes of one CF (a < b) that a roadmap of `budget` steps did not join. The roadmap is seeded by
+// the two poses, so the same pair with the same or a smaller budget fails again: a resume's join
+// skips it (region_join.h) instead of spending the budget once more.
+struct ApartPair {
+  int a = -1, b = -1;
+  int budget = 0;
+};
+
 struct ContactGraph {
   std::vector<GraphState> states;
   std::vector<GraphArc> arcs;
+  std::vector<ApartPair> apart;
   GenerationParameters parameters;
   GenerationStats stats;
   bool partial = false;  // cancelled before the queue emptied
@@ -100,6 +109,9 @@ struct ContactGraph {
 
   int findState(const ContactFormation& cf) const;  // first state with this CF, or -1
   bool hasArc(int a, int b) const;
+  // Whether a roadmap of at least `budget` steps failed between nodes a and b; noteApart records one.
+  bool knownApart(int a, int b, int budget) const;
+  void noteApart(int a, int b, int budget);
 };
 
 }  // namespace catlas

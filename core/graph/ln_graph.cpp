@@ -81,7 +81,10 @@ struct Generation {
     for (const GraphState& s : g.states) {
       if (!(s.cf == cf) || s.dof == 0 || cancelled()) continue;
       std::vector<Pose> way;  // from s.pose's first step to pose
-      if (!roadmapJoins(m, cf, s.pose, s.analysis(), pose, an, settings.step, params.joinBudget, settings.cancel, &way)) continue;
+      if (!roadmapJoins(m, cf, s.pose, s.analysis(), pose, an, settings.step, params.joinBudget, settings.cancel, &way)) {
+        if (!cancelled()) roadmapFailed.push_back(s.id);
+        continue;
+      }
       if (path) {
         path->assign(way.rbegin(), way.rend());  // pose first: it is where the caller's motion ended
         if (!path->empty()) path->erase(path->begin());
@@ -93,10 +96,18 @@ struct Generation {
 
   // The existing node of cf whose region holds `pose` (CF-connected to its representative), or -1.
   int regionOf(const ContactFormation& cf, const Pose& pose, const Analysis& an, std::vector<Pose>* path) {
+    roadmapFailed.clear();
     for (const GraphState& s : g.states)
       if (s.cf == cf && connectedTo(s, pose, an, path)) return s.id;
     if (cancelled()) return -1;
     return roadmapRegionOf(cf, pose, an, path);
+  }
+
+  // The node just added for the configuration regionOf last placed in no region: the nodes its
+  // roadmaps failed to are recorded apart from it, so that a resume's join does not test them again.
+  void noteRoadmapFailures(int added) {
+    for (int s : roadmapFailed) g.noteApart(s, added, params.joinBudget);
+    roadmapFailed.clear();
   }
 
   // A sampled seed's pose as it is when the CF holds there (the CF's region may be too thin for
@@ -125,7 +136,7 @@ struct Generation {
       g.states[existing].seed = true;
       return;
     }
-    addState(seed.cf, r.pose, r.analysis, true, index);
+    noteRoadmapFailures(addState(seed.cf, r.pose, r.analysis, true, index));
   }
 
   // The node of cf that `reached` belongs to, linked from node i by `motion` (then on to that node's
@@ -144,6 +155,7 @@ struct Generation {
     }
     if (cancelled()) return -1;
     const int id = addState(cf, reached, an, false, graphIndex);
+    noteRoadmapFailures(id);
     addArc(i, id, tr, motion);
     *isNew = true;
     return id;
@@ -281,6 +293,7 @@ struct Generation {
   // an arc that does not hold on this build (restore with dropStale), or a run cut them short before.
   std::vector<int> redo = {};
   size_t droppedStates = 0;  // by restore (dropStale)
+  std::vector<int> roadmapFailed = {};  // the nodes regionOf's last roadmaps did not reach
 
   // A partial graph's states and arcs, with its unexpanded nodes queued again in id order, as they
   // were. Each state's regions and DOF come from analyse() at its pose (pure, so as first computed).
@@ -347,6 +360,9 @@ struct Generation {
       }
       g.arcs.push_back(std::move(arc));
     }
+    for (const ApartPair& p : partial.apart)
+      if (p.a >= 0 && p.b >= 0 && size_t(std::max(p.a, p.b)) < newId.size() && newId[size_t(p.a)] >= 0 && newId[size_t(p.b)] >= 0)
+        g.noteApart(newId[size_t(p.a)], newId[size_t(p.b)], p.budget);
     droppedStates = partial.states.size() - size_t(kept);
     joinRestored(keptDone);
     std::sort(redo.begin(), redo.end());
@@ -377,7 +393,8 @@ struct Generation {
     if (params.joinBudget <= 0 || joinCandidates(g) == 0) return;
     const JoinSummary j = joinRegions(m, g, settings.step, params.joinBudget, settings.cancel);
     g.notes.push_back("join: " + std::to_string(j.pairsTested) + " pairs of nodes of one CF tested, " +
-                      std::to_string(j.nodesJoined) + " nodes joined" + (j.cancelled ? " (cancelled)" : ""));
+                      std::to_string(j.nodesJoined) + " nodes joined" + (j.cancelled ? " (cancelled)" : "") +
+                      (j.pairsKnownApart > 0 ? ", " + std::to_string(j.pairsKnownApart) + " pairs known apart not tested again" : ""));
     if (j.nodesJoined == 0) return;
     long done = 0;
     for (long old = 0; old < keptDone; ++old) done += j.stands[size_t(old)];

@@ -1,5 +1,6 @@
 #include "graph/region_join.h"
 
+#include <algorithm>
 #include <cstring>
 #include <map>
 #include <numeric>
@@ -62,6 +63,15 @@ void mergeInto(ContactGraph& g, const std::vector<int>& into, const std::vector<
 
 }  // namespace
 
+void renumberApart(ContactGraph& g, const JoinSummary& j) {
+  // A pair with a joined end no longer says anything: its node is now part of another's region.
+  std::vector<ApartPair> kept;
+  for (const ApartPair& p : g.apart)
+    if (size_t(std::max(p.a, p.b)) < j.stands.size() && j.stands[size_t(p.a)] && j.stands[size_t(p.b)])
+      kept.push_back({std::min(j.newId[size_t(p.a)], j.newId[size_t(p.b)]), std::max(j.newId[size_t(p.a)], j.newId[size_t(p.b)]), p.budget});
+  g.apart = std::move(kept);
+}
+
 bool roadmapJoins(const ContactModel& m, const ContactFormation& cf, const Pose& a, const Analysis& anA, const Pose& b,
                   const Analysis& anB, const StepSize& step, int budget, const std::atomic<bool>* cancel, std::vector<Pose>* path) {
   RoadmapBudget rb;
@@ -93,9 +103,16 @@ JoinSummary joinRegions(const ContactModel& m, ContactGraph& g, const StepSize& 
         const GraphState& rep = g.states[size_t(r)];
         if (rep.dof == 0) continue;
         if (isCancelled(cancel)) break;
+        if (g.knownApart(r, s.id, budget)) {
+          ++out.pairsKnownApart;
+          continue;
+        }
         ++out.pairsTested;
         std::vector<Pose>& way = path[size_t(s.id)];
-        if (!roadmapJoins(m, s.cf, rep.pose, analyse(m, rep.pose), s.pose, an, step, budget, cancel, &way)) continue;
+        if (!roadmapJoins(m, s.cf, rep.pose, analyse(m, rep.pose), s.pose, an, step, budget, cancel, &way)) {
+          if (!isCancelled(cancel)) g.noteApart(r, s.id, budget);
+          continue;
+        }
         into[size_t(s.id)] = r;
         ++out.nodesJoined;
         g.notes.push_back("joined node " + std::to_string(s.id) + " into node " + std::to_string(r) + " " + s.cf.text(m.a(), m.b()) +
@@ -116,6 +133,7 @@ JoinSummary joinRegions(const ContactModel& m, ContactGraph& g, const StepSize& 
     if (into[k] == int(k)) out.stands[k] = 1, out.newId[k] = next++;
   for (size_t k = 0; k < g.states.size(); ++k) out.newId[k] = out.newId[size_t(into[k])];
   if (out.nodesJoined > 0) mergeInto(g, into, out.newId, path);
+  renumberApart(g, out);
   g.stats.valid = long(g.states.size());
   return out;
 }

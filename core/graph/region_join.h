@@ -15,6 +15,7 @@ namespace catlas {
 
 struct JoinSummary {
   int pairsTested = 0;
+  int pairsKnownApart = 0;  // skipped: a roadmap of at least this budget failed before (ContactGraph::apart)
   int nodesJoined = 0;  // nodes merged into a lower-numbered node of their CF
   bool cancelled = false;
   // Per node as it was: its id now (a joined node: the id of the node it joined), and whether it
@@ -39,7 +40,12 @@ int joinCandidates(const ContactGraph& g);
 // or a second arc between the same two nodes, dropped), seed flags joined. Deterministic: each
 // pair's roadmap is seeded by the two poses. A note per join. Cancelled: the joins found so far are
 // made, the rest not tested.
+// A pair the graph knows apart at this budget or more is not tested again (the same roadmap would
+// fail again); each pair that fails is recorded so (not one a cancel cut short).
 JoinSummary joinRegions(const ContactModel& m, ContactGraph& g, const StepSize& step, int budget,
                         const std::atomic<bool>* cancel = nullptr);
+
+// g.apart after a join: the pairs of nodes still standing, under their new ids (j.newId).
+void renumberApart(ContactGraph& g, const JoinSummary& j);
 
 }  // namespace catlas

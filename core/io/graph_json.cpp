@@ -70,6 +70,8 @@ nlohmann::json graphToJson(const ContactGraph& g, const std::string& sceneName, 
     if (!arc.search.empty()) a["search"] = arc.search;
     arcs.push_back(std::move(a));
   }
+  nlohmann::json apart = nlohmann::json::array();
+  for (const ApartPair& p : g.apart) apart.push_back({{"a", p.a}, {"b", p.b}, {"budget", p.budget}});
   return {{"scene", sceneName},
           {"parameters", params},
           {"stats", {{"hypothesized", g.stats.hypothesized}, {"valid", g.stats.valid}, {"analyse_calls", g.stats.analyseCalls},
@@ -80,7 +82,8 @@ nlohmann::json graphToJson(const ContactGraph& g, const std::string& sceneName, 
           {"partial", g.partial},
           {"notes", g.notes},
           {"states", states},
-          {"arcs", arcs}};
+          {"arcs", arcs},
+          {"apart", apart}};
 }
 
 ContactGraph graphFromJson(const nlohmann::json& j, const Object& a, const Object& b, const std::string& file) {
@@ -138,6 +141,14 @@ ContactGraph graphFromJson(const nlohmann::json& j, const Object& a, const Objec
     ga.search = arc.value("search", "");
     for (const nlohmann::json& q : arc.value("poses", nlohmann::json::array())) ga.poses.push_back(poseFrom(q, w));
     g.arcs.push_back(ga);
+  }
+  for (const nlohmann::json& p : j.value("apart", nlohmann::json::array())) {
+    w.element = "apart " + std::to_string(g.apart.size());
+    if (!p.is_object()) throw InputError(w, "an apart pair is {\"a\": id, \"b\": id, \"budget\": steps}");
+    const ApartPair ap{p.value("a", -1), p.value("b", -1), p.value("budget", 0)};
+    if (ap.a < 0 || ap.b < 0 || ap.a >= int(g.states.size()) || ap.b >= int(g.states.size()) || ap.a == ap.b)
+      throw InputError(w, "an apart pair names two different state ids");
+    g.noteApart(ap.a, ap.b, ap.budget);
   }
   const nlohmann::json& st = j.value("stats", nlohmann::json::object());
   g.stats.hypothesized = st.value("hypothesized", 0L);

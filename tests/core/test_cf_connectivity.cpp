@@ -11,6 +11,7 @@
 #include "contact/contact_formation.h"
 #include "contact/pose.h"
 #include "graph/region_join.h"
+#include "io/graph_json.h"
 #include "motion/cf_roadmap.h"
 #include "motion/compliant_motion.h"
 #include "motion/step_size.h"
@@ -221,6 +222,32 @@ TEST(RegionJoin, ZeroDofNodesAndAZeroBudgetJoinNothing) {
   EXPECT_TRUE(cut.cancelled);
   EXPECT_EQ(cut.nodesJoined, 0);
   EXPECT_EQ(g.states.size(), 2u);
+}
+
+// A pair a roadmap did not join is recorded apart with its budget: a join with the same or a smaller
+// budget does not test it again (the same roadmap, seeded by the two poses, would fail again), a
+// larger one does. The record survives the graph file, and goes when one of its nodes is joined.
+TEST(RegionJoin, APairThatFailedIsNotTestedAgainWithTheSameBudget) {
+  const Scene s = test::loadSample("example2");
+  const ContactModel m(s.a, s.b, s.tolerance);
+  ContactGraph g;
+  g.states = {stateAt(m, kEdgeOnLowerRimWest, 0, 5, false), stateAt(m, kEdgeOnLowerRimEast, 1, 5, false)};
+  const StepSize step = stepSizeFor(m, GenerationParameters{});
+  const JoinSummary small = joinRegions(m, g, step, 3);
+  EXPECT_EQ(small.pairsTested, 1);
+  EXPECT_EQ(small.nodesJoined, 0);
+  EXPECT_TRUE(g.knownApart(1, 0, 3));
+  EXPECT_FALSE(g.knownApart(0, 1, 4));
+  const ContactGraph back = graphFromJson(graphToJson(g, "example 2", s.a, s.b), s.a, s.b, "test.json");
+  ASSERT_EQ(back.apart.size(), 1u);
+  EXPECT_TRUE(back.knownApart(0, 1, 3));
+  const JoinSummary again = joinRegions(m, g, step, 2);
+  EXPECT_EQ(again.pairsTested, 0);
+  EXPECT_EQ(again.pairsKnownApart, 1);
+  const JoinSummary full = joinRegions(m, g, step, 3000);
+  EXPECT_EQ(full.pairsTested, 1);
+  EXPECT_EQ(full.nodesJoined, 1);
+  EXPECT_TRUE(g.apart.empty());
 }
 
 }  // namespace
