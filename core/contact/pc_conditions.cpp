@@ -314,42 +314,62 @@ std::vector<PCCondition> buildConditions(const ContactModel& m, const ContactFor
   return out;
 }
 
+void pairResiduals(const ContactModel& m, const PCCondition& c, size_t k, const Pose& pose, std::vector<double>& out) {
+  const double L = m.lengthScale();
+  const PointPair& pp = c.pairs[k];
+  const Feature fa = makeFeature(m.a(), c.pc.a, pp.featureA, pose), fb = makeFeature(m.b(), c.pc.b, pp.featureB, Pose::Identity());
+  const FeatureEval ea = fa.eval(pp.xa.data()), eb = fb.eval(pp.xb.data());
+  const Vec3 r = (ea.p - eb.p) / L;
+  out.insert(out.end(), {r.x(), r.y(), r.z()});
+  switch (pp.tangency) {
+    case Tangency::FaceFace: {
+      const Vec3 s = fa.faceNormal(pp.xa.data()) + fb.faceNormal(pp.xb.data());
+      out.insert(out.end(), {s.x(), s.y(), s.z()});
+      break;
+    }
+    case Tangency::EdgeFace: out.push_back(ea.d[0].normalized().dot(fb.faceNormal(pp.xb.data()))); break;
+    case Tangency::FaceEdge: out.push_back(eb.d[0].normalized().dot(fa.faceNormal(pp.xa.data()))); break;
+    case Tangency::EdgeEdge: {
+      const Vec3 x = ea.d[0].normalized().cross(eb.d[0].normalized());
+      out.insert(out.end(), {x.x(), x.y(), x.z()});
+      break;
+    }
+    case Tangency::None: break;
+  }
+  if (pp.sameRulingAs >= 0) {
+    // Both points on one ruling: the parameter across the rulings agrees.
+    const PointPair& first = c.pairs[pp.sameRulingAs];
+    const bool onA = pp.fixedA[0] || pp.fixedA[1];
+    const int across = onA ? (pp.fixedA[0] ? 1 : 0) : (pp.fixedB[0] ? 1 : 0);
+    const Feature& f = onA ? fa : fb;
+    const double a = onA ? pp.xa[across] : pp.xb[across], b = onA ? first.xa[across] : first.xb[across];
+    out.push_back((a - b) / std::max(f.range(across).length(), 1e-12));
+  }
+}
+
+int pairRowCount(const PCCondition& c, size_t k) {
+  const PointPair& pp = c.pairs[k];
+  int rows = 3;
+  switch (pp.tangency) {
+    case Tangency::FaceFace: case Tangency::EdgeEdge: rows += 3; break;
+    case Tangency::EdgeFace: case Tangency::FaceEdge: rows += 1; break;
+    case Tangency::None: break;
+  }
+  return rows + (pp.sameRulingAs >= 0 ? 1 : 0);
+}
+
+int pairParameterCount(const PCCondition& c, size_t k) {
+  const PointPair& pp = c.pairs[k];
+  int n = 0;
+  for (int i = 0; i < dimOf(c.pc.a); ++i) n += !pp.fixedA[i];
+  for (int i = 0; i < dimOf(c.pc.b); ++i) n += !pp.fixedB[i];
+  return n;
+}
+
 void conditionResiduals(const ContactModel& m, const std::vector<PCCondition>& conds, const Pose& pose, std::vector<double>& out) {
   out.clear();
-  const double L = m.lengthScale();
-  for (const PCCondition& c : conds) {
-    for (size_t k = 0; k < c.pairs.size(); ++k) {
-      const PointPair& pp = c.pairs[k];
-      const Feature fa = makeFeature(m.a(), c.pc.a, pp.featureA, pose), fb = makeFeature(m.b(), c.pc.b, pp.featureB, Pose::Identity());
-      const FeatureEval ea = fa.eval(pp.xa.data()), eb = fb.eval(pp.xb.data());
-      const Vec3 r = (ea.p - eb.p) / L;
-      out.insert(out.end(), {r.x(), r.y(), r.z()});
-      switch (pp.tangency) {
-        case Tangency::FaceFace: {
-          const Vec3 s = fa.faceNormal(pp.xa.data()) + fb.faceNormal(pp.xb.data());
-          out.insert(out.end(), {s.x(), s.y(), s.z()});
-          break;
-        }
-        case Tangency::EdgeFace: out.push_back(ea.d[0].normalized().dot(fb.faceNormal(pp.xb.data()))); break;
-        case Tangency::FaceEdge: out.push_back(eb.d[0].normalized().dot(fa.faceNormal(pp.xa.data()))); break;
-        case Tangency::EdgeEdge: {
-          const Vec3 x = ea.d[0].normalized().cross(eb.d[0].normalized());
-          out.insert(out.end(), {x.x(), x.y(), x.z()});
-          break;
-        }
-        case Tangency::None: break;
-      }
-      if (pp.sameRulingAs >= 0) {
-        // Both points on one ruling: the parameter across the rulings agrees.
-        const PointPair& first = c.pairs[pp.sameRulingAs];
-        const bool onA = pp.fixedA[0] || pp.fixedA[1];
-        const int across = onA ? (pp.fixedA[0] ? 1 : 0) : (pp.fixedB[0] ? 1 : 0);
-        const Feature& f = onA ? fa : fb;
-        const double a = onA ? pp.xa[across] : pp.xb[across], b = onA ? first.xa[across] : first.xb[across];
-        out.push_back((a - b) / std::max(f.range(across).length(), 1e-12));
-      }
-    }
-  }
+  for (const PCCondition& c : conds)
+    for (size_t k = 0; k < c.pairs.size(); ++k) pairResiduals(m, c, k, pose, out);
 }
 
 std::vector<double> freeParameters(const std::vector<PCCondition>& conds) {

@@ -40,6 +40,13 @@ std::vector<PCCondition> buildConditions(const ContactModel& m, const ContactFor
 // Residuals of all conditions at a pose (lengths divided by the length scale).
 void conditionResiduals(const ContactModel& m, const std::vector<PCCondition>& conds, const Pose& pose,
                         std::vector<double>& out);
+// The rows of point pair k of condition c alone, appended to out (conditionResiduals is these, pair
+// after pair). They depend on the pose, the pair's own parameters and, where it shares a ruling
+// (sameRulingAs), that pair's: a Jacobian column of one pair's parameter needs no other rows.
+void pairResiduals(const ContactModel& m, const PCCondition& c, size_t k, const Pose& pose, std::vector<double>& out);
+// How many rows pairResiduals appends for that pair, and how many of freeParameters are its own.
+int pairRowCount(const PCCondition& c, size_t k);
+int pairParameterCount(const PCCondition& c, size_t k);
 
 // Free parameters, gathered into / scattered from a flat vector (in condition order).
 std::vector<double> freeParameters(const std::vector<PCCondition>& conds);

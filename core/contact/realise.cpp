@@ -38,6 +38,48 @@ struct Solve {
     return Eigen::Map<Eigen::VectorXd>(r.data(), Eigen::Index(r.size()));
   }
 
+  // Where each point pair's rows sit in the residual, and which pair each free parameter belongs to
+  // (freeParameters' order): a parameter's Jacobian column is non-zero only in its pair's rows and
+  // those of the pairs on its ruling, so only they are evaluated (the other rows' central
+  // differences are exactly 0). The pose's six columns still take all rows.
+  struct PairRows {
+    size_t cond, pair;
+    Eigen::Index first, count;
+  };
+  std::vector<PairRows> layout = {};
+  std::vector<std::vector<size_t>> affects = {};  // per free parameter: indices into layout
+
+  // False (and the Jacobian takes every row for every column) if the layout does not add up.
+  bool buildLayout(Eigen::Index rows, Eigen::Index parameters) {
+    layout.clear(), affects.clear();
+    Eigen::Index first = 0;
+    for (size_t c = 0; c < conds.size(); ++c)
+      for (size_t k = 0; k < conds[c].pairs.size(); ++k) {
+        layout.push_back({c, k, first, pairRowCount(conds[c], k)});
+        first += layout.back().count;
+      }
+    for (size_t li = 0; li < layout.size(); ++li) {
+      const PCCondition& c = conds[layout[li].cond];
+      std::vector<size_t> rowsOf{li};
+      for (size_t lj = 0; lj < layout.size(); ++lj)
+        if (layout[lj].cond == layout[li].cond && c.pairs[layout[lj].pair].sameRulingAs == int(layout[li].pair)) rowsOf.push_back(lj);
+      for (int i = 0; i < pairParameterCount(c, layout[li].pair); ++i) affects.push_back(rowsOf);
+    }
+    const bool ok = first == rows && Eigen::Index(affects.size()) == parameters;
+    if (!ok) affects.clear();
+    return ok;
+  }
+
+  // The rows of the pairs `which` at z (their parameters set from z).
+  Eigen::VectorXd someResiduals(const Eigen::VectorXd& z, const std::vector<size_t>& which) {
+    std::vector<double> params(z.data() + 6, z.data() + z.size());
+    setFreeParameters(conds, params);
+    const Pose p = poseFrom(base, z, m.lengthScale());
+    std::vector<double> r;
+    for (size_t li : which) pairResiduals(m, conds[layout[li].cond], layout[li].pair, p, r);
+    return Eigen::Map<Eigen::VectorXd>(r.data(), Eigen::Index(r.size()));
+  }
+
   void clampZ(Eigen::VectorXd& z) {
     std::vector<double> params(z.data() + 6, z.data() + z.size());
     setFreeParameters(conds, params);
@@ -57,12 +99,23 @@ struct Solve {
     Eigen::VectorXd F = residual(z);
     double cost = F.squaredNorm(), lambda = 1e-3;
     for (int it = 0; it < iterations && std::sqrt(cost) > 1e-12; ++it) {
-      Eigen::MatrixXd J(F.size(), z.size());
+      buildLayout(F.size(), z.size() - 6);  // each iteration: cheap, and safe whatever crossJoins moved
+      Eigen::MatrixXd J = Eigen::MatrixXd::Zero(F.size(), z.size());
       for (Eigen::Index k = 0; k < z.size(); ++k) {
         const double h = 1e-7;
         Eigen::VectorXd zp = z, zm = z;
         zp[k] += h, zm[k] -= h;
-        J.col(k) = (residual(zp) - residual(zm)) / (2 * h);
+        if (k < 6 || size_t(k - 6) >= affects.size()) {
+          J.col(k) = (residual(zp) - residual(zm)) / (2 * h);
+          continue;
+        }
+        const std::vector<size_t>& which = affects[size_t(k - 6)];
+        const Eigen::VectorXd d = (someResiduals(zp, which) - someResiduals(zm, which)) / (2 * h);
+        Eigen::Index at = 0;
+        for (size_t li : which) {
+          J.col(k).segment(layout[li].first, layout[li].count) = d.segment(at, layout[li].count);
+          at += layout[li].count;
+        }
       }
       if (translationOnly) J.middleCols<3>(3).setZero();
       residual(z);  // restore the parameters of z

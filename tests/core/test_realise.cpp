@@ -5,6 +5,7 @@
 #include <random>
 
 #include "contact/analyse.h"
+#include "contact/pc_conditions.h"
 #include "contact/realise.h"
 #include "test_helpers.h"
 
@@ -167,6 +168,45 @@ TEST(Realise, RealiseOfAnalyseGivesTheSameCF) {
     }
   }
   EXPECT_GE(checked, 15);
+}
+
+// The solver's Jacobian evaluates a contact parameter's column on its own point pair's rows only, by
+// the rows' layout pairRowCount and pairParameterCount give: they must add up to what
+// conditionResiduals and freeParameters give, for every kind of condition (plane contacts of three
+// faces, lines of a ruled face, the cylinder in the groove, points of a vertex and of two edges).
+TEST(Realise, ThePairLayoutAddsUpToTheResidualsAndParameters) {
+  const std::vector<std::pair<const char*, const char*>> cases = {
+      {"example3", "{(fA1-PL-fB2,1),(fA2-PL-fB1,1),(fA3-PL-fB3,1)}"},
+      {"example3", "{(eA1-L-fB1,1),(fA1-PL-fB2,1),(vA1-P-fB3,1)}"},
+      {"cylinder_in_vgroove", "{(fA0-L-fB0,1),(fA0-L-fB1,1)}"},
+      {"example2", "{(fA0-P-fB0,2)}"},
+      {"example1", "{(fA0-P-fB0,1),(fA1-P-fB0,1)}"},
+      {"cube_on_slab", "{(eA0-L-fB0,1)}"}};
+  for (const auto& [sample, text] : cases) {
+    const Scene s = test::loadSample(sample);
+    const ContactModel m(s.a, s.b, s.tolerance);
+    const ContactFormation cf = parseContactFormation(text, s.a, s.b);
+    // The conditions start from the nearest points wherever A is: the scene's seed pose will do.
+    const Pose at = seedPose(s);
+    const Analysis an = analyse(m, at);
+    const std::vector<PCCondition> conds = buildConditions(m, cf, at, &an);
+    std::vector<double> all;
+    conditionResiduals(m, conds, at, all);
+    size_t rows = 0, parameters = 0;
+    std::vector<double> one, pieces;
+    for (const PCCondition& c : conds)
+      for (size_t k = 0; k < c.pairs.size(); ++k) {
+        one.clear();
+        pairResiduals(m, c, k, at, one);
+        EXPECT_EQ(one.size(), size_t(pairRowCount(c, k))) << sample << " " << text;
+        pieces.insert(pieces.end(), one.begin(), one.end());
+        rows += size_t(pairRowCount(c, k));
+        parameters += size_t(pairParameterCount(c, k));
+      }
+    EXPECT_EQ(rows, all.size()) << sample << " " << text;
+    EXPECT_EQ(pieces, all) << sample << " " << text;  // the same numbers, pair after pair
+    EXPECT_EQ(parameters, freeParameters(conds).size()) << sample << " " << text;
+  }
 }
 
 }  // namespace
