@@ -204,13 +204,19 @@ TEST(RegionJoin, NodesOfOneCfThatAreOneRegionBecomeOneNodeWithTheirArcs) {
   EXPECT_EQ(joinCandidates(g), 0);
 }
 
+// Example 2's edge on the lower rim, west and east of B: two nodes of one CF with `dof` each.
+ContactGraph bothSidesOfTheLowerRim(const ContactModel& m, int dof) {
+  ContactGraph g;
+  g.states = {stateAt(m, kEdgeOnLowerRimWest, 0, dof, false), stateAt(m, kEdgeOnLowerRimEast, 1, dof, false)};
+  return g;
+}
+
 // Configurations of a CF without freedom are isolated: nodes of it are never tested, never joined;
 // a budget of 0 tests nothing, and a cancelled join joins nothing.
 TEST(RegionJoin, ZeroDofNodesAndAZeroBudgetJoinNothing) {
   const Scene s = test::loadSample("example2");
   const ContactModel m(s.a, s.b, s.tolerance);
-  ContactGraph g;
-  g.states = {stateAt(m, kEdgeOnLowerRimWest, 0, 0, false), stateAt(m, kEdgeOnLowerRimEast, 1, 0, false)};
+  ContactGraph g = bothSidesOfTheLowerRim(m, 0);
   const StepSize step = stepSizeFor(m, GenerationParameters{});
   EXPECT_EQ(joinRegions(m, g, step, 3000).pairsTested, 0);
   g.states[0].dof = g.states[1].dof = 5;
@@ -230,8 +236,7 @@ TEST(RegionJoin, ZeroDofNodesAndAZeroBudgetJoinNothing) {
 TEST(RegionJoin, APairThatFailedIsNotTestedAgainWithTheSameBudget) {
   const Scene s = test::loadSample("example2");
   const ContactModel m(s.a, s.b, s.tolerance);
-  ContactGraph g;
-  g.states = {stateAt(m, kEdgeOnLowerRimWest, 0, 5, false), stateAt(m, kEdgeOnLowerRimEast, 1, 5, false)};
+  ContactGraph g = bothSidesOfTheLowerRim(m, 5);
   const StepSize step = stepSizeFor(m, GenerationParameters{});
   const JoinSummary small = joinRegions(m, g, step, 3);
   EXPECT_EQ(small.pairsTested, 1);
