@@ -318,17 +318,19 @@ void pairResiduals(const ContactModel& m, const PCCondition& c, size_t k, const 
   const double L = m.lengthScale();
   const PointPair& pp = c.pairs[k];
   const Feature fa = makeFeature(m.a(), c.pc.a, pp.featureA, pose), fb = makeFeature(m.b(), c.pc.b, pp.featureB, Pose::Identity());
+  // A face's eval carries its normal, the very numbers faceNormal would compute again from the
+  // same derivatives (half of the formulas' evaluations here were that repeat).
   const FeatureEval ea = fa.eval(pp.xa.data()), eb = fb.eval(pp.xb.data());
   const Vec3 r = (ea.p - eb.p) / L;
   out.insert(out.end(), {r.x(), r.y(), r.z()});
   switch (pp.tangency) {
     case Tangency::FaceFace: {
-      const Vec3 s = fa.faceNormal(pp.xa.data()) + fb.faceNormal(pp.xb.data());
+      const Vec3 s = ea.n + eb.n;
       out.insert(out.end(), {s.x(), s.y(), s.z()});
       break;
     }
-    case Tangency::EdgeFace: out.push_back(ea.d[0].normalized().dot(fb.faceNormal(pp.xb.data()))); break;
-    case Tangency::FaceEdge: out.push_back(eb.d[0].normalized().dot(fa.faceNormal(pp.xa.data()))); break;
+    case Tangency::EdgeFace: out.push_back(ea.d[0].normalized().dot(eb.n)); break;
+    case Tangency::FaceEdge: out.push_back(eb.d[0].normalized().dot(ea.n)); break;
     case Tangency::EdgeEdge: {
       const Vec3 x = ea.d[0].normalized().cross(eb.d[0].normalized());
       out.insert(out.end(), {x.x(), x.y(), x.z()});
