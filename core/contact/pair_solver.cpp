@@ -427,14 +427,14 @@ PairSolution solvePair(const Feature& a, const Feature& b, const double* xa0, co
     return false;
   };
   s.inside = !pinned(a, xa) && !pinned(b, xb);
-  const FeatureEval ea = a.eval(xa), eb = b.eval(xb);
+  const FeatureEval ea = a.eval(xa), eb = b.eval(xb);  // a face's carries its normal (faceNormal's numbers)
   s.pa = ea.p;
   s.pb = eb.p;
   const Vec3 r = s.pa - s.pb;
   if (P.db == 2) {
-    s.normal = b.faceNormal(xb);
+    s.normal = eb.n;
   } else if (P.da == 2) {
-    s.normal = -a.faceNormal(xa);
+    s.normal = -ea.n;
   } else {
     Vec3 n = Vec3::Zero();
     if (P.da == 1 && P.db == 1) {
