@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -182,6 +183,23 @@ TEST(BadInput, APoseRowThatIsShortNamesItsLine) {
   EXPECT_THROW(readPoseRows(path + ".missing"), InputError);
   std::ofstream(path) << "1 0 0 0 0 1 0 0 0 0 1 2\n";
   EXPECT_EQ(readPoseRows(path).at(0).translation().z(), 2);
+}
+
+// A graph file's apart pairs (graph-format.md): one naming one state twice, or a state that is not
+// there, is refused with its file and the pair named, exit code 2.
+TEST(BadInput, AnApartPairMustNameTwoStatesOfTheGraph) {
+  const std::string scene = test::samplePath("sphere_on_slab/scene.yaml");
+  std::ifstream in(std::string(CATLAS_SAMPLES_DIR) + "/../docs/results/sphere_on_slab.graph.json");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_FALSE(text.empty());
+  const size_t close = text.rfind('}');
+  for (const char* pair : {R"({"a": 0, "b": 0, "budget": 5})", R"({"a": 0, "b": 99999, "budget": 5})"}) {
+    const std::string path = ::testing::TempDir() + "bad_apart.json";
+    std::ofstream(path) << text.substr(0, close) << R"(, "apart": [)" << pair << "]}\n";
+    const CliResult r = runCatlas("verify '" + scene + "' '" + path + "'");
+    EXPECT_EQ(r.exitCode, 2) << r.output;
+    EXPECT_NE(r.output.find(path + ": apart 0: an apart pair names two different state ids"), std::string::npos) << r.output;
+  }
 }
 
 TEST(BadInput, UnknownKeyTypo) {
