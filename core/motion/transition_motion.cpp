@@ -169,23 +169,33 @@ Vec3 edgeTangentAt(const ContactModel& m, bool ofA, const ElementRef& e, const P
 
 }  // namespace
 
-// Sec. 4.4's rotation for a change onto an element bounding the contact (a face tipping onto its edge
-// or vertex, an edge onto its end vertex or its face): A turned by an angular step or two about axes
-// through the nearest point of the new element, in the contact plane (along the new edge, along the
-// contact segment, across the line to the region's centre, and four fixed directions), either way.
-bool pivotChange(const ContactModel& m, const TraceProblem& pb, const GraphState& from, const Hypothesis& h,
-                 TracePoint& p, std::vector<Pose>& path) {
-  if (h.changedFrom.empty()) return false;
+namespace {
+
+// Does the change f -> t put the contact onto an element bounding f's on the side that changes (a face
+// tipping onto its edge or vertex, an edge onto its end vertex)? Such a change is infinitesimal: any
+// small enough turn about the new element makes it, where nothing else is in the way.
+bool ontoBoundingElement(const ContactModel& m, const PrincipalContact& f, const PrincipalContact& t) {
+  const bool aSide = !(t.a == f.a);
+  const Object& o = aSide ? m.a() : m.b();
+  const ElementRef& from = aSide ? f.a : f.b;
+  const ElementRef& to = aSide ? t.a : t.b;
+  if (int(to.kind) <= int(from.kind)) return false;  // Face 0, Edge 1, Vertex 2: to is smaller
+  const std::vector<ElementRef> adjacent = o.adjacentElements(from);
+  return std::find(adjacent.begin(), adjacent.end(), to) != adjacent.end();
+}
+
+// A turned by each of the given multiples of the angular step about axes through pivot in the contact
+// plane (along the new edge, along the contact segment, across the line to the region's centre, and
+// four fixed directions), either way, until one gives CF_h; a turn that comes near is polished by
+// realise (at most `polish` of them).
+bool turnAbout(const ContactModel& m, const TraceProblem& pb, const GraphState& from, const Hypothesis& h,
+               const ContactRegion& reg, const Vec3& pivot, std::initializer_list<double> stepMultiples, int polish,
+               TracePoint& p, std::vector<Pose>& path) {
   const PrincipalContact& f = h.changedFrom.front();
   const PrincipalContact& t = h.changedTo.front();
-  const ContactRegion* reg = nullptr;
-  for (const ContactRegion& r : from.regions)
-    if (r.pc == f) reg = &r;
-  if (!reg || reg->points.empty()) return false;
-  const Vec3 centre = reg->centre();
-  const Vec3 n = reg->normal.normalized();
   const bool aSide = !(t.a == f.a);
-  const Vec3 pivot = nearestPointOf(m, aSide, aSide ? t.a : t.b, from.pose, centre);
+  const Vec3 centre = reg.centre();
+  const Vec3 n = reg.normal.normalized();
   std::vector<Vec3> axes;
   auto addAxis = [&](Vec3 d) {
     d -= d.dot(n) * n;
@@ -196,12 +206,12 @@ bool pivotChange(const ContactModel& m, const TraceProblem& pb, const GraphState
     axes.push_back(d);
   };
   addAxis(edgeTangentAt(m, aSide, aSide ? t.a : t.b, from.pose, pivot));
-  if (reg->points.size() == 2) addAxis(reg->points[1] - reg->points[0]);
+  if (reg.points.size() == 2) addAxis(reg.points[1] - reg.points[0]);
   addAxis(n.cross(pivot - centre));
   const Vec3 e0 = n.unitOrthogonal(), e1 = n.cross(e0);
   for (int k = 0; k < 4; ++k) addAxis(std::cos(k * M_PI / 4) * e0 + std::sin(k * M_PI / 4) * e1);
   int polished = 0;
-  for (double steps : {1.0, 2.0, 0.5})
+  for (double steps : stepMultiples)
     for (const Vec3& axis : axes)
       for (double sense : {1.0, -1.0}) {
         if (pb.cancelled()) return false;
@@ -219,7 +229,7 @@ bool pivotChange(const ContactModel& m, const TraceProblem& pb, const GraphState
         // a second-order effect of turning about a point of the surface): polish it by realise.
         bool hasTarget = an.penetration;
         for (const ContactRegion& r : an.regions) hasTarget |= r.pc == t;
-        if (!hasTarget || polished >= 3) continue;
+        if (!hasTarget || polished >= polish) continue;
         ++polished;
         RealiseOptions opt;
         opt.starts = 1;
@@ -230,6 +240,49 @@ bool pivotChange(const ContactModel& m, const TraceProblem& pb, const GraphState
         path.push_back(rr.pose);
         return true;
       }
+  return false;
+}
+
+}  // namespace
+
+// Sec. 4.4's rotation for a change onto an element bounding the contact (a face tipping onto its edge
+// or vertex, an edge onto its end vertex or its face): A turned by an angular step or two about the
+// point of the new element nearest the contact region's centre. Where the new element bounds the old
+// one, smaller turns too, and about the new element's points nearest the region's far sides: a peg
+// standing on the bottom of a hole tips onto its rim only away from the wall, and a peg just lifted
+// off the bottom only by less than a step (samples/peg_in_hole).
+bool pivotChange(const ContactModel& m, const TraceProblem& pb, const GraphState& from, const Hypothesis& h,
+                 TracePoint& p, std::vector<Pose>& path) {
+  if (h.changedFrom.empty()) return false;
+  const PrincipalContact& f = h.changedFrom.front();
+  const PrincipalContact& t = h.changedTo.front();
+  const ContactRegion* reg = nullptr;
+  for (const ContactRegion& r : from.regions)
+    if (r.pc == f) reg = &r;
+  if (!reg || reg->points.empty()) return false;
+  const bool aSide = !(t.a == f.a);
+  const ElementRef& onto = aSide ? t.a : t.b;
+  const Vec3 centre = reg->centre();
+  const Vec3 pivot = nearestPointOf(m, aSide, onto, from.pose, centre);
+  if (turnAbout(m, pb, from, h, *reg, pivot, {1.0, 2.0, 0.5}, 3, p, path)) return true;
+  if (!ontoBoundingElement(m, f, t)) return false;
+  if (turnAbout(m, pb, from, h, *reg, pivot, {0.25, 0.125, 0.0625}, 3, p, path)) return true;
+  // The region's farthest points from its centre along four directions of the contact plane.
+  const Vec3 n = reg->normal.normalized();
+  const Vec3 e0 = n.unitOrthogonal(), e1 = n.cross(e0);
+  std::vector<Vec3> others{pivot};
+  const double apart = 0.1 * pb.step.length;
+  for (const Vec3& d : {e0, e1, Vec3(-e0), Vec3(-e1)}) {
+    const Vec3* far = &reg->points.front();
+    for (const Vec3& q : reg->points)
+      if ((q - centre).dot(d) > (*far - centre).dot(d)) far = &q;
+    const Vec3 other = nearestPointOf(m, aSide, onto, from.pose, *far);
+    bool known = false;
+    for (const Vec3& o : others) known |= (o - other).norm() < apart;
+    if (known) continue;
+    others.push_back(other);
+    if (turnAbout(m, pb, from, h, *reg, other, {1.0, 0.5, 0.25, 0.125, 0.0625}, 1, p, path)) return true;
+  }
   return false;
 }
 

@@ -1,0 +1,108 @@
+// Sec. 4.4's rotation for a change onto an element bounding the contact, on a peg in a blind hole
+// (samples/peg_in_hole: peg radius 1, hole radius 1.25 and depth 2, so 0.25 of play). A face tipping
+// onto its rim is an infinitesimal change, so it must be found wherever some small turn makes it:
+// the peg standing on the hole's bottom next to the wall tips only away from the wall, and the peg
+// just lifted off the bottom along the wall tips only by less than the angular step π/24.
+#include <gtest/gtest.h>
+
+#include "contact/analyse.h"
+#include "contact/realise.h"
+#include "graph/ln_hypothesis.h"
+#include "motion/compliant_motion.h"
+#include "motion/transition_motion.h"
+#include "sample_fixture.h"
+
+namespace catlas {
+namespace {
+
+inline constexpr char kPegInHole[] = "peg_in_hole";
+
+class PegInHole : public test::SampleSuite<kPegInHole> {
+ protected:
+  static Pose translated(double x, double z) {
+    Pose p = Pose::Identity();
+    p.translation() = Vec3(x, 0, z);
+    return p;
+  }
+  static GraphState stateAt(const std::string& cfText, const Pose& pose) {
+    GraphState st;
+    st.id = 0;
+    st.cf = cf(cfText);
+    st.pose = pose;
+    const Analysis an = analyse(*model_, pose);
+    EXPECT_FALSE(an.penetration);
+    EXPECT_EQ(an.cf, st.cf) << an.cf.text(scene_->a, scene_->b);
+    st.regions = an.regions;
+    return st;
+  }
+  static Hypothesis hypothesisTo(const GraphState& from, const std::string& target) {
+    const ContactFormation t = cf(target);
+    for (const Hypothesis& h : hypothesiseLN(from.cf, scene_->a, scene_->b))
+      if (h.cf == t) return h;
+    ADD_FAILURE() << "no hypothesis " << target;
+    return {};
+  }
+  // verify's test of an arc: every pose holds CF_i or CF_h, none penetrates, the last holds CF_h.
+  static void expectCompliant(const TransitionResult& r, const GraphState& from, const Hypothesis& h) {
+    ASSERT_TRUE(r.feasible) << r.whyNot;
+    ASSERT_GE(r.motion.size(), 2u);
+    for (size_t k = 0; k < r.motion.size(); ++k) {
+      const Analysis an = analyse(*model_, r.motion[k]);
+      EXPECT_FALSE(an.penetration) << "pose " << k;
+      EXPECT_TRUE(an.cf == from.cf || an.cf == h.cf) << "pose " << k << ": " << an.cf.text(scene_->a, scene_->b);
+    }
+    EXPECT_EQ(analyse(*model_, r.motion.back()).cf, h.cf);
+  }
+  static TransitionSettings settings() {
+    TransitionSettings s;
+    s.step = stepSizeFor(*model_, GenerationParameters{});
+    return s;
+  }
+};
+
+TEST_F(PegInHole, TheSeedIsTheBottomDiscOnTheBottomAndAWallLineWithTwoDof) {
+  const Pose seed = translated(0.25, 0);
+  const Analysis an = analyse(*model_, seed);
+  EXPECT_EQ(an.cf, cf("{(fA0-L-fB2,1),(fA1-PL-fB3,1)}"));
+  for (const ContactRegion& r : an.regions) {
+    if (r.pc.type != ContactType::Line) continue;
+    ASSERT_EQ(r.points.size(), 2u);
+    for (const Vec3& q : r.points) {
+      EXPECT_NEAR(q.x(), 1.25, 1e-6);
+      EXPECT_NEAR(q.y(), 0, 1e-6);
+    }
+    // From the hole's bottom to its mouth: the part of the peg inside the hole.
+    EXPECT_NEAR(std::min(r.points[0].z(), r.points[1].z()), -2, 1e-6);
+    EXPECT_NEAR(std::max(r.points[0].z(), r.points[1].z()), 0, 1e-6);
+  }
+  EXPECT_EQ(manifoldDof(*model_, an.cf, seed, &an), 2) << "round the wall, and about its own axis";
+  EXPECT_EQ(analyse(*model_, translated(0.25, 1e-3)).cf, cf("{(fA0-L-fB2,1)}"));
+  EXPECT_EQ(analyse(*model_, translated(0.25 - 1e-3, 0)).cf, cf("{(fA1-PL-fB3,1)}"));
+  EXPECT_TRUE(analyse(*model_, translated(0.25 + 1e-3, 0)).penetration);
+  EXPECT_TRUE(analyse(*model_, translated(0.25, -1e-3)).penetration);
+}
+
+TEST_F(PegInHole, StandingNextToTheWallThePegTipsOntoItsRimAwayFromTheWall) {
+  // 0.005 from the wall: turned about the rim point on the wall's side, the peg leans into the wall
+  // within 0.0025 rad (π/24 / 16 is 0.008); about the opposite point it has the hole's whole width.
+  const GraphState from = stateAt("{(fA1-PL-fB3,1)}", translated(0.245, 0));
+  const Hypothesis h = hypothesisTo(from, "{(eA0-P-fB3,1)}");
+  const TransitionResult r = findTransition(*model_, from, h, settings());
+  expectCompliant(r, from, h);
+  EXPECT_EQ(r.search, "pivot");
+  const Vec3 top = r.reached * Vec3(0, 0, 2);
+  EXPECT_LT(top.x(), 0.245) << "the peg's top leans away from the wall";
+}
+
+TEST_F(PegInHole, JustOffTheBottomThePegTipsOntoItsRimAgainstTheWallByLessThanAStep) {
+  // 0.035 above the bottom: turned by π/48 about the lowest point of the wall line, the far side of
+  // the bottom disc (2 across) would go 0.054 down, into the hole's bottom.
+  const GraphState from = stateAt("{(fA0-L-fB2,1)}", translated(0.25, 0.035));
+  const Hypothesis h = hypothesisTo(from, "{(eA0-P-fB2,1)}");
+  const TransitionResult r = findTransition(*model_, from, h, settings());
+  expectCompliant(r, from, h);
+  EXPECT_EQ(r.search, "pivot");
+}
+
+}  // namespace
+}  // namespace catlas
