@@ -13,15 +13,7 @@ Feature Feature::face(const Object& o, int patch, const Pose& pose) {
   f.patch_ = patch;
   f.range_ = {o.patches[patch].u(), o.patches[patch].v()};
   // A seam: the patch's u=min side joined smoothly to its own u=max side (or v likewise), all along.
-  for (const SideJoin& j : o.joins) {
-    if (j.a.patch != patch || j.b.patch != patch || !j.smooth) continue;
-    const bool uSeam = (j.a.side == Side::U0 && j.b.side == Side::U1) || (j.a.side == Side::U1 && j.b.side == Side::U0);
-    const bool vSeam = (j.a.side == Side::V0 && j.b.side == Side::V1) || (j.a.side == Side::V1 && j.b.side == Side::V0);
-    const Interval full = o.patches[patch].sideRange(j.a.side);
-    if (j.a.t.length() < 0.999 * full.length()) continue;
-    if (uSeam) f.periodic_[0] = true;
-    if (vSeam) f.periodic_[1] = true;
-  }
+  f.periodic_ = o.seams(patch);
   return f;
 }
 

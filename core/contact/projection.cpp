@@ -6,7 +6,17 @@
 namespace catlas {
 namespace {
 
-Projection projectToPatch(const Patch& p, const Vec3& q, Vec2 uv) {
+// A parameter across a seam wraps round (a point just short of u = 2 pi is reached from u = 0, not
+// pinned there on a boundary that is none); any other is clamped to its range.
+double wrapOrClamp(const Interval& r, bool seam, double x) {
+  if (!seam || (x >= r.lo && x <= r.hi)) return r.clamp(x);
+  const double len = r.length();
+  double t = std::fmod(x - r.lo, len);
+  if (t < 0) t += len;
+  return r.lo + t;
+}
+
+Projection projectToPatch(const Patch& p, const std::array<bool, 2>& seams, const Vec3& q, Vec2 uv) {
   for (int it = 0; it < 30; ++it) {
     Vec3 at, su, sv;
     p.pointAndFirstDerivatives(uv.x(), uv.y(), at, su, sv);  // one pass of the formulas
@@ -17,8 +27,8 @@ Projection projectToPatch(const Patch& p, const Vec3& q, Vec2 uv) {
     A(0, 0) += 1e-12 + 1e-9 * A(0, 0);
     A(1, 1) += 1e-12 + 1e-9 * A(1, 1);
     const Eigen::Vector2d step = -A.ldlt().solve(g);
-    const Vec2 next(p.u().clamp(uv.x() + step.x()), p.v().clamp(uv.y() + step.y()));
-    const double moved = (next - uv).norm();
+    const Vec2 next(wrapOrClamp(p.u(), seams[0], uv.x() + step.x()), wrapOrClamp(p.v(), seams[1], uv.y() + step.y()));
+    const double moved = (next - uv).norm();  // a wrap round the seam counts as a move: one more pass
     uv = next;
     if (moved < 1e-14 * (p.u().length() + p.v().length())) break;
   }
@@ -27,7 +37,8 @@ Projection projectToPatch(const Patch& p, const Vec3& q, Vec2 uv) {
   pr.foot = p.point(uv);
   pr.distance = (pr.foot - q).norm();
   const double eu = 1e-9 * p.u().length(), ev = 1e-9 * p.v().length();
-  pr.onBoundary = uv.x() <= p.u().lo + eu || uv.x() >= p.u().hi - eu || uv.y() <= p.v().lo + ev || uv.y() >= p.v().hi - ev;
+  pr.onBoundary = (!seams[0] && (uv.x() <= p.u().lo + eu || uv.x() >= p.u().hi - eu)) ||
+                  (!seams[1] && (uv.y() <= p.v().lo + ev || uv.y() >= p.v().hi - ev));
   return pr;
 }
 
@@ -49,10 +60,11 @@ Projection projectToFace(const Object& o, int face, const Vec3& q, int hintPatch
   Projection best;
   for (int pi : o.faces[face].patches) {
     const Patch& p = o.patches[pi];
-    Projection pr = projectToPatch(p, q, (pi == hintPatch && hintUV) ? *hintUV : coarseStart(p, q));
+    const std::array<bool, 2> seams = o.seams(pi);
+    Projection pr = projectToPatch(p, seams, q, (pi == hintPatch && hintUV) ? *hintUV : coarseStart(p, q));
     if (pr.onBoundary && pi == hintPatch && hintUV) {
       // A hint can lead into a local minimum on the boundary: retry from the coarse grid.
-      const Projection again = projectToPatch(p, q, coarseStart(p, q));
+      const Projection again = projectToPatch(p, seams, q, coarseStart(p, q));
       if (again.distance < pr.distance) pr = again;
     }
     pr.patch = pi;

@@ -2,6 +2,7 @@
 // A basic curved object (Def. 2.1) as a B-rep: faces made of parametric patches, and the edges and
 // vertices derived from how the patches meet (brep_builder.h). Element names follow the paper: fA0,
 // eB1, vA2 (A = moving object, B = fixed). The App. A classes of every element are stored here.
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -114,6 +115,9 @@ class Object {
   std::vector<ElementRef> boundingElements(const ElementRef& r) const;
   // Adjacent elements (Def. 2.3): bounding elements and the elements bounded by this one.
   std::vector<ElementRef> adjacentElements(const ElementRef& r) const;
+  // Whether patch's u (first) and v (second) parameters close on a seam: the patch's u=min side
+  // joined smoothly to its own u=max side all along (or v likewise), so they wrap, not clamp.
+  std::array<bool, 2> seams(int patch) const;
 };
 
 }  // namespace catlas
