@@ -239,15 +239,20 @@ struct Generation {
       if (cancelled()) return;  // an interrupted sampling proves nothing
       if (!missing.empty()) g.stats.completionRound = round;
       std::string added;
+      int reachedEarlier = 0;
       for (const SampledCF& s : missing) {
         if (cancelled()) break;
-        if (g.findState(s.cf) >= 0) continue;  // reached from an earlier seed of this round
+        if (g.findState(s.cf) >= 0) {  // reached from an earlier seed of this round
+          ++reachedEarlier;
+          continue;
+        }
         const size_t before = g.states.size();
         growFrom({s.cf, s.pose, true}, nextGraphIndex++);
         if (g.states.size() > before) added += (added.empty() ? "" : ", ") + s.cf.text(m.a(), m.b());
       }
       g.notes.push_back("completion round " + std::to_string(round) + ": " + std::to_string(params.completionSamples) +
-                        " samples, " + std::to_string(missing.size()) + " CFs missing" + (added.empty() ? "" : "; seeded " + added));
+                        " samples, " + std::to_string(missing.size()) + " CFs missing" + (added.empty() ? "" : "; seeded " + added) +
+                        (reachedEarlier ? "; " + std::to_string(reachedEarlier) + " reached from those seeds" : ""));
       if (cancelled()) return;  // its seeds not all grown from: the round is not done
       const bool converged = missing.empty() && round != resumeRound;
       g.stats.completionRoundsDone = round;
