@@ -58,6 +58,15 @@ class PegInHole : public test::SampleSuite<kPegInHole> {
     s.step = stepSizeFor(*model_, GenerationParameters{});
     return s;
   }
+  // The change from the state of fromCf at pose to toCf, found by the rotation of Sec. 4.4.
+  static TransitionResult pivotTo(const std::string& fromCf, const Pose& pose, const std::string& toCf) {
+    const GraphState from = stateAt(fromCf, pose);
+    const Hypothesis h = hypothesisTo(from, toCf);
+    const TransitionResult r = findTransition(*model_, from, h, settings());
+    expectCompliant(r, from, h);
+    EXPECT_EQ(r.search, "pivot");
+    return r;
+  }
 };
 
 TEST_F(PegInHole, TheSeedIsTheBottomDiscOnTheBottomAndAWallLineWithTwoDof) {
@@ -85,11 +94,7 @@ TEST_F(PegInHole, TheSeedIsTheBottomDiscOnTheBottomAndAWallLineWithTwoDof) {
 TEST_F(PegInHole, StandingNextToTheWallThePegTipsOntoItsRimAwayFromTheWall) {
   // 0.005 from the wall: turned about the rim point on the wall's side, the peg leans into the wall
   // within 0.0025 rad (π/24 / 16 is 0.008); about the opposite point it has the hole's whole width.
-  const GraphState from = stateAt("{(fA1-PL-fB3,1)}", translated(0.245, 0));
-  const Hypothesis h = hypothesisTo(from, "{(eA0-P-fB3,1)}");
-  const TransitionResult r = findTransition(*model_, from, h, settings());
-  expectCompliant(r, from, h);
-  EXPECT_EQ(r.search, "pivot");
+  const TransitionResult r = pivotTo("{(fA1-PL-fB3,1)}", translated(0.245, 0), "{(eA0-P-fB3,1)}");
   const Vec3 top = r.reached * Vec3(0, 0, 2);
   EXPECT_LT(top.x(), 0.245) << "the peg's top leans away from the wall";
 }
@@ -97,11 +102,7 @@ TEST_F(PegInHole, StandingNextToTheWallThePegTipsOntoItsRimAwayFromTheWall) {
 TEST_F(PegInHole, JustOffTheBottomThePegTipsOntoItsRimAgainstTheWallByLessThanAStep) {
   // 0.035 above the bottom: turned by π/48 about the lowest point of the wall line, the far side of
   // the bottom disc (2 across) would go 0.054 down, into the hole's bottom.
-  const GraphState from = stateAt("{(fA0-L-fB2,1)}", translated(0.25, 0.035));
-  const Hypothesis h = hypothesisTo(from, "{(eA0-P-fB2,1)}");
-  const TransitionResult r = findTransition(*model_, from, h, settings());
-  expectCompliant(r, from, h);
-  EXPECT_EQ(r.search, "pivot");
+  pivotTo("{(fA0-L-fB2,1)}", translated(0.25, 0.035), "{(eA0-P-fB2,1)}");
 }
 
 }  // namespace
