@@ -60,7 +60,7 @@ Projection projectToFace(const Object& o, int face, const Vec3& q, int hintPatch
   Projection best;
   for (int pi : o.faces[face].patches) {
     const Patch& p = o.patches[pi];
-    const std::array<bool, 2> seams = o.seams(pi);
+    const std::array<bool, 2>& seams = o.seams(pi);
     Projection pr = projectToPatch(p, seams, q, (pi == hintPatch && hintUV) ? *hintUV : coarseStart(p, q));
     if (pr.onBoundary && pi == hintPatch && hintUV) {
       // A hint can lead into a local minimum on the boundary: retry from the coarse grid.

@@ -406,6 +406,7 @@ Object buildObject(ObjectSpec spec) {
   b.buildJoins();
   b.buildEdges();
   b.buildVertices();
+  b.obj.findSeams();
   for (int j = 0; j < int(b.obj.joins.size()); ++j) b.obj.joins[j].edge = -1;
   for (int e = 0; e < int(b.obj.edges.size()); ++e)
     for (const EdgePiece& p : b.obj.edges[e].pieces) b.obj.joins[p.join].edge = e;

@@ -80,17 +80,17 @@ std::vector<ElementRef> Object::adjacentElements(const ElementRef& r) const {
   return out;
 }
 
-std::array<bool, 2> Object::seams(int patch) const {
-  std::array<bool, 2> out{false, false};
+void Object::findSeams() {
+  patchSeams.assign(patches.size(), {false, false});
   for (const SideJoin& j : joins) {
-    if (j.a.patch != patch || j.b.patch != patch || !j.smooth) continue;
+    if (j.a.patch != j.b.patch || !j.smooth) continue;
     const bool uSeam = (j.a.side == Side::U0 && j.b.side == Side::U1) || (j.a.side == Side::U1 && j.b.side == Side::U0);
     const bool vSeam = (j.a.side == Side::V0 && j.b.side == Side::V1) || (j.a.side == Side::V1 && j.b.side == Side::V0);
-    if (j.a.t.length() < 0.999 * patches[size_t(patch)].sideRange(j.a.side).length()) continue;
-    out[0] = out[0] || uSeam;
-    out[1] = out[1] || vSeam;
+    if (j.a.t.length() < 0.999 * patches[size_t(j.a.patch)].sideRange(j.a.side).length()) continue;
+    std::array<bool, 2>& s = patchSeams[size_t(j.a.patch)];
+    s[0] = s[0] || uSeam;
+    s[1] = s[1] || vSeam;
   }
-  return out;
 }
 
 }  // namespace catlas

@@ -117,7 +117,10 @@ class Object {
   std::vector<ElementRef> adjacentElements(const ElementRef& r) const;
   // Whether patch's u (first) and v (second) parameters close on a seam: the patch's u=min side
   // joined smoothly to its own u=max side all along (or v likewise), so they wrap, not clamp.
-  std::array<bool, 2> seams(int patch) const;
+  // Read on every projection: found once from the joins (findSeams, when the object is built).
+  const std::array<bool, 2>& seams(int patch) const { return patchSeams.at(size_t(patch)); }
+  void findSeams();
+  std::vector<std::array<bool, 2>> patchSeams;  // per patch
 };
 
 }  // namespace catlas
