@@ -489,6 +489,10 @@ int auditCommand(std::vector<std::string> args) {
     pose.precision(17);
     for (double x : v) pose << " " << x;
     std::cout << "MISSING " << mcf.cf.text(s.a, s.b) << " (seen " << mcf.count << "x) at pose" << pose.str() << "\n";
+    // Such a CF holds no configuration; analyse() read it within the tolerance. No search could
+    // reach it, and `generate --seed` refuses it: it is a reading to mend, not a state to add.
+    if (std::string why; !catlas::possibleContactFormation(mcf.cf, s.a, s.b, &why))
+      std::cout << "  ruled out: " << why << " -- an analyse() reading, not a missing state\n";
   }
   return r.missing.empty() ? 0 : 1;
 }

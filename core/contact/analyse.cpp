@@ -12,6 +12,7 @@
 #include <map>
 #include <set>
 
+#include "contact/appendix_a.h"
 #include "contact/pair_solver.h"
 #include "contact/projection.h"
 
@@ -909,13 +910,24 @@ struct Analyser {
   bool joinedWithinEps(const Candidate& x, const Candidate& y) const {
     const ElementRef ea = x.fa.element(), eb = x.fb.element();
     if (ea.kind == ElementKind::Vertex || eb.kind == ElementKind::Vertex) return false;
-    constexpr int kSteps = 16;
-    const double alongA = 0.25 * (y.sol.pa - x.sol.pa).norm();
-    for (int k = 1; k < kSteps; ++k) {
-      const Vec3 chord = x.sol.pa + (y.sol.pa - x.sol.pa) * (double(k) / kSteps);
-      const Projection back = project(true, ea, chord);
+    std::array<Vec3, kChordSteps - 1> onA;
+    if (!chordBackOnA(x, y.sol.pa, onA)) return false;
+    for (const Vec3& q : onA)
+      if (project(false, eb, q).distance > eps) return false;
+    return true;
+  }
+
+  // The inner points of the chord from x's contact point on A to q (B frame), cut in kChordSteps
+  // equal steps and put back onto x's element of A; false where one lies farther than a quarter of
+  // the chord's length from that element (the chord does not run along it).
+  static constexpr int kChordSteps = 16;
+  bool chordBackOnA(const Candidate& x, const Vec3& q, std::array<Vec3, kChordSteps - 1>& onA) const {
+    const double alongA = 0.25 * (q - x.sol.pa).norm();
+    for (int k = 1; k < kChordSteps; ++k) {
+      const Vec3 chord = x.sol.pa + (q - x.sol.pa) * (double(k) / kChordSteps);
+      const Projection back = project(true, x.fa.element(), chord);
       if (back.distance > alongA) return false;
-      if (project(false, eb, pose * back.foot).distance > eps) return false;
+      onA[size_t(k - 1)] = pose * back.foot;
     }
     return true;
   }
@@ -926,6 +938,73 @@ struct Analyser {
     for (const ElementRef& r : o.boundingElements(big))
       if (r == small || (r.kind != ElementKind::Vertex && related(o, r, small))) return true;
     return false;
+  }
+
+  bool possible(const Candidate& c) const {
+    return topologicallyPossible(m.a(), c.fa.element(), m.b(), c.fb.element(), c.type);
+  }
+
+  // A pair App. A rules out can still come within eps: Example 2's straight edge eA1, ending at the
+  // vertex vA1 that touches the concave bowl fB0 and nearly tangent to it, stays within eps of the
+  // bowl for 0.05 beyond the vertex (a chord's half-length grows as the square root of its depth).
+  // That stretch is the vertex's contact, however far it runs from the vertex; read as the edge's
+  // own point contact it made a CF that no motion reaches and generate refuses as a seed. Such a
+  // reading is dropped where a possible contact of related elements (each the other's bounding
+  // element or the same) is there to hold it; alone it stays, the only word of a contact there.
+  void dropRuledOutBesideTheirContacts(std::vector<Candidate>& kept) const {
+    std::vector<bool> drop(kept.size(), false);
+    for (size_t i = 0; i < kept.size(); ++i) {
+      if (possible(kept[i])) continue;
+      for (size_t j = 0; j < kept.size() && !drop[i]; ++j)
+        drop[i] = j != i && possible(kept[j]) && relatedPairs(kept[j], kept[i]);
+    }
+    eraseFlagged(kept, drop);
+  }
+
+  // A stationary point of the gap that is no minimum of it, beside a contact of related elements
+  // that it falls to within eps, is part of that contact's region and no contact of its own: a
+  // contact is where the gap is least. The peg of samples/peg_in_hole leaning skew on the hole's
+  // wall touches it with its bottom rim, and the mouth's rim touches its side; between them the
+  // gap along its side is 2 d^2 higher in the middle (d the skew's offset), a saddle, which read as
+  // a third contact (fA0-P-fB2) while it was within eps. Falling: along the chord to the other
+  // contact, put back onto this one's element of A, the gap never rises above this one's and ends
+  // lower (between two separate contacts it rises first). The lowest of such a chain stays.
+  void dropSaddlesBesideTheirContacts(std::vector<Candidate>& kept) const {
+    std::vector<bool> drop(kept.size(), false);
+    for (size_t i = 0; i < kept.size(); ++i) {
+      const Candidate& c = kept[i];
+      if (c.regionDim != 0 || c.fa.element().kind == ElementKind::Vertex || c.fb.element().kind == ElementKind::Vertex) continue;
+      for (size_t j = 0; j < kept.size() && !drop[i]; ++j)
+        drop[i] = j != i && kept[j].sol.gap < c.sol.gap - 1e-3 * eps && relatedPairs(kept[j], c) && gapFallsTo(c, kept[j]);
+    }
+    eraseFlagged(kept, drop);
+  }
+
+  static void eraseFlagged(std::vector<Candidate>& kept, const std::vector<bool>& drop) {
+    size_t n = 0;
+    for (size_t i = 0; i < kept.size(); ++i)
+      if (!drop[i]) kept[n++] = kept[i];
+    kept.resize(n);
+  }
+
+  // Along the chord from c's contact point to k's (chordBackOnA), the gap of c's elements (signed
+  // along c's normal, so an overlap within eps is lower) stays within eps and never above c's own.
+  bool gapFallsTo(const Candidate& c, const Candidate& k) const {
+    std::array<Vec3, kChordSteps - 1> onA;
+    if (!chordBackOnA(c, k.sol.pa, onA)) return false;
+    const double ceiling = std::min(eps, c.sol.gap + 1e-3 * eps);
+    for (const Vec3& q : onA) {
+      const Projection toB = project(false, c.fb.element(), q);
+      const double gap = (q - toB.foot).dot(c.sol.normal) < 0 ? -toB.distance : toB.distance;
+      if (gap > ceiling || gap < -eps) return false;
+    }
+    return true;
+  }
+
+  // On both sides one element is the other or lies in its closure.
+  bool relatedPairs(const Candidate& k, const Candidate& c) const {
+    const auto rel = [this](const Object& o, const ElementRef& x, const ElementRef& y) { return related(o, x, y) || related(o, y, x); };
+    return rel(m.a(), k.fa.element(), c.fa.element()) && rel(m.b(), k.fb.element(), c.fb.element());
   }
 
   Analysis run() {
@@ -1055,6 +1134,8 @@ struct Analyser {
       else
         kept.push_back(c);
     }
+    dropRuledOutBesideTheirContacts(kept);
+    dropSaddlesBesideTheirContacts(kept);
     for (const Candidate& c : kept) {
       ContactRegion r;
       r.pc = {c.fa.element(), c.fb.element(), c.type};

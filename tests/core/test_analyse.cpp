@@ -6,7 +6,9 @@
 #include <random>
 
 #include "contact/analyse.h"
+#include "contact/appendix_a.h"
 #include "contact/realise.h"
+#include "graph/audit.h"
 #include "test_helpers.h"
 
 namespace catlas {
@@ -179,6 +181,45 @@ TEST(Analyse, ALineTiltedWithinTheToleranceIsALineContact) {
   }
   EXPECT_EQ(analyse(cube, edgeDown(2 * cube.epsilon())).cf.text(cubeScene.a, cubeScene.b), "{(vA5-P-fB0,1)}");
   EXPECT_EQ(analyse(cyl, tipped(2 * cyl.epsilon() / 4)).cf.text(cylScene.a, cylScene.b), "{(eA1-P-fB0,1)}");
+}
+
+// The peg of samples/peg_in_hole leaning on the hole's wall (radius 1.25) along a generator from
+// its bottom rim at z = -1.9 to the mouth's rim, turned by b about the wall's normal through the
+// middle of that stretch, and pushed out of the wall as far as it then penetrates (by more than
+// eps). Its generator is skew to the wall's rulings now: in the cross-sections the peg's centre,
+// offset by d = 0.95 b along the wall at the two ends, sinks 2 d^2 deeper there than in the middle
+// (the circles' gap R - r - |c|, c the centre's offset). The bottom rim and the mouth's rim touch,
+// and the gap along the side between them has a saddle in the middle. For 2 d^2 within eps the
+// peg is not pushed at all: the middle touches, the ends overlap within eps, and the saddle read
+// as a third contact, fA0-P-fB2. It is no contact of its own: the gap falls from it to the two
+// ends' contacts. Upright, the peg touches along its one line.
+Pose pegLeaningSkew(const ContactModel& model, double middleGap) {
+  const double b = std::sqrt(middleGap / 2) / 0.95;
+  const Vec3 pivot(1.25, 0, -0.95);
+  Pose upright = Pose::Identity();
+  upright.translation() = Vec3(0.25, 0, 0.1);
+  Pose turned = Pose::Identity();
+  turned.linear() = Eigen::AngleAxisd(b, Vec3::UnitX()).toRotationMatrix();
+  turned.translation() = pivot - turned.linear() * pivot;
+  const Pose start = turned * upright;
+  double lo = 0, hi = 0.01;  // pushed by lo along -x it overlaps, by hi it is clear
+  for (int it = 0; it < 50; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (analyse(model, translated(start, Vec3(-mid, 0, 0))).penetration ? lo : hi) = mid;
+  }
+  return translated(start, Vec3(-hi, 0, 0));
+}
+
+TEST(Analyse, APegLeaningSkewOnTheWallTouchesAtTheTwoEndsAlone) {
+  const Scene s = test::loadSample("peg_in_hole");
+  const ContactModel model(s.a, s.b, s.tolerance);
+  EXPECT_EQ(analyse(model, pegLeaningSkew(model, 0)).cf.text(s.a, s.b), "{(fA0-L-fB2,1)}");
+  const Analysis within = analyse(model, pegLeaningSkew(model, 0.3 * model.epsilon()));
+  ASSERT_FALSE(within.penetration);
+  EXPECT_EQ(within.cf.text(s.a, s.b), "{(eA0-P-fB2,1),(fA0-P-eB0,1)}");
+  const Analysis beyond = analyse(model, pegLeaningSkew(model, 3 * model.epsilon()));
+  ASSERT_FALSE(beyond.penetration);
+  EXPECT_EQ(beyond.cf.text(s.a, s.b), "{(eA0-P-fB2,1),(fA0-P-eB0,1)}");
 }
 
 TEST(Analyse, CubeVertexOnAPlaneIsAPointContact) {
@@ -402,6 +443,38 @@ TEST(Analyse, TwoSeparateContactsOfAnEdgeOnAFaceCountTwice) {
   EXPECT_EQ(an.cf.text(s.a, s.b), "{(eA2-P-fB0,2)}");
   ASSERT_EQ(an.regions.size(), 2u);
   EXPECT_GT((an.regions[0].points.front() - an.regions[1].points.front()).norm(), 1.0);
+}
+
+// Example 2's vertex vA1 on the concave bowl fB0, the straight edge eA1 ending there nearly tangent
+// to the bowl (a 10^5 audit's pose): the edge stays within eps of the bowl for 0.05 beyond the
+// vertex, farther than the vertex's point tolerance. App. A rules out a straight edge on a concave
+// face, so that stretch is the vertex's contact (it read {(eA1-P-eB0,1),(eA1-P-fB0,1),(vA1-P-fB0,1)},
+// a CF generate refuses). The edge crossing the bowl's rim eB0 is a contact of its own.
+TEST(Analyse, AStraightEdgeBesideItsVertexOnAConcaveFaceIsTheVertexContact) {
+  const Scene s = test::loadSample("example2");
+  const ContactModel model(s.a, s.b, s.tolerance);
+  const Analysis an = analyse(model, parsePose("3.1622395250782693 -2.6825104350803328 6.282686762728904 "
+                                               "-0.36271371938261887 -2.1060289680263531 0.26415581252061415"));
+  ASSERT_FALSE(an.penetration);
+  EXPECT_EQ(an.cf.text(s.a, s.b), "{(eA1-P-eB0,1),(vA1-P-fB0,1)}");
+  EXPECT_TRUE(possibleContactFormation(an.cf, s.a, s.b));
+}
+
+// What analyse() reads is a CF some configuration can hold: random first contacts of every
+// example and of the peg in its hole (the audit's sampling, with its compliant perturbations) read
+// no PC that App. A rules out. (Example 2's straight edge beside its vertex on the bowl did, once
+// in 10^5 samples; it is the test above.)
+TEST(Analyse, RandomContactPosesReadCFsAppendixAAllows) {
+  for (const char* sample : {"example1", "example2", "example3", "peg_in_hole", "cube_in_corner"}) {
+    const Scene s = test::loadSample(sample);
+    const ContactModel model(s.a, s.b, s.tolerance);
+    const AuditReport seen = auditGraph(model, ContactGraph{}, 150, 5, nullptr, 1);
+    EXPECT_GE(seen.distinct.size(), 3u) << sample;
+    for (const SampledCF& c : seen.distinct) {
+      std::string why;
+      EXPECT_TRUE(possibleContactFormation(c.cf, s.a, s.b, &why)) << sample << ": " << why;
+    }
+  }
 }
 
 // The candidate search pairs an A sample with a B sample when they are within the candidate radius;
