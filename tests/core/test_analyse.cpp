@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <random>
+#include <string>
 
 #include "contact/analyse.h"
 #include "contact/appendix_a.h"
@@ -48,6 +49,20 @@ void expectCase(const Case& c) {
 }
 
 Pose pose6(double tx, double ty, double tz, double rx, double ry, double rz) { return poseFromVector({tx, ty, tz, rx, ry, rz}); }
+
+// What analyse() reads in a sample's scene at a pose given as catlas prints it.
+struct Reading {
+  Scene scene;
+  Analysis an;
+  std::string cf;
+};
+Reading readAt(const char* sample, const char* pose) {
+  Reading r{test::loadSample(sample), {}, {}};
+  const ContactModel model(r.scene.a, r.scene.b, r.scene.tolerance);
+  r.an = analyse(model, parsePose(pose));
+  r.cf = r.an.cf.text(r.scene.a, r.scene.b);
+  return r;
+}
 
 TEST(Analyse, SphereRestingOnAPlaneIsAPointContact) {
   expectCase({"sphere_on_slab", pose6(0.3, -1.2, 1, 0.4, 0.1, 2), -Vec3::UnitZ(), "{(fA0-P-fB0,1)}"});
@@ -311,12 +326,10 @@ TEST(Analyse, TangentRimsTouchAtTheirCommonPoint) {
 // a point of that edge, not of fB1, and vA2 and eB2 bound fA3 and fB2, whose plane region holds the
 // point: no PC of its own (Def. 3.1). It read as vA2-P-fB1 beside the plane contact until 2026-12-18.
 TEST(Analyse, AnEdgeTouchAtAnEdgesEndIsTheVertexContact) {
-  const Scene s = test::loadSample("example3");
-  const ContactModel model(s.a, s.b, s.tolerance);
-  const Analysis an = analyse(model, parsePose("3.2681490503380923e-16 -1.9999999786549425 3.0002803824144779 "
-                                               "-0.00011474626348266378 1.5707963237489759 -0.00011474626348239313"));
-  EXPECT_FALSE(an.penetration);
-  EXPECT_EQ(an.cf.text(s.a, s.b), "{(fA3-PL-fB2,1)}");
+  const Reading r = readAt("example3", "3.2681490503380923e-16 -1.9999999786549425 3.0002803824144779 "
+                                       "-0.00011474626348266378 1.5707963237489759 -0.00011474626348239313");
+  EXPECT_FALSE(r.an.penetration);
+  EXPECT_EQ(r.cf, "{(fA3-PL-fB2,1)}");
 }
 
 // Example 3's octant with its disc fA1 flat on the notch face fB2, its straight edge eA1 along fB1 and
@@ -451,13 +464,11 @@ TEST(Analyse, TwoSeparateContactsOfAnEdgeOnAFaceCountTwice) {
 // face, so that stretch is the vertex's contact (it read {(eA1-P-eB0,1),(eA1-P-fB0,1),(vA1-P-fB0,1)},
 // a CF generate refuses). The edge crossing the bowl's rim eB0 is a contact of its own.
 TEST(Analyse, AStraightEdgeBesideItsVertexOnAConcaveFaceIsTheVertexContact) {
-  const Scene s = test::loadSample("example2");
-  const ContactModel model(s.a, s.b, s.tolerance);
-  const Analysis an = analyse(model, parsePose("3.1622395250782693 -2.6825104350803328 6.282686762728904 "
-                                               "-0.36271371938261887 -2.1060289680263531 0.26415581252061415"));
-  ASSERT_FALSE(an.penetration);
-  EXPECT_EQ(an.cf.text(s.a, s.b), "{(eA1-P-eB0,1),(vA1-P-fB0,1)}");
-  EXPECT_TRUE(possibleContactFormation(an.cf, s.a, s.b));
+  const Reading r = readAt("example2", "3.1622395250782693 -2.6825104350803328 6.282686762728904 "
+                                       "-0.36271371938261887 -2.1060289680263531 0.26415581252061415");
+  ASSERT_FALSE(r.an.penetration);
+  EXPECT_EQ(r.cf, "{(eA1-P-eB0,1),(vA1-P-fB0,1)}");
+  EXPECT_TRUE(possibleContactFormation(r.an.cf, r.scene.a, r.scene.b));
 }
 
 // What analyse() reads is a CF some configuration can hold: random first contacts of every
