@@ -45,6 +45,33 @@ TEST(Generation, SphereOnTheSlabReachesEveryEdgeAndVertexOfTheTopFace) {
   EXPECT_TRUE(v.failures.empty()) << v.failures.front();
 }
 
+// samples/sphere_in_hole: the unit sphere on the hole's bottom against its wall. It rolls up the wall
+// over the mouth's rim onto the top, round the outer rim and down the side, round the underside's rim
+// onto the underside: one point contact with each face and convex rim, never with the bottom rim of the hole
+// (App. A: a convex-in-valley edge and a face), never two at once outside the hole. That is the whole
+// contact state space (nine CFs), and an audit of it finds nothing missing.
+TEST(Generation, ASphereInAHoleReachesEveryElementItCanTouch) {
+  const Scene s = test::loadSample("sphere_in_hole");
+  const ContactModel model(s.a, s.b, s.tolerance);
+  const std::vector<SeedState> seeds{{parseContactFormation(s.seeds[0].cf, s.a, s.b), poseFromVector(*s.seeds[0].pose)}};
+  GenerationParameters params;
+  params.threads = 1;
+  const ContactGraph g = generateGraph(model, seeds, params);
+  EXPECT_FALSE(g.partial);
+  std::set<std::string> cfs;
+  for (const GraphState& st : g.states) cfs.insert(st.cf.text(s.a, s.b));
+  EXPECT_EQ(g.states.size(), cfs.size());
+  EXPECT_EQ(cfs, (std::set<std::string>{"{(fA0-P-fB2,1),(fA0-P-fB3,1)}", "{(fA0-P-fB2,1)}", "{(fA0-P-fB3,1)}",
+                                        "{(fA0-P-eB0,1)}", "{(fA0-P-fB0,1)}", "{(fA0-P-eB1,1)}", "{(fA0-P-fB1,1)}",
+                                        "{(fA0-P-eB2,1)}", "{(fA0-P-fB4,1)}"}));
+  EXPECT_TRUE(g.states[0].seed);
+  const VerifyReport v = verifyGraph(model, g);
+  EXPECT_TRUE(v.failures.empty()) << v.failures.front();
+  const AuditReport a = auditGraph(model, g, 300, 3, nullptr, 1);
+  EXPECT_TRUE(a.missing.empty()) << a.missing.front().cf.text(s.a, s.b);
+  EXPECT_GE(a.distinct.size(), 4u);
+}
+
 // Audit-guided completion's seeds: sampled CFs the graph lacks, each at a pose where it holds, most
 // often sampled first. From the seed's first ring on the slab's top face, sampling finds contacts on
 // the slab's other faces.
