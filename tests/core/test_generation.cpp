@@ -45,11 +45,11 @@ TEST(Generation, SphereOnTheSlabReachesEveryEdgeAndVertexOfTheTopFace) {
   EXPECT_TRUE(v.failures.empty()) << v.failures.front();
 }
 
-// samples/sphere_in_hole: the unit sphere on the hole's bottom against its wall. It rolls up the wall
-// over the mouth's rim onto the top, round the outer rim and down the side, round the underside's rim
-// onto the underside: one point contact with each face and convex rim, never with the bottom rim of the hole
-// (App. A: a convex-in-valley edge and a face), never two at once outside the hole. That is the whole
-// contact state space (nine CFs), and an audit of it finds nothing missing.
+// samples/sphere_in_hole: the unit sphere on the hole's bottom against its wall. It rolls up the
+// wall over the mouth's rim onto the top, round the outer rim and down the side, round the
+// underside's rim onto the underside: one point contact with each face and convex rim, never with
+// the hole's bottom rim (App. A: a convex-in-valley edge and a face), never two at once outside the
+// hole. That is the whole contact state space (nine CFs), and an audit of it finds nothing missing.
 TEST(Generation, ASphereInAHoleReachesEveryElementItCanTouch) {
   const Scene s = test::loadSample("sphere_in_hole");
   const ContactModel model(s.a, s.b, s.tolerance);
