@@ -298,6 +298,16 @@ catlas::GenerationParameters resumedParameters(const catlas::ContactGraph& parti
   return p;
 }
 
+// "tx ty tz rx ry rz" in all 17 digits: a tolerance-thin CF does not hold at a pose rounded to six
+// (and `generate --seed "CF at pose ..."` takes the text as printed).
+std::string poseDigits(const catlas::Pose& p) {
+  std::ostringstream out;
+  out.precision(17);
+  const char* sep = "";
+  for (double x : catlas::poseToVector(p)) out << sep << x, sep = " ";
+  return out.str();
+}
+
 // A --seed's text: the CF, optionally followed by "at tx ty tz rx ry rz" (or "at pose ...", as
 // `catlas audit` prints a missing CF's line), a configuration of it. A CF that only
 // occurs in rare configurations (two of A's elements against B's wall and rim at once) is not found
@@ -391,7 +401,12 @@ int generateCommand(std::vector<std::string> args) {
   std::vector<catlas::SeedState> seeds = seedsFor(s, seedTexts);
   if (!autoSeeds.empty()) {
     const int count = int(catlas::evaluateConstant(autoSeeds, {}));
-    for (const auto& cf : catlas::automaticSeeds(model, count, 1)) seeds.push_back({cf.cf, cf.pose});
+    // A settled seed's CF holds at its pose, which is kept (a thin CF's region may not hold realise).
+    for (const auto& cf : catlas::automaticSeeds(model, count, 1)) {
+      std::cerr << "automatic seed " << cf.cf.text(s.a, s.b) << " (" << catlas::contactDof(cf.cf, s.a, s.b) << " DOF) at pose "
+                << poseDigits(cf.pose) << "\n";
+      seeds.push_back({cf.cf, cf.pose, true});
+    }
   }
   if (seeds.empty()) return usage("no seeds: the scene has none and no --seed was given");
   catlas::GenerationControl control;
@@ -482,13 +497,7 @@ int auditCommand(std::vector<std::string> args) {
   std::cout << r.samples << " contact configurations, " << r.distinct.size() << " distinct CFs, " << r.missing.size()
             << " missing from the graph\n";
   for (const auto& mcf : r.missing) {
-    const auto v = catlas::poseToVector(mcf.pose);
-    // All 17 digits: a tolerance-thin CF does not hold at a pose rounded to six (and `generate --seed
-    // "CF at pose ..."` takes this line's pose).
-    std::ostringstream pose;
-    pose.precision(17);
-    for (double x : v) pose << " " << x;
-    std::cout << "MISSING " << mcf.cf.text(s.a, s.b) << " (seen " << mcf.count << "x) at pose" << pose.str() << "\n";
+    std::cout << "MISSING " << mcf.cf.text(s.a, s.b) << " (seen " << mcf.count << "x) at pose " << poseDigits(mcf.pose) << "\n";
     // Such a CF holds no configuration; analyse() read it within the tolerance. No search could
     // reach it, and `generate --seed` refuses it: it is a reading to mend, not a state to add.
     if (std::string why; !catlas::possibleContactFormation(mcf.cf, s.a, s.b, &why))

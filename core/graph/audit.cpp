@@ -5,6 +5,7 @@
 #include <map>
 #include <thread>
 
+#include "graph/settle.h"
 #include "motion/compliant_motion.h"
 
 namespace catlas {
@@ -164,9 +165,37 @@ std::vector<SampledCF> completionSeeds(const ContactModel& m, const ContactGraph
 }
 
 std::vector<SampledCF> automaticSeeds(const ContactModel& m, int count, unsigned seed, int samples) {
-  std::vector<SampledCF> all = sampleContacts(m, samples, seed, 4, nullptr, 0);
-  std::stable_sort(all.begin(), all.end(), [](const SampledCF& x, const SampledCF& y) { return x.cf.card() > y.cf.card(); });
-  if (int(all.size()) > count) all.resize(count);
+  const std::vector<SampledCF> sampled = sampleContacts(m, samples, seed, 4, nullptr, 0);
+  // Each sampled CF settled from its pose (graph/settle.h), on every core; settle i draws from its
+  // own generator, so the result does not depend on the threads.
+  std::vector<SampledCF> settled(sampled.size());
+  std::atomic<size_t> next{0};
+  auto work = [&] {
+    for (size_t i = next++; i < sampled.size(); i = next++) {
+      std::seed_seq seq{seed, unsigned(i), 0x5e771eu};
+      std::mt19937 rng(seq);
+      const Settled s = settle(m, sampled[i].pose, analyse(m, sampled[i].pose), rng);
+      settled[i] = {s.analysis.cf, s.pose, sampled[i].count};
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < m.usableThreads(0); ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  // One seed per CF (the pose of the first sampled CF that settled into it), most constrained first,
+  // then most often reached.
+  std::map<ContactFormation, SampledCF> byCF;
+  for (const SampledCF& s : settled) {
+    auto [it, fresh] = byCF.try_emplace(s.cf, s);
+    if (!fresh) it->second.count += s.count;
+  }
+  std::vector<SampledCF> all;
+  for (auto& [cf, s] : byCF) all.push_back(s);
+  std::stable_sort(all.begin(), all.end(), [&](const SampledCF& x, const SampledCF& y) {
+    if (moreConstrained(m, x.cf, y.cf) != moreConstrained(m, y.cf, x.cf)) return moreConstrained(m, x.cf, y.cf);
+    return x.count > y.count;
+  });
+  if (int(all.size()) > count) all.resize(size_t(count));
   return all;
 }
 

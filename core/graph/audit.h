@@ -47,7 +47,9 @@ AuditReport auditGraph(const ContactModel& m, const ContactGraph& g, int samples
 std::vector<SampledCF> completionSeeds(const ContactModel& m, const ContactGraph& g, int samples, unsigned seed,
                                        const std::atomic<bool>* cancel = nullptr);
 
-// Seeds found by sampling: CFs of greatest cardinality among those sampled (count of them).
+// Seeds found by sampling (--auto-seeds): every CF that `samples` first contacts (and perturbations)
+// see, settled into a local maximum of constraint (graph/settle.h); the `count` most constrained of
+// the settled CFs (fewest DOF, then most PCs, then most often reached), each with a pose where it holds.
 std::vector<SampledCF> automaticSeeds(const ContactModel& m, int count, unsigned seed, int samples = 200);
 
 }  // namespace catlas
