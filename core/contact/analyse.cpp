@@ -922,10 +922,14 @@ struct Analyser {
   // the chord's length from that element (the chord does not run along it).
   static constexpr int kChordSteps = 16;
   bool chordBackOnA(const Candidate& x, const Vec3& q, std::array<Vec3, kChordSteps - 1>& onA) const {
-    const double alongA = 0.25 * (q - x.sol.pa).norm();
+    return chordBackOn(x.fa.element(), x.sol.pa, q, onA);
+  }
+  // The same for the chord from `from` to `to` (B frame) and any element ea of A.
+  bool chordBackOn(const ElementRef& ea, const Vec3& from, const Vec3& to, std::array<Vec3, kChordSteps - 1>& onA) const {
+    const double alongA = 0.25 * (to - from).norm();
     for (int k = 1; k < kChordSteps; ++k) {
-      const Vec3 chord = x.sol.pa + (q - x.sol.pa) * (double(k) / kChordSteps);
-      const Projection back = project(true, x.fa.element(), chord);
+      const Vec3 chord = from + (to - from) * (double(k) / kChordSteps);
+      const Projection back = project(true, ea, chord);
       if (back.distance > alongA) return false;
       onA[size_t(k - 1)] = pose * back.foot;
     }
@@ -978,6 +982,52 @@ struct Analyser {
         drop[i] = j != i && kept[j].sol.gap < c.sol.gap - 1e-3 * eps && relatedPairs(kept[j], c) && gapFallsTo(c, kept[j]);
     }
     eraseFlagged(kept, drop);
+  }
+
+  // A vertex's point contact beside a line or plane contact of related elements, joined to its
+  // region within eps, is part of that region (Def. 3.1: one connected region, one PC). Example 2's
+  // quarter ellipsoid with its planar face fA2 along a generator of the cylinder fB1: the line leaves
+  // the face across the straight edge eA1, which runs 0.02 rad off the generator, and the pole vA1
+  // at eA1's end, 0.26 farther, is 5e-6 from the cylinder, as is all of eA1 between. It read as a
+  // second contact, vA1-P-fB1, beside fA2-L-fB1. Apart by more than eps somewhere between, the
+  // vertex stays a contact of its own.
+  void dropVerticesJoinedToTheirContacts(std::vector<Candidate>& kept) const {
+    std::vector<bool> drop(kept.size(), false);
+    for (size_t i = 0; i < kept.size(); ++i) {
+      const Candidate& c = kept[i];
+      if (c.regionDim != 0 || (c.fa.element().kind != ElementKind::Vertex && c.fb.element().kind != ElementKind::Vertex)) continue;
+      for (size_t j = 0; j < kept.size() && !drop[i]; ++j)
+        drop[i] = j != i && kept[j].regionDim > 0 && relatedPairs(kept[j], c) && joinedToRegion(kept[j], c.points[0]);
+    }
+    eraseFlagged(kept, drop);
+  }
+
+  // The chord from the point of k's region nearest q (B frame) to q, put back onto k's element of
+  // A, stays within eps of k's element of B.
+  bool joinedToRegion(const Candidate& k, const Vec3& q) const {
+    std::array<Vec3, kChordSteps - 1> onA;
+    if (!chordBackOn(k.fa.element(), nearestOfRegion(k, q), q, onA)) return false;
+    for (const Vec3& p : onA)
+      if (project(false, k.fb.element(), p).distance > eps) return false;
+    return true;
+  }
+
+  // The point of a line region (its segment) or plane region (its polygon's boundary) nearest q.
+  static Vec3 nearestOfRegion(const Candidate& r, const Vec3& q) {
+    auto onSegment = [&](const Vec3& a, const Vec3& b) {
+      const double len2 = (b - a).squaredNorm();
+      const double t = len2 > 0 ? std::clamp((q - a).dot(b - a) / len2, 0.0, 1.0) : 0.0;
+      return Vec3(a + t * (b - a));
+    };
+    const std::vector<Vec3>& p = r.points;
+    if (p.size() == 1) return p[0];
+    Vec3 best = onSegment(p[0], p[1]);
+    const size_t sides = p.size() == 2 ? 1 : p.size();
+    for (size_t s = 1; s < sides; ++s) {
+      const Vec3 x = onSegment(p[s], p[(s + 1) % p.size()]);
+      if ((x - q).squaredNorm() < (best - q).squaredNorm()) best = x;
+    }
+    return best;
   }
 
   static void eraseFlagged(std::vector<Candidate>& kept, const std::vector<bool>& drop) {
@@ -1136,6 +1186,7 @@ struct Analyser {
     }
     dropRuledOutBesideTheirContacts(kept);
     dropSaddlesBesideTheirContacts(kept);
+    dropVerticesJoinedToTheirContacts(kept);
     for (const Candidate& c : kept) {
       ContactRegion r;
       r.pc = {c.fa.element(), c.fb.element(), c.type};

@@ -471,6 +471,20 @@ TEST(Analyse, AStraightEdgeBesideItsVertexOnAConcaveFaceIsTheVertexContact) {
   EXPECT_TRUE(possibleContactFormation(r.an.cf, r.scene.a, r.scene.b));
 }
 
+// Example 2's planar face fA2 along a generator of the cylinder wall fB1 (a 10^5 audit's pose,
+// seventeenth session): the line leaves the face across its straight edge eA1, 0.02 rad off the
+// generator, and the pole vA1 at eA1's end, 0.26 farther on, is 5e-6 from the wall, as is all of eA1
+// between. One region, the face's line contact; it read {(fA2-L-fB1,1),(vA1-P-fB1,1)}, a CF no
+// motion of the generator reaches.
+TEST(Analyse, AVertexJoinedWithinEpsToItsFacesLineContactIsPartOfIt) {
+  const Reading r = readAt("example2", "2.9961553206660057 -0.15875015868163778 -2.3212533288711246 "
+                                       "-0.020805951404219619 0.00039001543927410419 -0.037485014465955188");
+  ASSERT_FALSE(r.an.penetration);
+  EXPECT_EQ(r.cf, "{(fA2-L-fB1,1)}");
+  ASSERT_EQ(r.an.regions.size(), 1u);
+  EXPECT_GT((r.an.regions[0].points.front() - r.an.regions[0].points.back()).norm(), 2.5);  // z from -0.08 to -3
+}
+
 // What analyse() reads is a CF some configuration can hold: random first contacts of every
 // example and of the peg in its hole (the audit's sampling, with its compliant perturbations) read
 // no PC that App. A rules out. (Example 2's straight edge beside its vertex on the bowl did, once
