@@ -3,6 +3,7 @@
 #include "contact/appendix_a.h"
 #include "contact/realise.h"
 
+#include <algorithm>
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
@@ -225,6 +226,7 @@ MainWindow::~MainWindow() {
   runner_->cancel();
   runner_->waitForFinished();
   stepSizeDock_->clear();  // a running measurement uses doc_'s model: wait before doc_ goes
+  seedsDock_->cancelFinding();  // and so does a seed search
 }
 
 void MainWindow::createActions() {
@@ -409,6 +411,12 @@ void MainWindow::connectViews() {
   connect(seedsDock_, &SeedsDock::addShownStateRequested, this, &MainWindow::addShownStateAsSeed);
   connect(seedsDock_, &SeedsDock::addTypedCfRequested, this, &MainWindow::addTypedSeed);
   connect(seedsDock_, &SeedsDock::removeRequested, this, &MainWindow::removeSeed);
+  connect(seedsDock_, &SeedsDock::findSeedsRequested, this, [this] {
+    if (!doc_) return;
+    statusBar()->showMessage(tr("Finding seeds: sampling contacts and settling them\u2026"));
+    seedsDock_->findSeeds(doc_->model(), 4);
+  });
+  connect(seedsDock_, &SeedsDock::seedsFound, this, &MainWindow::addFoundSeeds);
   connect(stepSizeDock_, &StepSizeDock::measureRequested, this, &MainWindow::measureStepSizes);
   connect(stepSizeDock_, &StepSizeDock::applyRequested, this, &MainWindow::applyMeasuredSteps);
   connect(runner_, &GenerationRunner::progressed, this, &MainWindow::onGenerationProgress);
@@ -616,6 +624,7 @@ void MainWindow::setDocument(std::shared_ptr<SceneDocument> doc, std::vector<See
   runner_->cancel();
   runner_->waitForFinished();
   stepSizeDock_->clear();  // waits for a measurement on the old document's model
+  seedsDock_->cancelFinding();  // and for a seed search, whose seeds were the old document's
   doc_ = std::move(doc);
   seeds_ = std::move(seeds);
   parameters_ = doc_->generationParameters();
@@ -982,6 +991,29 @@ void MainWindow::addShownStateAsSeed() {
     return;
   }
   pushSeedInsert(realiseSeed(*doc_, SeedState{a.cf, stateView_->currentPose()}));
+}
+
+// Found seeds hold their CF at their poses (settled configurations), so they are kept as they are:
+// realise might leave a thin CF's region. Seeds already in the list (by CF) are not added again;
+// the new ones are one undo step.
+void MainWindow::addFoundSeeds(const std::vector<SampledCF>& found) {
+  if (!doc_) return;
+  std::vector<SeedEntry> fresh;
+  for (const SampledCF& f : found) {
+    const bool known = std::any_of(seeds_.begin(), seeds_.end(), [&](const SeedEntry& e) { return e.seed.cf == f.cf; });
+    if (known) continue;
+    SeedEntry e{SeedState{f.cf, f.pose, true}, {}};
+    e.realised.ok = true;
+    e.realised.pose = f.pose;
+    e.realised.analysis = analyse(doc_->model(), f.pose);
+    fresh.push_back(std::move(e));
+  }
+  if (!fresh.empty()) {
+    undoStack_->beginMacro(tr("Find seeds"));
+    for (SeedEntry& e : fresh) pushSeedInsert(std::move(e));
+    undoStack_->endMacro();
+  }
+  statusBar()->showMessage(tr("Found %1 seeds by sampling and settling, %2 of them new").arg(found.size()).arg(fresh.size()), 10000);
 }
 
 void MainWindow::pushSeedInsert(SeedEntry entry) {

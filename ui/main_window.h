@@ -11,6 +11,7 @@
 
 #include "autosave.h"
 #include "generation_runner.h"
+#include "graph/audit.h"
 #include "project_io.h"
 #include "review_marks.h"
 #include "scene_document.h"
@@ -185,6 +186,7 @@ class MainWindow : public QMainWindow {
   void showInitialState();
   void refreshSeeds();
   void addShownStateAsSeed();
+  void addFoundSeeds(const std::vector<SampledCF>& found);
   void addTypedSeed(const QString& cfText);
   void removeSeed(int index);
 

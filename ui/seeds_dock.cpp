@@ -5,6 +5,7 @@
 #include <QListWidget>
 #include <QPushButton>
 #include <QVBoxLayout>
+#include <QtConcurrent/QtConcurrentRun>
 
 #include "cf_labels.h"
 
@@ -21,14 +22,18 @@ QString seedLine(int index, const SeedEntry& e, const SceneDocument& doc) {
 
 SeedsDock::SeedsDock(QWidget* parent)
     : QDockWidget(tr("Seeds"), parent), list_(new QListWidget), addShown_(new QPushButton(tr("Add shown state"))),
-      addTyped_(new QPushButton(tr("Add CF\u2026"))), remove_(new QPushButton(tr("Remove"))) {
+      addTyped_(new QPushButton(tr("Add CF\u2026"))), remove_(new QPushButton(tr("Remove"))),
+      find_(new QPushButton(tr("Find seeds"))) {
   setObjectName(QStringLiteral("SeedsDock"));
   addShown_->setToolTip(tr("Add the state shown in the 3D view (its CF and pose) as a seed"));
   addTyped_->setToolTip(tr("Type a contact formation, e.g. {(fA0-P-fB0,1)}; it is realised from the shown pose"));
+  find_->setToolTip(tr("Sample random contacts and settle each into a locally most constrained CF "
+                       "(A moved in contact until no further contact joins); adds the most constrained as seeds"));
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(addShown_);
   buttons->addWidget(addTyped_);
   buttons->addWidget(remove_);
+  buttons->addWidget(find_);
   auto* content = new QWidget;
   auto* layout = new QVBoxLayout(content);
   layout->setContentsMargins(2, 2, 2, 2);
@@ -41,6 +46,25 @@ SeedsDock::SeedsDock(QWidget* parent)
   connect(remove_, &QPushButton::clicked, this, [this] {
     if (list_->currentRow() >= 0) Q_EMIT removeRequested(list_->currentRow());
   });
+  connect(find_, &QPushButton::clicked, this, &SeedsDock::findSeedsRequested);
+  connect(&finder_, &QFutureWatcher<std::vector<SampledCF>>::finished, this, [this] {
+    find_->setEnabled(true);
+    find_->setText(tr("Find seeds"));
+    if (searchEpoch_ == epoch_) Q_EMIT seedsFound(finder_.result());
+  });
+}
+
+void SeedsDock::findSeeds(const ContactModel& model, int count) {
+  if (finder_.isRunning()) return;
+  find_->setEnabled(false);
+  find_->setText(tr("Finding\u2026"));
+  searchEpoch_ = epoch_;
+  finder_.setFuture(QtConcurrent::run([&model, count] { return automaticSeeds(model, count, 1); }));
+}
+
+void SeedsDock::cancelFinding() {
+  ++epoch_;
+  finder_.waitForFinished();
 }
 
 void SeedsDock::setSeeds(const std::vector<SeedEntry>& seeds, const SceneDocument* doc) {

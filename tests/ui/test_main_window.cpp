@@ -148,6 +148,7 @@ class MainWindowTests : public QObject {
   void handCheckMarksColourCountFilterAndPersist();
   void unreadableSidecarIsReportedAndNotOverwritten();
   void undoRedoSeedEdits();
+  void findSeedsAddsSettledSeedsAsOneUndoStep();
   void undoRedoReviewMarks();
   void exportsGraphViewAsSvgAndPng();
   void exportsGraphAsJsonGraphMLAndDot();
@@ -880,6 +881,31 @@ void MainWindowTests::undoRedoSeedEdits() {
   QVERIFY(window_->undoStack()->canRedo());
   QVERIFY(window_->openScene(samplePath(QStringLiteral("sphere_on_slab"))));  // another document: no history
   QVERIFY(!window_->undoStack()->canUndo() && !window_->undoStack()->canRedo());
+}
+
+// Seeds > Find seeds: a worker samples and settles contacts; the sphere in the V-groove settles on
+// both walls (the scene's own seed, not added twice) and on the two walls' end edges past the
+// groove's end, added at a pose where its CF holds; one undo removes what was found.
+void MainWindowTests::findSeedsAddsSettledSeedsAsOneUndoStep() {
+  QVERIFY(window_->openScene(samplePath(QStringLiteral("sphere_in_vgroove"))));
+  window_->activateWindow();
+  QVERIFY(QTest::qWaitForWindowActive(window_.get()));
+  SeedsDock* dock = window_->seedsDock();
+  QCOMPARE(dock->seedCount(), 1);
+  QTest::mouseClick(buttonNamed(dock, QStringLiteral("Find seeds")), Qt::LeftButton);
+  QVERIFY(dock->isFinding());
+  QTRY_VERIFY_WITH_TIMEOUT(!dock->isFinding() && dock->seedCount() > 1, 120000);
+  QStringList cfs;
+  for (const SeedEntry& e : window_->seeds()) {
+    cfs << QString::fromStdString(window_->document()->cfText(e.seed.cf));
+    QVERIFY(e.realised.ok);
+    QCOMPARE(analyse(window_->document()->model(), e.realised.pose).cf, e.seed.cf);
+  }
+  QCOMPARE(cfs.count(QStringLiteral("{(fA0-P-fB0,1),(fA0-P-fB1,1)}")), 1);
+  QVERIFY2(cfs.contains(QStringLiteral("{(fA0-P-eB1,1),(fA0-P-eB4,1)}")), qPrintable(cfs.join(' ')));
+  QCOMPARE(window_->undoStack()->undoText(), QStringLiteral("Find seeds"));
+  pressUndo(window_.get());
+  QCOMPARE(dock->seedCount(), 1);
 }
 
 void MainWindowTests::undoRedoReviewMarks() {
