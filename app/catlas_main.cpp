@@ -64,8 +64,10 @@ constexpr const char* kUsage =
     "                            --hypothesis-log: one tab-separated line per tested hypothesis (its\n"
     "                            states, feasible, search, the arc's node, analyse calls, seconds, why not)\n"
     "  verify SCENE graph.json   re-analyse every state, replay every arc (exit 1 on any failure)\n"
-    "  audit SCENE graph.json [--samples N] [--seed S]\n"
-    "                            random contact configurations: list every CF the graph lacks\n";
+    "  audit SCENE graph.json [--samples N] [--seed S] [--settle K]\n"
+    "                            random contact configurations: list every CF the graph lacks;\n"
+    "                            then each CF seen settled K times (default 2; 0: off) into more\n"
+    "                            constrained contacts, every configuration on the way counted\n";
 
 int usage(const std::string& why) {
   std::cerr << "catlas: " << why << "\n" << kUsage;
@@ -489,12 +491,14 @@ int verifyCommand(std::vector<std::string> args) {
 int auditCommand(std::vector<std::string> args) {
   const int samples = countOption(args, "--samples", 1000, 1);
   const unsigned seed = unsigned(countOption(args, "--seed", 1, 0));
+  const int settles = countOption(args, "--settle", 2, 0);
   if (args.size() != 2) return usage("audit needs SCENE and graph.json");
   const catlas::Scene s = catlas::loadSceneFile(args[0]);
   const catlas::ContactGraph g = catlas::loadGraphFile(args[1], s.a, s.b);
   const catlas::ContactModel model(s.a, s.b, g.parameters.tolerance);
-  const catlas::AuditReport r = catlas::auditGraph(model, g, samples, seed);
-  std::cout << r.samples << " contact configurations, " << r.distinct.size() << " distinct CFs, " << r.missing.size()
+  const catlas::AuditReport r = catlas::auditGraph(model, g, samples, seed, nullptr, 0, settles);
+  std::cout << r.samples << " contact configurations, " << r.settled << " settles from the CFs they show, " << r.distinct.size()
+            << " distinct CFs, " << r.missing.size()
             << " missing from the graph\n";
   for (const auto& mcf : r.missing) {
     std::cout << "MISSING " << mcf.cf.text(s.a, s.b) << " (seen " << mcf.count << "x) at pose " << poseDigits(mcf.pose) << "\n";

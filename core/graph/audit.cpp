@@ -108,23 +108,18 @@ void perturb(const ContactModel& m, const Pose& pose, const Analysis& an, std::m
   }
 }
 
-// `samples` first-contact configurations, each followed by `perturbations` compliant perturbations.
-// Sample i draws from its own generator, seeded by (seed, i), so the samples can run on every core in
-// any order: the counts and the pose kept per CF (the lowest sample's) do not depend on the threads.
-std::vector<SampledCF> sampleContacts(const ContactModel& m, int samples, unsigned seed, int perturbations,
-                                      const std::atomic<bool>* cancel, int wantedThreads, int* taken = nullptr) {
-  std::atomic<int> next{0}, done{0};
-  const int threads = std::min(m.usableThreads(wantedThreads), std::max(1, samples));
+// Runs task(i, seen) for i in [0, n) on `threads` threads (stopping early on cancel) and merges what
+// they saw: per CF the counts summed and the pose of the lowest-numbered task that saw it, so the
+// result does not depend on the threads. *done: the tasks run.
+SeenMap forEachTask(int n, int threads, const std::atomic<bool>* cancel, const std::function<void(int, SeenMap&)>& task,
+                    int* done = nullptr) {
+  std::atomic<int> next{0}, finished{0};
+  threads = std::min(threads, std::max(1, n));
   std::vector<SeenMap> perThread(static_cast<size_t>(threads));
   auto work = [&](SeenMap& seen) {
-    for (int i = next++; i < samples && !(cancel && cancel->load()); i = next++) {
-      std::seed_seq seq{seed, unsigned(i)};
-      std::mt19937 rng(seq);
-      const Pose p = randomFirstContact(m, rng);
-      const Analysis an = analyse(m, p);
-      collect(seen, an, p, i);
-      if (!an.penetration && !an.cf.empty()) perturb(m, p, an, rng, perturbations, i, seen);
-      ++done;
+    for (int i = next++; i < n && !(cancel && cancel->load()); i = next++) {
+      task(i, seen);
+      ++finished;
     }
   };
   std::vector<std::thread> pool;
@@ -140,18 +135,69 @@ std::vector<SampledCF> sampleContacts(const ContactModel& m, int samples, unsign
       if (s.firstSample < a.firstSample) a.cf.pose = s.cf.pose, a.firstSample = s.firstSample;
       a.cf.count += s.cf.count;
     }
-  if (taken) *taken = done.load();
+  if (done) *done = finished.load();
+  return all;
+}
+
+std::vector<SampledCF> inCFOrder(const SeenMap& seen) {
   std::vector<SampledCF> out;
-  for (auto& [cf, s] : all) out.push_back(s.cf);
-  return out;  // in CF order
+  for (const auto& [cf, s] : seen) out.push_back(s.cf);
+  return out;
+}
+
+// `samples` first-contact configurations, each followed by `perturbations` compliant perturbations.
+// Sample i draws from its own generator, seeded by (seed, i), so the samples can run on every core in
+// any order: the counts and the pose kept per CF (the lowest sample's) do not depend on the threads.
+SeenMap sampleContactMap(const ContactModel& m, int samples, unsigned seed, int perturbations, const std::atomic<bool>* cancel,
+                         int wantedThreads, int* taken = nullptr) {
+  auto sample = [&](int i, SeenMap& seen) {
+    std::seed_seq seq{seed, unsigned(i)};
+    std::mt19937 rng(seq);
+    const Pose p = randomFirstContact(m, rng);
+    const Analysis an = analyse(m, p);
+    collect(seen, an, p, i);
+    if (!an.penetration && !an.cf.empty()) perturb(m, p, an, rng, perturbations, i, seen);
+  };
+  return forEachTask(samples, m.usableThreads(wantedThreads), cancel, sample, taken);
+}
+
+std::vector<SampledCF> sampleContacts(const ContactModel& m, int samples, unsigned seed, int perturbations,
+                                      const std::atomic<bool>* cancel, int wantedThreads, int* taken = nullptr) {
+  return inCFOrder(sampleContactMap(m, samples, seed, perturbations, cancel, wantedThreads, taken));
+}
+
+// Each CF of `seen` settled `perCF` times from its pose, every configuration on the way added to
+// seen (numbered after the samples, so a sampled pose stays the one kept). Settle (k, j) of the k-th
+// CF draws from a generator seeded by (seed, k, j, a tag).
+int settleEach(const ContactModel& m, SeenMap& seen, int perCF, unsigned seed, long firstNumber, const std::atomic<bool>* cancel,
+               int wantedThreads) {
+  const std::vector<SampledCF> starts = inCFOrder(seen);
+  auto task = [&](int i, SeenMap& visited) {
+    const size_t k = size_t(i / perCF);
+    const long number = firstNumber + i;
+    std::seed_seq seq{seed, unsigned(k), unsigned(i % perCF), 0xa0d17u};
+    std::mt19937 rng(seq);
+    SettleOptions options;
+    options.visit = [&](const Pose& p, const Analysis& an) { collect(visited, an, p, number); };
+    settle(m, starts[k].pose, analyse(m, starts[k].pose), rng, options);
+  };
+  int done = 0;
+  const SeenMap found = forEachTask(int(starts.size()) * perCF, m.usableThreads(wantedThreads), cancel, task, &done);
+  for (const auto& [cf, s] : found) {
+    auto [it, fresh] = seen.try_emplace(cf, s);
+    if (!fresh) it->second.cf.count += s.cf.count;
+  }
+  return done;
 }
 
 }  // namespace
 
 AuditReport auditGraph(const ContactModel& m, const ContactGraph& g, int samples, unsigned seed, const std::atomic<bool>* cancel,
-                       int threads) {
+                       int threads, int settlesPerCF) {
   AuditReport r;
-  r.distinct = sampleContacts(m, samples, seed, 2, cancel, threads, &r.samples);
+  SeenMap seen = sampleContactMap(m, samples, seed, 2, cancel, threads, &r.samples);
+  if (settlesPerCF > 0) r.settled = settleEach(m, seen, settlesPerCF, seed, samples, cancel, threads);
+  r.distinct = inCFOrder(seen);
   for (const SampledCF& s : r.distinct)
     if (g.findState(s.cf) < 0) r.missing.push_back(s);
   return r;

@@ -33,14 +33,18 @@ struct SampledCF {
 
 struct AuditReport {
   int samples = 0;
+  int settled = 0;  // settles from the sampled CFs' poses
   std::vector<SampledCF> distinct;  // every CF seen
   std::vector<SampledCF> missing;   // those no state of the graph has
 };
 // samples: first-contact configurations; each also takes a few random compliant perturbations. A set
 // cancel flag ends the sampling early (the report then covers the samples taken). The samples run on
 // `threads` threads (0: all cores); the report is the same for any count.
+// settlesPerCF: then every CF seen is settled (graph/settle.h) that many times from its pose, and
+// every configuration on the way counts as seen: thin CFs of several PCs, which first contacts
+// almost never hit, lie on the ways into more constrained contacts.
 AuditReport auditGraph(const ContactModel& m, const ContactGraph& g, int samples, unsigned seed,
-                       const std::atomic<bool>* cancel = nullptr, int threads = 0);
+                       const std::atomic<bool>* cancel = nullptr, int threads = 0, int settlesPerCF = 0);
 
 // Audit-guided completion's seeds for one round: the audit's missing CFs, most often sampled first
 // (ties in CF order), each with a sampled pose where it holds.

@@ -74,6 +74,7 @@ bool followDirection(const ContactModel& m, Pose& pose, Analysis& an, std::mt199
       o = *joined;
     }
     pose = o.pose, an = o.analysis;
+    if (opt.visit) opt.visit(pose, an);
     if (o.outcome == Outcome::Joined) return true;
   }
   return false;

@@ -5,6 +5,7 @@
 // wall, and touching both at once is a set of measure zero among first contacts. Settling finds them:
 // A moves in contact, along random directions of its CF's manifold, until a further contact joins (a
 // CF of fewer degrees of freedom), and again from there, until no direction tried adds one.
+#include <functional>
 #include <random>
 
 #include "contact/analyse.h"
@@ -16,6 +17,8 @@ struct SettleOptions {
   int stepsPerDirection = 40;  // compliant steps along one direction before it counts as failed
   double step = 0.04;          // one step's length: in units of the length scale, and radians
   int totalSteps = 400;        // all steps of one settle together (a bound on its cost)
+  // Called with every contact configuration the settle reaches (the audit collects their CFs).
+  std::function<void(const Pose&, const Analysis&)> visit;
 };
 
 struct Settled {

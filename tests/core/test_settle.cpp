@@ -4,6 +4,8 @@
 // walls' end edges: as constrained, 4 DOF); a cube on one vertex settles flat on a face.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "contact/realise.h"
 #include "graph/audit.h"
 #include "graph/settle.h"
@@ -75,6 +77,33 @@ TEST(Settle, AutomaticSeedsOfASphereInAVGrooveAreTwoContactCFs) {
     const Analysis an = analyse(model, seed.pose);
     EXPECT_FALSE(an.penetration);
     EXPECT_EQ(an.cf, seed.cf);
+  }
+}
+
+// audit --settle: first contacts almost never touch both walls of the groove at once; settling the
+// CFs they show reaches it, and every configuration on the way counts as seen.
+TEST(Settle, AnAuditThatSettlesSeesTheSphereOnBothWalls) {
+  const Scene s = test::loadSample("sphere_in_vgroove");
+  const ContactModel model(s.a, s.b, s.tolerance);
+  const ContactFormation bothWalls = parseContactFormation("{(fA0-P-fB0,1),(fA0-P-fB1,1)}", s.a, s.b);
+  auto sees = [&](const AuditReport& r) {
+    return std::any_of(r.distinct.begin(), r.distinct.end(), [&](const SampledCF& c) { return c.cf == bothWalls; });
+  };
+  const AuditReport plain = auditGraph(model, ContactGraph{}, 40, 1, nullptr, 1);
+  EXPECT_EQ(plain.settled, 0);
+  EXPECT_FALSE(sees(plain));
+  const AuditReport settled = auditGraph(model, ContactGraph{}, 40, 1, nullptr, 2, 1);
+  EXPECT_EQ(settled.settled, int(plain.distinct.size()));  // one settle per CF the samples showed
+  EXPECT_TRUE(sees(settled));
+  EXPECT_EQ(settled.missing.size(), settled.distinct.size());  // the empty graph lacks them all
+  for (const SampledCF& c : settled.distinct) EXPECT_EQ(analyse(model, c.pose).cf, c.cf) << c.cf.text(s.a, s.b);
+  // The same report on one thread.
+  const AuditReport one = auditGraph(model, ContactGraph{}, 40, 1, nullptr, 1, 1);
+  ASSERT_EQ(one.distinct.size(), settled.distinct.size());
+  for (size_t k = 0; k < one.distinct.size(); ++k) {
+    EXPECT_EQ(one.distinct[k].cf, settled.distinct[k].cf);
+    EXPECT_EQ(one.distinct[k].count, settled.distinct[k].count);
+    EXPECT_TRUE(one.distinct[k].pose.isApprox(settled.distinct[k].pose, 0));
   }
 }
 
