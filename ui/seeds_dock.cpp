@@ -33,12 +33,12 @@ SeedsDock::SeedsDock(QWidget* parent)
   buttons->addWidget(addShown_);
   buttons->addWidget(addTyped_);
   buttons->addWidget(remove_);
-  buttons->addWidget(find_);
   auto* content = new QWidget;
   auto* layout = new QVBoxLayout(content);
   layout->setContentsMargins(2, 2, 2, 2);
   layout->addWidget(list_);
   layout->addLayout(buttons);
+  layout->addWidget(find_);  // a row of its own: the dock stays as narrow as its three edit buttons
   setWidget(content);
   connect(list_, &QListWidget::itemClicked, this, [this] { Q_EMIT seedActivated(list_->currentRow()); });
   connect(addShown_, &QPushButton::clicked, this, &SeedsDock::addShownStateRequested);
