@@ -82,14 +82,26 @@ struct Seen {
 };
 using SeenMap = std::map<ContactFormation, Seen>;
 
-void collect(SeenMap& seen, const Analysis& an, const Pose& pose, long sample) {
+// weight: what the sighting counts for (a settled seed counts as often as its start was sampled).
+void collect(SeenMap& seen, const Analysis& an, const Pose& pose, long sample, int weight = 1) {
   if (an.penetration || an.cf.empty()) return;
   // One thread's samples come in increasing order, so its first sighting is its lowest sample; the
   // merge of the threads' maps keeps the lowest overall.
   auto [it, fresh] = seen.try_emplace(an.cf);
   Seen& s = it->second;
   if (fresh) s.cf.cf = an.cf, s.cf.pose = pose, s.firstSample = sample;
-  ++s.cf.count;
+  s.cf.count += weight;
+}
+
+// part's sightings added to all: counts summed, the pose of the lower-numbered sighting kept.
+void mergeInto(SeenMap& all, const SeenMap& part) {
+  for (const auto& [cf, s] : part) {
+    auto [it, fresh] = all.try_emplace(cf, s);
+    if (fresh) continue;
+    Seen& a = it->second;
+    if (s.firstSample < a.firstSample) a.cf.pose = s.cf.pose, a.firstSample = s.firstSample;
+    a.cf.count += s.cf.count;
+  }
 }
 
 // From a contact pose: random small motions kept compliant with its CF, and random pushes that may
@@ -127,14 +139,7 @@ SeenMap forEachTask(int n, int threads, const std::atomic<bool>* cancel, const s
   work(perThread[0]);
   for (std::thread& t : pool) t.join();
   SeenMap all;
-  for (const SeenMap& part : perThread)
-    for (const auto& [cf, s] : part) {
-      auto [it, fresh] = all.try_emplace(cf, s);
-      if (fresh) continue;
-      Seen& a = it->second;
-      if (s.firstSample < a.firstSample) a.cf.pose = s.cf.pose, a.firstSample = s.firstSample;
-      a.cf.count += s.cf.count;
-    }
+  for (const SeenMap& part : perThread) mergeInto(all, part);
   if (done) *done = finished.load();
   return all;
 }
@@ -182,11 +187,7 @@ int settleEach(const ContactModel& m, SeenMap& seen, int perCF, unsigned seed, l
     settle(m, starts[k].pose, analyse(m, starts[k].pose), rng, options);
   };
   int done = 0;
-  const SeenMap found = forEachTask(int(starts.size()) * perCF, m.usableThreads(wantedThreads), cancel, task, &done);
-  for (const auto& [cf, s] : found) {
-    auto [it, fresh] = seen.try_emplace(cf, s);
-    if (!fresh) it->second.cf.count += s.cf.count;
-  }
+  mergeInto(seen, forEachTask(int(starts.size()) * perCF, m.usableThreads(wantedThreads), cancel, task, &done));
   return done;
 }
 
@@ -211,32 +212,18 @@ std::vector<SampledCF> completionSeeds(const ContactModel& m, const ContactGraph
 }
 
 std::vector<SampledCF> automaticSeeds(const ContactModel& m, int count, unsigned seed, int samples) {
-  const std::vector<SampledCF> sampled = sampleContacts(m, samples, seed, 4, nullptr, 0);
+  const std::vector<SampledCF> starts = sampleContacts(m, samples, seed, 4, nullptr, 0);
   // Each sampled CF settled from its pose (graph/settle.h), on every core; settle i draws from its
-  // own generator, so the result does not depend on the threads.
-  std::vector<SampledCF> settled(sampled.size());
-  std::atomic<size_t> next{0};
-  auto work = [&] {
-    for (size_t i = next++; i < sampled.size(); i = next++) {
-      std::seed_seq seq{seed, unsigned(i), 0x5e771eu};
-      std::mt19937 rng(seq);
-      const Settled s = settle(m, sampled[i].pose, analyse(m, sampled[i].pose), rng);
-      settled[i] = {s.analysis.cf, s.pose, sampled[i].count};
-    }
+  // own generator. One seed per settled CF, at the pose of the lowest-numbered start that settled
+  // into it, counted as often as those starts were sampled.
+  auto task = [&](int i, SeenMap& settledInto) {
+    std::seed_seq seq{seed, unsigned(i), 0x5e771eu};
+    std::mt19937 rng(seq);
+    const Settled s = settle(m, starts[size_t(i)].pose, analyse(m, starts[size_t(i)].pose), rng);
+    collect(settledInto, s.analysis, s.pose, i, starts[size_t(i)].count);
   };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < m.usableThreads(0); ++t) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
-  // One seed per CF (the pose of the first sampled CF that settled into it), most constrained first,
-  // then most often reached.
-  std::map<ContactFormation, SampledCF> byCF;
-  for (const SampledCF& s : settled) {
-    auto [it, fresh] = byCF.try_emplace(s.cf, s);
-    if (!fresh) it->second.count += s.count;
-  }
-  std::vector<SampledCF> all;
-  for (auto& [cf, s] : byCF) all.push_back(s);
+  std::vector<SampledCF> all = inCFOrder(forEachTask(int(starts.size()), m.usableThreads(0), nullptr, task));
+  // Most constrained first, then most often reached.
   std::stable_sort(all.begin(), all.end(), [&](const SampledCF& x, const SampledCF& y) {
     if (moreConstrained(m, x.cf, y.cf) != moreConstrained(m, y.cf, x.cf)) return moreConstrained(m, x.cf, y.cf);
     return x.count > y.count;
