@@ -87,6 +87,8 @@ Settled settle(const ContactModel& m, const Pose& pose, const Analysis& an, std:
   Pose p = pose;
   Analysis cur = an;
   int failures = 0, steps = 0;
+  // Ends: a failed direction counts, and each join is to a strictly more constrained CF, of which
+  // there are finitely many (DOF down to 0, PCs bounded by the element pairs).
   while (failures < options.directions && steps < options.totalSteps) {
     if (followDirection(m, p, cur, rng, options, steps)) failures = 0;
     else ++failures;
