@@ -43,14 +43,15 @@ constexpr const char* kUsage =
     "                            a pose where exactly that contact formation holds\n"
     "  generate SCENE [--seed \"CF [at tx ty tz rx ry rz]\"]... [--out graph.json] [--graphml F] [--dot F]\n"
     "           [--angular-step X] [--parametric-step X] [--M m] [--N n] [--threads t] [--auto-seeds K]\n"
-    "           [--complete SAMPLES] [--complete-rounds R] [--time-limit SECONDS]\n"
+    "           [--complete SAMPLES] [--complete-rounds R] [--complete-settle K] [--time-limit SECONDS]\n"
     "           [--multi-change-motions] [--met-contacts] [--resume PARTIAL.json [--drop-stale]]\n"
     "           [--join-budget CALLS] [--hypothesis-log FILE.tsv] [--verbose]\n"
     "                            grow the contact state graph from the seeds (Alg. 1), merged; a\n"
     "                            seed's pose (as audit prints it) is kept where its CF holds, else\n"
     "                            realise starts there;\n"
     "                            --complete: then seed every CF that SAMPLES random contacts find\n"
-    "                            missing, up to R rounds (default 3); --multi-change-motions: search\n"
+    "                            missing (each sampled CF settled K times, default 2, as audit does),\n"
+    "                            up to R rounds (default 3); --multi-change-motions: search\n"
     "                            finite motions for changes of several PCs at once too; --met-contacts:\n"
     "                            a contact a keep motion runs into (CF_i and a new PC) becomes a state;\n"
     "                            --resume: go on with a partial graph (a time-limited run's; its\n"
@@ -278,6 +279,7 @@ catlas::GenerationParameters parametersFor(const catlas::Scene& s, std::vector<s
   p.threads = countOption(args, "--threads", 0, 0);
   p.completionSamples = countOption(args, "--complete", 0, 0);
   p.completionRounds = countOption(args, "--complete-rounds", p.completionRounds, 1);
+  p.completionSettles = countOption(args, "--complete-settle", 2, 0);  // as catlas audit's --settle
   p.multiChangeMotions = hasFlag(args, "--multi-change-motions");
   p.metContacts = hasFlag(args, "--met-contacts");
   p.joinBudget = countOption(args, "--join-budget", p.joinBudget, 0);
@@ -296,6 +298,7 @@ catlas::GenerationParameters resumedParameters(const catlas::ContactGraph& parti
   p.threads = countOption(args, "--threads", 0, 0);
   p.completionSamples = countOption(args, "--complete", p.completionSamples, 0);
   p.completionRounds = countOption(args, "--complete-rounds", p.completionRounds, 1);
+  p.completionSettles = countOption(args, "--complete-settle", p.completionSettles, 0);
   p.joinBudget = countOption(args, "--join-budget", p.joinBudget, 0);
   return p;
 }

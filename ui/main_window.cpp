@@ -1062,6 +1062,7 @@ bool MainWindow::startGeneration(int completionSamples) {
   }
   GenerationParameters run = parameters_;
   run.completionSamples = std::max(0, completionSamples);
+  if (completionSamples > 0) run.completionSettles = 2;  // as the CLI's --complete
   if (!runner_->start(doc_, generatorSeeds(seeds_), run)) return false;
   graph_.reset();
   refreshPlanStates();

@@ -205,8 +205,8 @@ AuditReport auditGraph(const ContactModel& m, const ContactGraph& g, int samples
 }
 
 std::vector<SampledCF> completionSeeds(const ContactModel& m, const ContactGraph& g, int samples, unsigned seed,
-                                       const std::atomic<bool>* cancel) {
-  std::vector<SampledCF> out = auditGraph(m, g, samples, seed, cancel).missing;
+                                       const std::atomic<bool>* cancel, int settlesPerCF) {
+  std::vector<SampledCF> out = auditGraph(m, g, samples, seed, cancel, 0, settlesPerCF).missing;
   std::stable_sort(out.begin(), out.end(), [](const SampledCF& x, const SampledCF& y) { return x.count > y.count; });
   return out;
 }

@@ -49,7 +49,7 @@ AuditReport auditGraph(const ContactModel& m, const ContactGraph& g, int samples
 // Audit-guided completion's seeds for one round: the audit's missing CFs, most often sampled first
 // (ties in CF order), each with a sampled pose where it holds.
 std::vector<SampledCF> completionSeeds(const ContactModel& m, const ContactGraph& g, int samples, unsigned seed,
-                                       const std::atomic<bool>* cancel = nullptr);
+                                       const std::atomic<bool>* cancel = nullptr, int settlesPerCF = 0);
 
 // Seeds found by sampling (--auto-seeds): every CF that `samples` first contacts (and perturbations)
 // see, settled into a local maximum of constraint (graph/settle.h); the `count` most constrained of

@@ -50,6 +50,10 @@ struct GenerationParameters {
   // graph lacks becomes a seed at its sampled pose. 0 samples: off (the paper's LN graph alone).
   int completionSamples = 0;
   int completionRounds = 3;
+  // And each round's sampled CFs settled that many times each, every configuration on the way
+  // counted (audit --settle): thin CFs of several PCs lie there. 0: first contacts only (the
+  // graphs written before settling).
+  int completionSettles = 0;
   // Changes of several PCs at once from a state with >= 2 DOF: also search finite keep motions
   // (TransitionSettings::multiChangeMotions; off: at C_i and by pivot rotations only).
   bool multiChangeMotions = false;

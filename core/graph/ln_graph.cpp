@@ -235,7 +235,8 @@ struct Generation {
       if (round == resumeRound) g.notes.push_back("completion resumed at round " + std::to_string(round));
       report("completion round " + std::to_string(round) + ": sampling " + std::to_string(params.completionSamples) +
              " contact configurations");
-      const std::vector<SampledCF> missing = completionSeeds(m, g, params.completionSamples, unsigned(1000 + round), settings.cancel);
+      const std::vector<SampledCF> missing = completionSeeds(m, g, params.completionSamples, unsigned(1000 + round), settings.cancel,
+                                                            params.completionSettles);
       if (cancelled()) return;  // an interrupted sampling proves nothing
       if (!missing.empty()) g.stats.completionRound = round;
       std::string added;

@@ -46,6 +46,7 @@ nlohmann::json graphToJson(const ContactGraph& g, const std::string& sceneName, 
                            {"face_parametric_steps", p.faceParametric}, {"face_angular_steps", p.faceAngular},
                            {"tolerance", p.tolerance}, {"M", p.M}, {"N", p.N}, {"threads", p.threads},
                            {"completion_samples", p.completionSamples}, {"completion_rounds", p.completionRounds},
+                           {"completion_settles", p.completionSettles},
                            {"multi_change_motions", p.multiChangeMotions}, {"met_contacts", p.metContacts},
                            {"join_budget", p.joinBudget}};
   nlohmann::json states = nlohmann::json::array();
@@ -99,6 +100,7 @@ ContactGraph graphFromJson(const nlohmann::json& j, const Object& a, const Objec
   g.parameters.N = params.value("N", g.parameters.N);
   g.parameters.completionSamples = params.value("completion_samples", g.parameters.completionSamples);
   g.parameters.completionRounds = params.value("completion_rounds", g.parameters.completionRounds);
+  g.parameters.completionSettles = params.value("completion_settles", 0);
   g.parameters.multiChangeMotions = params.value("multi_change_motions", g.parameters.multiChangeMotions);
   g.parameters.metContacts = params.value("met_contacts", g.parameters.metContacts);
   g.parameters.joinBudget = params.value("join_budget", g.parameters.joinBudget);

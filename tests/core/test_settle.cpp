@@ -8,6 +8,7 @@
 
 #include "contact/realise.h"
 #include "graph/audit.h"
+#include "graph/generator.h"
 #include "graph/settle.h"
 #include "test_helpers.h"
 
@@ -105,6 +106,23 @@ TEST(Settle, AnAuditThatSettlesSeesTheSphereOnBothWalls) {
     EXPECT_EQ(one.distinct[k].count, settled.distinct[k].count);
     EXPECT_TRUE(one.distinct[k].pose.isApprox(settled.distinct[k].pose, 0));
   }
+}
+
+// generate --complete with settling: grown from the sphere on one wall alone, Alg. 1 never adds the
+// second wall; one completion round whose sampled CFs are settled seeds it, and the graph has it.
+TEST(Settle, CompletionThatSettlesSeedsTheSphereOnBothWalls) {
+  const Scene s = test::loadSample("sphere_in_vgroove");
+  const ContactModel model(s.a, s.b, s.tolerance);
+  const std::vector<SeedState> oneWall{{parseContactFormation("{(fA0-P-fB0,1)}", s.a, s.b), sphereOnOneWall()}};
+  GenerationParameters params;
+  params.threads = 2;
+  params.completionSamples = 40;
+  params.completionRounds = 1;
+  params.completionSettles = 1;
+  const ContactGraph g = generateGraph(model, oneWall, params);
+  EXPECT_GE(g.findState(parseContactFormation("{(fA0-P-fB0,1),(fA0-P-fB1,1)}", s.a, s.b)), 0);
+  const VerifyReport v = verifyGraph(model, g);
+  EXPECT_TRUE(v.failures.empty()) << v.failures.front();
 }
 
 }  // namespace
