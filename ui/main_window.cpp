@@ -993,20 +993,16 @@ void MainWindow::addShownStateAsSeed() {
   pushSeedInsert(realiseSeed(*doc_, SeedState{a.cf, stateView_->currentPose()}));
 }
 
-// Found seeds hold their CF at their poses (settled configurations), so they are kept as they are:
-// realise might leave a thin CF's region. Seeds already in the list (by CF) are not added again;
-// the new ones are one undo step.
+// Found seeds hold their CF at their poses (settled configurations) and are kept there (sampled
+// seeds, realiseSeed). Seeds already in the list (by CF) are not added again; the new ones are one
+// undo step.
 void MainWindow::addFoundSeeds(const std::vector<SampledCF>& found) {
   if (!doc_) return;
   std::vector<SeedEntry> fresh;
   for (const SampledCF& f : found) {
     const bool known = std::any_of(seeds_.begin(), seeds_.end(), [&](const SeedEntry& e) { return e.seed.cf == f.cf; });
     if (known) continue;
-    SeedEntry e{SeedState{f.cf, f.pose, true}, {}};
-    e.realised.ok = true;
-    e.realised.pose = f.pose;
-    e.realised.analysis = analyse(doc_->model(), f.pose);
-    fresh.push_back(std::move(e));
+    fresh.push_back(realiseSeed(*doc_, SeedState{f.cf, f.pose, true}));
   }
   if (!fresh.empty()) {
     undoStack_->beginMacro(tr("Find seeds"));

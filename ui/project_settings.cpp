@@ -59,6 +59,7 @@ QByteArray projectSettingsToJson(const std::vector<SeedEntry>& seeds, const Gene
     // The realised pose reproduces the seed without a search; an unrealised seed keeps its start.
     if (e.realised.ok) s.insert(QStringLiteral("pose"), poseArray(e.realised.pose));
     else if (e.seed.pose) s.insert(QStringLiteral("pose"), poseArray(*e.seed.pose));
+    if (e.seed.sampled) s.insert(QStringLiteral("sampled"), true);  // kept at that pose when reopened
     seedArray.append(s);
   }
   const QJsonObject generation{{QStringLiteral("angularStep"), p.angularStep},
@@ -107,6 +108,7 @@ bool projectSettingsFromJson(const QByteArray& json, const QString& file, const 
       }
       seed.pose = poseFromVector(v);
     }
+    seed.sampled = seed.pose && s.value(QStringLiteral("sampled")).toBool(false);
     out.seeds.push_back(std::move(seed));
   }
   GenerationParameters& p = out.parameters;

@@ -885,7 +885,8 @@ void MainWindowTests::undoRedoSeedEdits() {
 
 // Seeds > Find seeds: a worker samples and settles contacts; the sphere in the V-groove settles on
 // both walls (the scene's own seed, not added twice) and on the two walls' end edges past the
-// groove's end, added at a pose where its CF holds; one undo removes what was found.
+// groove's end, added at a pose where its CF holds; one undo removes what was found. A project
+// keeps found seeds at their poses.
 void MainWindowTests::findSeedsAddsSettledSeedsAsOneUndoStep() {
   QVERIFY(window_->openScene(samplePath(QStringLiteral("sphere_in_vgroove"))));
   window_->activateWindow();
@@ -904,8 +905,29 @@ void MainWindowTests::findSeedsAddsSettledSeedsAsOneUndoStep() {
   QCOMPARE(cfs.count(QStringLiteral("{(fA0-P-fB0,1),(fA0-P-fB1,1)}")), 1);
   QVERIFY2(cfs.contains(QStringLiteral("{(fA0-P-eB1,1),(fA0-P-eB4,1)}")), qPrintable(cfs.join(' ')));
   QCOMPARE(window_->undoStack()->undoText(), QStringLiteral("Find seeds"));
+  const std::vector<SeedEntry> found = window_->seeds();
   pressUndo(window_.get());
   QCOMPARE(dock->seedCount(), 1);
+  pressUndo(window_.get(), true);
+  QCOMPARE(dock->seedCount(), int(found.size()));
+  // Saved in a project and reopened, found seeds are where they were found (not realised anew). The
+  // sphere in the corner: a bundle holds its scene's folder, and this scene's files are all there.
+  QVERIFY(window_->openScene(samplePath(QStringLiteral("sphere_in_corner"))));
+  QTest::mouseClick(buttonNamed(dock, QStringLiteral("Find seeds")), Qt::LeftButton);
+  QTRY_VERIFY_WITH_TIMEOUT(!dock->isFinding() && dock->seedCount() > 1, 120000);
+  const std::vector<SeedEntry> inCorner = window_->seeds();
+  window_->setErrorReporting(MainWindow::ErrorReporting::StandardError);  // never wait on a dialog
+  QTemporaryDir dir;
+  const QString bundle = dir.filePath(QStringLiteral("found.catlas"));
+  QVERIFY2(window_->saveBundle(bundle), qPrintable(window_->lastError()));
+  QVERIFY2(window_->openScene(bundle), qPrintable(window_->lastError()));
+  window_->setErrorReporting(MainWindow::ErrorReporting::Dialog);
+  QCOMPARE(window_->seeds().size(), inCorner.size());
+  for (size_t i = 1; i < inCorner.size(); ++i) {
+    QVERIFY(window_->seeds()[i].seed.sampled);
+    QVERIFY(window_->seeds()[i].realised.ok);
+    QVERIFY(window_->seeds()[i].realised.pose.isApprox(inCorner[i].realised.pose, 1e-12));  // to the file's digits
+  }
 }
 
 void MainWindowTests::undoRedoReviewMarks() {
