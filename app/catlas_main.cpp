@@ -279,7 +279,7 @@ catlas::GenerationParameters parametersFor(const catlas::Scene& s, std::vector<s
   p.threads = countOption(args, "--threads", 0, 0);
   p.completionSamples = countOption(args, "--complete", 0, 0);
   p.completionRounds = countOption(args, "--complete-rounds", p.completionRounds, 1);
-  p.completionSettles = countOption(args, "--complete-settle", 2, 0);  // as catlas audit's --settle
+  p.completionSettles = countOption(args, "--complete-settle", catlas::kDefaultSettlesPerCF, 0);  // as audit's --settle
   p.multiChangeMotions = hasFlag(args, "--multi-change-motions");
   p.metContacts = hasFlag(args, "--met-contacts");
   p.joinBudget = countOption(args, "--join-budget", p.joinBudget, 0);
@@ -494,7 +494,7 @@ int verifyCommand(std::vector<std::string> args) {
 int auditCommand(std::vector<std::string> args) {
   const int samples = countOption(args, "--samples", 1000, 1);
   const unsigned seed = unsigned(countOption(args, "--seed", 1, 0));
-  const int settles = countOption(args, "--settle", 2, 0);
+  const int settles = countOption(args, "--settle", catlas::kDefaultSettlesPerCF, 0);
   if (args.size() != 2) return usage("audit needs SCENE and graph.json");
   const catlas::Scene s = catlas::loadSceneFile(args[0]);
   const catlas::ContactGraph g = catlas::loadGraphFile(args[1], s.a, s.b);

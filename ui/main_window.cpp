@@ -1058,7 +1058,7 @@ bool MainWindow::startGeneration(int completionSamples) {
   }
   GenerationParameters run = parameters_;
   run.completionSamples = std::max(0, completionSamples);
-  if (completionSamples > 0) run.completionSettles = 2;  // as the CLI's --complete
+  if (completionSamples > 0) run.completionSettles = kDefaultSettlesPerCF;  // as the CLI's --complete
   if (!runner_->start(doc_, generatorSeeds(seeds_), run)) return false;
   graph_.reset();
   refreshPlanStates();

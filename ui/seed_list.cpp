@@ -4,17 +4,10 @@ namespace catlas::ui {
 
 SeedEntry realiseSeed(const SceneDocument& doc, const SeedState& seed) {
   SeedEntry entry{seed, {}};
-  // A sampled seed (Find seeds) is kept at its pose where its CF holds there: realise might leave a
-  // thin CF's region.
-  if (seed.sampled && seed.pose) {
-    entry.realised.analysis = analyse(doc.model(), *seed.pose);
-    if (!entry.realised.analysis.penetration && entry.realised.analysis.cf == seed.cf) {
-      entry.realised.ok = true;
-      entry.realised.pose = *seed.pose;
-      return entry;
-    }
-  }
-  entry.realised = seed.pose ? realise(doc.model(), seed.cf, *seed.pose) : realiseAnywhere(doc.model(), seed.cf);
+  // A sampled seed (Find seeds) is kept at its pose where its CF holds there, as generate keeps it.
+  if (!seed.pose) entry.realised = realiseAnywhere(doc.model(), seed.cf);
+  else if (seed.sampled) entry.realised = realiseKeepingHeldPose(doc.model(), seed.cf, *seed.pose);
+  else entry.realised = realise(doc.model(), seed.cf, *seed.pose);
   return entry;
 }
 

@@ -180,6 +180,17 @@ double solveConditions(const ContactModel& m, std::vector<PCCondition>& conds, P
   return res;
 }
 
+RealiseResult realiseKeepingHeldPose(const ContactModel& m, const ContactFormation& cf, const Pose& pose) {
+  RealiseResult r;
+  r.analysis = analyse(m, pose);
+  if (!r.analysis.penetration && r.analysis.cf == cf) {
+    r.ok = true;
+    r.pose = pose;
+    return r;
+  }
+  return realise(m, cf, pose);
+}
+
 RealiseResult realise(const ContactModel& m, const ContactFormation& cf, const Pose& start, const RealiseOptions& opt) {
   RealiseResult best;
   best.residual = 1e300;

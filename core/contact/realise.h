@@ -27,6 +27,10 @@ struct RealiseResult {
 
 RealiseResult realise(const ContactModel& model, const ContactFormation& cf, const Pose& start,
                       const RealiseOptions& options = {});
+// A sampled configuration of cf (an audit's or a settle's pose): kept as it is where cf holds there
+// (a thin CF's region may be too thin for realise's least squares to stay in), else realised from it.
+RealiseResult realiseKeepingHeldPose(const ContactModel& model, const ContactFormation& cf, const Pose& pose);
+
 // Without a start: A placed above B in a set of orientations, each tried in turn.
 RealiseResult realiseAnywhere(const ContactModel& model, const ContactFormation& cf, const RealiseOptions& options = {});
 

@@ -43,6 +43,7 @@ struct AuditReport {
 // settlesPerCF: then every CF seen is settled (graph/settle.h) that many times from its pose, and
 // every configuration on the way counts as seen: thin CFs of several PCs, which first contacts
 // almost never hit, lie on the ways into more constrained contacts.
+constexpr int kDefaultSettlesPerCF = 2;  // catlas audit --settle, generate --complete-settle, the GUI's completion
 AuditReport auditGraph(const ContactModel& m, const ContactGraph& g, int samples, unsigned seed,
                        const std::atomic<bool>* cancel = nullptr, int threads = 0, int settlesPerCF = 0);
 

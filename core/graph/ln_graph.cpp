@@ -110,22 +110,9 @@ struct Generation {
     roadmapFailed.clear();
   }
 
-  // A sampled seed's pose as it is when the CF holds there (the CF's region may be too thin for
-  // realise's least squares to stay in), else realise from it.
-  RealiseResult sampledPose(const ContactFormation& cf, const Pose& pose) const {
-    RealiseResult r;
-    r.analysis = analyse(m, pose);
-    if (!r.analysis.penetration && r.analysis.cf == cf) {
-      r.ok = true;
-      r.pose = pose;
-      return r;
-    }
-    return realise(m, cf, pose);
-  }
-
   void addSeed(const SeedState& seed, int index) {
     RealiseResult r = !seed.pose       ? realiseAnywhere(m, seed.cf)
-                      : seed.sampled ? sampledPose(seed.cf, *seed.pose)
+                      : seed.sampled ? realiseKeepingHeldPose(m, seed.cf, *seed.pose)
                                      : realise(m, seed.cf, *seed.pose);
     if (!r.ok) {
       g.notes.push_back("seed " + seed.cf.text(m.a(), m.b()) + " not realised: " + r.message);
