@@ -134,7 +134,7 @@ TEST(BadInput, CountOptionsMustBeWholeNumbersInRange) {
   scene.insert(0, 1, '\'').push_back('\'');
   for (const auto& [option, value] : std::vector<std::pair<std::string, std::string>>{
            {"--complete", "-5"}, {"--complete-rounds", "0"}, {"--complete-rounds", "1.5"}, {"--M", "0"},
-           {"--threads", "-1"}, {"--N", "abc"}}) {
+           {"--threads", "-1"}, {"--N", "abc"}, {"--complete-settle", "-1"}, {"--complete-settle", "0.5"}}) {
     const CliResult r = runCatlas("generate " + scene + " " + option + " " + value);
     EXPECT_EQ(r.exitCode, 2) << option << " " << value << ": " << r.output;
     EXPECT_NE(r.output.find(option + ": '" + value + "'"), std::string::npos) << r.output;
@@ -142,6 +142,9 @@ TEST(BadInput, CountOptionsMustBeWholeNumbersInRange) {
   const CliResult r = runCatlas("audit " + scene + " no_graph.json --samples 0");
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_NE(r.output.find("needs a whole number of at least 1"), std::string::npos) << r.output;
+  const CliResult settle = runCatlas("audit " + scene + " no_graph.json --settle -2");
+  EXPECT_EQ(settle.exitCode, 2);
+  EXPECT_NE(settle.output.find("--settle: '-2'"), std::string::npos) << settle.output;
 }
 
 // generate --resume: the geometry's parameters are the graph file's; giving one anew is refused, and
