@@ -267,6 +267,7 @@ struct Candidate {
   int regionDim = 0;  // 0 point, 1 line, 2 plane
   bool dropped = false;
   bool movedToBounding = false;  // its element pair's solution lay on a bounding element (Def. 3.1)
+  bool alongCurve = false;       // stands for a curve of contact (joinPointsAlongOneCurvedRegion)
 };
 
 // CATLAS_DEBUG_ANALYSE=1 prints every element pair's solution; read once (getenv scans the whole
@@ -1002,6 +1003,88 @@ struct Analyser {
     eraseFlagged(kept, drop);
   }
 
+  // Point contacts of one element pair that lie on one curved region of contact are one PC (Def.
+  // 3.1: one connected region), though the chord between them leaves it: a sphere seated in a round
+  // hole touches its rim all round, a torus lying flat touches the plane along a circle. Their
+  // stationary points of the gap are anywhere on that curve, and the candidate search picked several
+  // (six on the rim, four on the torus: a count of the sampling, not of the geometry). Each group of
+  // one pair's points, joined two by two along the valley of the gap (joinedAlongTheValley), keeps
+  // its lowest. Vertices touch in a point and are left as they are.
+  void joinPointsAlongOneCurvedRegion(std::vector<Candidate>& kept) const {
+    std::vector<size_t> root(kept.size());
+    for (size_t i = 0; i < kept.size(); ++i) root[i] = i;
+    const auto find = [&](size_t i) {
+      while (root[i] != i) i = root[i] = root[root[i]];
+      return i;
+    };
+    const auto curvedPoint = [](const Candidate& c) {
+      return c.regionDim == 0 && c.fa.element().kind != ElementKind::Vertex && c.fb.element().kind != ElementKind::Vertex;
+    };
+    for (size_t i = 0; i < kept.size(); ++i)
+      for (size_t j = i + 1; j < kept.size(); ++j) {
+        const Candidate &x = kept[i], &y = kept[j];
+        if (!curvedPoint(x) || !curvedPoint(y) || !(x.fa.element() == y.fa.element()) || !(x.fb.element() == y.fb.element()))
+          continue;
+        if (find(i) != find(j) && joinedAlongTheValley(x, y)) root[find(j)] = find(i);
+      }
+    std::vector<bool> drop(kept.size(), false);
+    for (size_t i = 0; i < kept.size(); ++i) {
+      const size_t r = find(i);
+      if (r == i) continue;
+      // The group's lowest point stands for it, at the group's root's place.
+      if (kept[i].sol.gap < kept[r].sol.gap) std::swap(kept[i], kept[r]);
+      kept[r].alongCurve = true;
+      drop[i] = true;
+    }
+    eraseFlagged(kept, drop);
+  }
+
+  // A path within eps from x's contact point to y's: from each point of the chord between them (B
+  // frame) the pair's gap is solved down to its valley (solvePair from the two elements' nearest
+  // points), which must lie within eps. The valley's points must follow one another (no step longer
+  // than three chord steps): between two separate contacts the solve slides down to one of them, or
+  // stops at a gap above eps.
+  bool joinedAlongTheValley(const Candidate& x, const Candidate& y) const {
+    constexpr int kSteps = 16;
+    const Vec3 from = x.sol.pa, to = y.sol.pa;
+    const double step = (to - from).norm() / kSteps;
+    Vec3 previous = from;
+    for (int k = 1; k < kSteps; ++k) {
+      Vec3 onA;
+      if (!valleyNear(x, from + (to - from) * (double(k) / kSteps), onA) || (onA - previous).norm() > 3 * step + eps)
+        return false;
+      previous = onA;
+    }
+    return (to - previous).norm() <= 3 * step + eps;
+  }
+
+  // The stationary point of the gap of c's elements nearest q (B frame), solved from their points
+  // nearest q; true, with its point on A, when it is within eps.
+  bool valleyNear(const Candidate& c, const Vec3& q, Vec3& onA) const {
+    Feature fa = c.fa, fb = c.fb;
+    std::array<double, 2> xa{}, xb{};
+    if (!featureNear(true, c.fa.element(), q, fa, xa) || !featureNear(false, c.fb.element(), q, fb, xb)) return false;
+    const PairSolution sol = solvePair(fa, fb, xa.data(), xb.data(), c.sol.normal, L);
+    onA = sol.pa;
+    return sol.converged && std::abs(sol.gap) <= eps;
+  }
+
+  // The feature (patch or piece) of edge or face e of A (ofA) or B at its point nearest q, and its
+  // parameters there.
+  bool featureNear(bool ofA, const ElementRef& e, const Vec3& q, Feature& f, std::array<double, 2>& x) const {
+    const Object& o = ofA ? m.a() : m.b();
+    const Pose& at = ofA ? pose : Pose::Identity();
+    const Projection pr = project(ofA, e, q);
+    if (e.kind == ElementKind::Face && pr.patch >= 0)
+      f = Feature::face(o, pr.patch, at);
+    else if (e.kind == ElementKind::Edge && pr.piece >= 0)
+      f = Feature::edgePiece(o, e.index, pr.piece, at);
+    else
+      return false;
+    x = {pr.uv.x(), pr.uv.y()};
+    return true;
+  }
+
   // The chord from the point of k's region nearest q (B frame) to q, put back onto k's element of
   // A, stays within eps of k's element of B.
   bool joinedToRegion(const Candidate& k, const Vec3& q) const {
@@ -1187,6 +1270,7 @@ struct Analyser {
     dropRuledOutBesideTheirContacts(kept);
     dropSaddlesBesideTheirContacts(kept);
     dropVerticesJoinedToTheirContacts(kept);
+    joinPointsAlongOneCurvedRegion(kept);
     for (const Candidate& c : kept) {
       ContactRegion r;
       r.pc = {c.fa.element(), c.fb.element(), c.type};
@@ -1198,6 +1282,7 @@ struct Analyser {
       r.featureB = c.fb.element().kind == ElementKind::Face ? c.fb.patch() : c.fb.piece();
       r.xa = c.sol.xa;
       r.xb = c.sol.xb;
+      r.alongCurve = c.alongCurve;
       out.cf.add(r.pc);
       out.regions.push_back(r);
     }

@@ -30,6 +30,9 @@ struct ContactRegion {
   // Where on the elements (feature parameters), for compliant motions: patch / edge piece and x.
   int featureA = -1, featureB = -1;
   std::array<double, 2> xa{}, xb{};
+  // The point stands for a curve of contact: one region along which the gap is least everywhere (a
+  // sphere seated on a round rim, a torus lying flat), so any point of it would do.
+  bool alongCurve = false;
   // The mean of the points (B frame); zero when there are none.
   Vec3 centre() const { return centroid(points); }
 };

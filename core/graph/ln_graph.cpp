@@ -11,6 +11,7 @@
 #include "graph/audit.h"
 #include "graph/generator.h"
 #include "graph/ln_hypothesis.h"
+#include "graph/off_curve_of_contact.h"
 #include "graph/region_join.h"
 #include "graph/transition_pool.h"
 #include "motion/transition_motion.h"
@@ -117,6 +118,11 @@ struct Generation {
     if (!r.ok) {
       g.notes.push_back("seed " + seed.cf.text(m.a(), m.b()) + " not realised: " + r.message);
       return;
+    }
+    if (const std::optional<HeldConfiguration> off = offCurveOfContact(m, r.pose, r.analysis)) {
+      g.notes.push_back("seed " + seed.cf.text(m.a(), m.b()) +
+                        ": its pose touches along a curve, moved one compliant step off it");
+      r.pose = off->pose, r.analysis = off->analysis;
     }
     const int existing = regionOf(seed.cf, r.pose, r.analysis, nullptr);
     if (existing >= 0) {

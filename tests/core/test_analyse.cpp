@@ -458,6 +458,33 @@ TEST(Analyse, TwoSeparateContactsOfAnEdgeOnAFaceCountTwice) {
   EXPECT_GT((an.regions[0].points.front() - an.regions[1].points.front()).norm(), 1.0);
 }
 
+// A sphere seated on a round hole's rim touches it all round, a torus lying flat touches the plane
+// along a circle: one connected region of one element pair each, so one PC (Def. 3.1). Every point of
+// the circle is a least gap; the candidate search found six of them on the rim and four on the torus,
+// which read {(fA0-P-eB0,6)} and {(fA0-P-fB0,4)}. Lowered 1e-3 both penetrate, raised both leave.
+TEST(Analyse, ASphereSeatedOnARoundRimTouchesItOnce) {
+  // The rim's circle, radius 0.6, lies 1 from the centre 0.8 above it: lowered by 1e-3 the sphere
+  // overlaps it by 1 - sqrt(0.36 + 0.799^2) = 8.0e-4.
+  expectCase({"sphere_on_rim", pose6(0, 0, 0.8, 0, 0, 0), -Vec3::UnitZ(), "{(fA0-P-eB0,1)}", 7.998e-4});
+  const Reading r = readAt("sphere_on_rim", "0 0 0.8 0 0 0");
+  ASSERT_EQ(r.an.regions.size(), 1u);
+  EXPECT_TRUE(r.an.regions[0].alongCurve);
+  EXPECT_NEAR(std::hypot(r.an.regions[0].points[0].x(), r.an.regions[0].points[0].y()), 0.6, 1e-6);
+  // Off the axis it touches the rim at one point, an isolated one.
+  const Reading off = readAt("sphere_on_rim", "0.05 0 0.8351646544 0 0 0");
+  EXPECT_EQ(off.cf, "{(fA0-P-eB0,1)}");
+  ASSERT_EQ(off.an.regions.size(), 1u);
+  EXPECT_FALSE(off.an.regions[0].alongCurve);
+}
+
+TEST(Analyse, ATorusLyingFlatTouchesThePlaneOnce) {
+  expectCase({"torus_on_slab", pose6(0.3, -0.2, 0.5, 0, 0, 0.7), -Vec3::UnitZ(), "{(fA0-P-fB0,1)}"});
+  const Reading r = readAt("torus_on_slab", "0 0 0.5 0 0 0");
+  ASSERT_EQ(r.an.regions.size(), 1u);
+  EXPECT_TRUE(r.an.regions[0].alongCurve);
+  EXPECT_NEAR(std::hypot(r.an.regions[0].points[0].x(), r.an.regions[0].points[0].y()), 2.0, 1e-3);
+}
+
 // Example 2's vertex vA1 on the concave bowl fB0, the straight edge eA1 ending there nearly tangent
 // to the bowl (a 10^5 audit's pose): the edge stays within eps of the bowl for 0.05 beyond the
 // vertex, farther than the vertex's point tolerance. App. A rules out a straight edge on a concave

@@ -7,6 +7,7 @@
 
 #include "graph/audit.h"
 #include "graph/generator.h"
+#include "graph/off_curve_of_contact.h"
 #include "test_helpers.h"
 
 namespace catlas {
@@ -70,6 +71,63 @@ TEST(Generation, ASphereInAHoleReachesEveryElementItCanTouch) {
   const AuditReport a = auditGraph(model, g, 300, 3, nullptr, 1);
   EXPECT_TRUE(a.missing.empty()) << a.missing.front().cf.text(s.a, s.b);
   EXPECT_GE(a.distinct.size(), 4u);
+}
+
+// The unit sphere seated on a round rim (samples/sphere_on_rim): its pose touches along the whole rim,
+// so the seed is moved one compliant step off that circle (offCurveOfContact) and grows from there.
+// Too big for the hole, it touches the rim, the block's top and outer wall, their edge, the bottom
+// edge and the bottom, each at one point, never two at once.
+TEST(Generation, ASphereSeatedOnARimReachesEveryElementItCanTouch) {
+  const Scene s = test::loadSample("sphere_on_rim");
+  const ContactModel model(s.a, s.b, s.tolerance);
+  const std::vector<SeedState> seeds{{parseContactFormation(s.seeds[0].cf, s.a, s.b), poseFromVector(*s.seeds[0].pose)}};
+  GenerationParameters params;
+  params.threads = 1;
+  const ContactGraph g = generateGraph(model, seeds, params);
+  EXPECT_FALSE(g.partial);
+  std::set<std::string> cfs;
+  for (const GraphState& st : g.states) cfs.insert(st.cf.text(s.a, s.b));
+  EXPECT_EQ(g.states.size(), cfs.size());
+  EXPECT_EQ(cfs, (std::set<std::string>{"{(fA0-P-eB0,1)}", "{(fA0-P-fB0,1)}", "{(fA0-P-eB1,1)}", "{(fA0-P-fB1,1)}",
+                                        "{(fA0-P-eB2,1)}", "{(fA0-P-fB4,1)}"}));
+  ASSERT_TRUE(g.states[0].seed);
+  EXPECT_FALSE(onCurveOfContact(analyse(model, g.states[0].pose)));
+  ASSERT_FALSE(g.notes.empty());
+  EXPECT_NE(g.notes.front().find("moved one compliant step off it"), std::string::npos) << g.notes.front();
+  const VerifyReport v = verifyGraph(model, g);
+  EXPECT_TRUE(v.failures.empty()) << v.failures.front();
+  const AuditReport a = auditGraph(model, g, 300, 3, nullptr, 1);
+  EXPECT_TRUE(a.missing.empty()) << a.missing.front().cf.text(s.a, s.b);
+}
+
+// A torus seeded lying flat on the slab: from the flat pose a keep motion had no contact point to
+// steer (the reported one could be anywhere on the circle) and slid flat to an edge the torus meets
+// it at two points, so the seed grew nothing. Moved off the circle, its first ring holds the top
+// face's 4 edges and 4 corners, as a sphere's does.
+TEST(Generation, ATorusSeededFlatGrowsFromOneCompliantStepOff) {
+  const Scene s = test::loadSample("torus_on_slab");
+  const ContactModel model(s.a, s.b, s.tolerance);
+  const Pose flat = poseFromVector(*s.seeds[0].pose);
+  const Analysis an = analyse(model, flat);
+  ASSERT_TRUE(onCurveOfContact(an));
+  const std::optional<HeldConfiguration> off = offCurveOfContact(model, flat, an);
+  ASSERT_TRUE(off);
+  EXPECT_EQ(off->analysis.cf, an.cf);
+  EXPECT_FALSE(onCurveOfContact(off->analysis));
+  EXPECT_FALSE(offCurveOfContact(model, off->pose, off->analysis));  // nothing to move there
+  GenerationControl control;
+  control.progress = [&](const GenerationProgress&, const ContactGraph&) { control.cancel = true; };
+  const std::vector<SeedState> seeds{{an.cf, flat}};
+  GenerationParameters params;
+  params.threads = 1;
+  const ContactGraph g = generateGraph(model, seeds, params, &control);
+  std::set<std::string> cfs;
+  for (const GraphState& st : g.states) cfs.insert(st.cf.text(s.a, s.b));
+  for (const char* cf : {"{(fA0-P-eB0,1)}", "{(fA0-P-eB1,1)}", "{(fA0-P-eB2,1)}", "{(fA0-P-eB3,1)}", "{(fA0-P-vB0,1)}",
+                         "{(fA0-P-vB1,1)}", "{(fA0-P-vB2,1)}", "{(fA0-P-vB3,1)}"})
+    EXPECT_EQ(cfs.count(cf), 1u) << cf;
+  const VerifyReport v = verifyGraph(model, g);
+  EXPECT_TRUE(v.failures.empty()) << v.failures.front();
 }
 
 // Audit-guided completion's seeds: sampled CFs the graph lacks, each at a pose where it holds, most
