@@ -170,6 +170,7 @@ nlohmann::json analysisJson(const catlas::Scene& s, const catlas::Pose& pose, co
     nlohmann::json c = {{"a", s.a.elementName(r.pc.a)}, {"b", s.b.elementName(r.pc.b)}, {"type", catlas::toString(r.pc.type)},
                         {"points", pts}, {"normal", {r.normal.x(), r.normal.y(), r.normal.z()}}};
     if (catlas::isEdgeEdge(r.pc)) c["edge_edge"] = r.cross ? "cross" : "touch";
+    if (r.alongCurve) c["along_curve"] = true;  // the point stands for a curve of contact
     contacts.push_back(c);
   }
   const auto m = catlas::poseToRowMajor(pose);
@@ -184,6 +185,7 @@ std::string analysisText(const catlas::Scene& s, const catlas::Analysis& an) {
   for (const auto& r : an.regions) {
     out += "  " + catlas::pcText(r.pc, s.a, s.b) + (catlas::isEdgeEdge(r.pc) ? (r.cross ? " (cross)" : " (touch)") : "") + " at";
     for (const auto& p : r.points) out += " (" + std::to_string(p.x()) + ", " + std::to_string(p.y()) + ", " + std::to_string(p.z()) + ")";
+    if (r.alongCurve) out += ", one point of a curve of contact";
     out += "\n";
   }
   return out;

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <set>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -161,6 +162,33 @@ TEST(GenerateCli, ASeedWithAnAuditsPoseIsRealisedFromThere) {
   const std::string message((std::istreambuf_iterator<char>(e)), std::istreambuf_iterator<char>());
   EXPECT_NE(message.find("--seed"), std::string::npos) << message;
   EXPECT_NE(message.find("'x' is not a number"), std::string::npos) << message;
+}
+
+// `catlas classify` at the torus lying flat: one PC, said to stand for a curve of contact, in the
+// text and the JSON; tilted it is an ordinary point contact, with no such word.
+TEST(ClassifyCli, SaysWhenAContactIsACurve) {
+  const std::string dir = ::testing::TempDir() + "catlas_classify_test";
+  std::filesystem::create_directories(dir);
+  const std::string scene = test::samplePath("torus_on_slab/scene.yaml"), text = dir + "/flat.txt", js = dir + "/flat.json";
+  const std::string cli = std::string("\"") + CATLAS_CLI + "\" classify \"" + scene + "\" --pose ";
+  ASSERT_EQ(runShell(cli + "\"0 0 0.5 0 0 0\" > \"" + text + "\""), 0);
+  ASSERT_EQ(runShell(cli + "\"0 0 0.5 0 0 0\" --json > \"" + js + "\""), 0);
+  std::ifstream t(text);
+  const std::string out((std::istreambuf_iterator<char>(t)), std::istreambuf_iterator<char>());
+  EXPECT_NE(out.find("cf {(fA0-P-fB0,1)}"), std::string::npos) << out;
+  EXPECT_NE(out.find("one point of a curve of contact"), std::string::npos) << out;
+  std::ifstream j(js);
+  const nlohmann::json an = nlohmann::json::parse(j);
+  EXPECT_EQ(an["cf"], "{(fA0-P-fB0,1)}");
+  ASSERT_EQ(an["contacts"].size(), 1u);
+  EXPECT_EQ(an["contacts"][0].value("along_curve", false), true);
+  // Tilted by 0.3 rad about x and lowered onto the slab: one point of its own.
+  ASSERT_EQ(runShell(cli + "\"-8.87403e-05 4.91477e-05 1.08922 0.299049 0.000456854 6.92627e-05\" --json > \"" + js + "\""), 0);
+  std::ifstream k(js);
+  const nlohmann::json tilted = nlohmann::json::parse(k);
+  EXPECT_EQ(tilted["cf"], "{(fA0-P-fB0,1)}");
+  ASSERT_EQ(tilted["contacts"].size(), 1u);
+  EXPECT_FALSE(tilted["contacts"][0].contains("along_curve"));
 }
 
 }  // namespace
