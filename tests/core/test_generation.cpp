@@ -3,6 +3,7 @@
 // run cancelled after the seed's expansion is a consistent partial graph that verify accepts.
 #include <gtest/gtest.h>
 
+#include <memory>
 #include <set>
 
 #include "graph/audit.h"
@@ -51,18 +52,35 @@ TEST(Generation, SphereOnTheSlabReachesEveryEdgeAndVertexOfTheTopFace) {
 // underside's rim onto the underside: one point contact with each face and convex rim, never with
 // the hole's bottom rim (App. A: a convex-in-valley edge and a face), never two at once outside the
 // hole. That is the whole contact state space (nine CFs), and an audit of it finds nothing missing.
-TEST(Generation, ASphereInAHoleReachesEveryElementItCanTouch) {
-  const Scene s = test::loadSample("sphere_in_hole");
-  const ContactModel model(s.a, s.b, s.tolerance);
+// A sample's complete graph from its scene's first seed (one thread), and the CFs of its nodes, each
+// one node. The model refers to the scene's objects, so both stay where they were made.
+struct Grown {
+  std::unique_ptr<Scene> scene;
+  std::unique_ptr<ContactModel> model;
+  ContactGraph graph;
+  std::set<std::string> cfs;
+};
+Grown growTheScenesSeed(const char* sample) {
+  Grown out;
+  out.scene = std::make_unique<Scene>(test::loadSample(sample));
+  const Scene& s = *out.scene;
+  out.model = std::make_unique<ContactModel>(s.a, s.b, s.tolerance);
   const std::vector<SeedState> seeds{{parseContactFormation(s.seeds[0].cf, s.a, s.b), poseFromVector(*s.seeds[0].pose)}};
   GenerationParameters params;
   params.threads = 1;
-  const ContactGraph g = generateGraph(model, seeds, params);
-  EXPECT_FALSE(g.partial);
-  std::set<std::string> cfs;
-  for (const GraphState& st : g.states) cfs.insert(st.cf.text(s.a, s.b));
-  EXPECT_EQ(g.states.size(), cfs.size());
-  EXPECT_EQ(cfs, (std::set<std::string>{"{(fA0-P-fB2,1),(fA0-P-fB3,1)}", "{(fA0-P-fB2,1)}", "{(fA0-P-fB3,1)}",
+  out.graph = generateGraph(*out.model, seeds, params);
+  EXPECT_FALSE(out.graph.partial);
+  for (const GraphState& st : out.graph.states) out.cfs.insert(st.cf.text(s.a, s.b));
+  EXPECT_EQ(out.graph.states.size(), out.cfs.size());
+  return out;
+}
+
+TEST(Generation, ASphereInAHoleReachesEveryElementItCanTouch) {
+  const Grown grown = growTheScenesSeed("sphere_in_hole");
+  const Scene& s = *grown.scene;
+  const ContactModel& model = *grown.model;
+  const ContactGraph& g = grown.graph;
+  EXPECT_EQ(grown.cfs, (std::set<std::string>{"{(fA0-P-fB2,1),(fA0-P-fB3,1)}", "{(fA0-P-fB2,1)}", "{(fA0-P-fB3,1)}",
                                         "{(fA0-P-eB0,1)}", "{(fA0-P-fB0,1)}", "{(fA0-P-eB1,1)}", "{(fA0-P-fB1,1)}",
                                         "{(fA0-P-eB2,1)}", "{(fA0-P-fB4,1)}"}));
   EXPECT_TRUE(g.states[0].seed);
@@ -78,17 +96,11 @@ TEST(Generation, ASphereInAHoleReachesEveryElementItCanTouch) {
 // Too big for the hole, it touches the rim, the block's top and outer wall, their edge, the bottom
 // edge and the bottom, each at one point, never two at once.
 TEST(Generation, ASphereSeatedOnARimReachesEveryElementItCanTouch) {
-  const Scene s = test::loadSample("sphere_on_rim");
-  const ContactModel model(s.a, s.b, s.tolerance);
-  const std::vector<SeedState> seeds{{parseContactFormation(s.seeds[0].cf, s.a, s.b), poseFromVector(*s.seeds[0].pose)}};
-  GenerationParameters params;
-  params.threads = 1;
-  const ContactGraph g = generateGraph(model, seeds, params);
-  EXPECT_FALSE(g.partial);
-  std::set<std::string> cfs;
-  for (const GraphState& st : g.states) cfs.insert(st.cf.text(s.a, s.b));
-  EXPECT_EQ(g.states.size(), cfs.size());
-  EXPECT_EQ(cfs, (std::set<std::string>{"{(fA0-P-eB0,1)}", "{(fA0-P-fB0,1)}", "{(fA0-P-eB1,1)}", "{(fA0-P-fB1,1)}",
+  const Grown grown = growTheScenesSeed("sphere_on_rim");
+  const Scene& s = *grown.scene;
+  const ContactModel& model = *grown.model;
+  const ContactGraph& g = grown.graph;
+  EXPECT_EQ(grown.cfs, (std::set<std::string>{"{(fA0-P-eB0,1)}", "{(fA0-P-fB0,1)}", "{(fA0-P-eB1,1)}", "{(fA0-P-fB1,1)}",
                                         "{(fA0-P-eB2,1)}", "{(fA0-P-fB4,1)}"}));
   ASSERT_TRUE(g.states[0].seed);
   EXPECT_FALSE(onCurveOfContact(analyse(model, g.states[0].pose)));
