@@ -16,7 +16,7 @@ nlohmann::json inspectJson(const Object& o, const std::string& name) {
     for (int v : e.vertices)
       if (v >= 0) vl.push_back(o.vertices[v].name);
     edges.push_back({{"name", e.name}, {"straight", e.straight}, {"class", toString(e.cls)}, {"faces", fl},
-                     {"vertices", vl}, {"closed", e.closed}, {"length", e.length}});
+                     {"vertices", vl}, {"closed", e.closed}, {"smooth", e.smooth}, {"length", e.length}});
   }
   for (const Vertex& v : o.vertices) {
     nlohmann::json el = nlohmann::json::array();
@@ -39,6 +39,7 @@ std::string inspectText(const Object& o, const std::string& name) {
        << o.faces[e.faces[0]].name << " and " << o.faces[e.faces[1]].name;
     if (e.closed) os << ", closed";
     else os << ", from " << o.vertices[e.vertices[0]].name << " to " << o.vertices[e.vertices[1]].name;
+    if (e.smooth) os << ", smooth (its faces meet tangentially: a contact exactly on it is a CF of its own)";
     os << "\n";
   }
   for (const Vertex& v : o.vertices) {

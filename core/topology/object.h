@@ -82,6 +82,10 @@ struct Edge {
   bool planarCurve = false;       // the edge lies in a plane (always, for the objects of Def. 2.1)
   bool hump = true;               // faces form a hump (false: a valley)
   bool convexCurve = true;        // curved edge bends toward the solid
+  // Its two faces meet tangentially all along it (a G1 seam: a capsule's cylinder and hemisphere). Def.
+  // 2.1 makes it an edge all the same, and a contact exactly on it a CF of its own; App. A's crease
+  // classes (convex here) assume the faces' normals differ across it.
+  bool smooth = false;
   EdgeClass cls = EdgeClass::Convex;
   double length = 0;
 };

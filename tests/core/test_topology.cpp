@@ -115,6 +115,21 @@ TEST(Topology, HandCheckableScenes) {
   EXPECT_EQ(concave, 1);
 }
 
+// Edges whose faces meet tangentially (a G1 seam) are smooth: the capsule's two circles between its
+// cylinder and hemispheres. A crease is not, even where its faces' normals come close to each other
+// (the lens rim, the cylinder's rims, the cube's edges, the dish rims of Examples 1 and 2).
+TEST(Topology, ACapsulesSeamsAreSmoothEdges) {
+  const Scene capsule = test::loadSample("capsule_on_slab");
+  expectCounts(capsule.a, {3, 2, 0});
+  EXPECT_TRUE(edge(capsule.a, "eA0").smooth);
+  EXPECT_TRUE(edge(capsule.a, "eA1").smooth);
+  for (const char* sample : {"cylinder_on_slab", "cube_on_slab", "example1", "example2", "example3", "cone_on_slab"}) {
+    const Scene s = test::loadSample(sample);
+    for (const Object* o : {&s.a, &s.b})
+      for (const Edge& e : o->edges) EXPECT_FALSE(e.smooth) << sample << " " << e.name;
+  }
+}
+
 TEST(Topology, OutwardOrientation) {
   // Normals point out of the solid: on the sphere, along the position vector.
   const Scene s = test::loadSample("sphere_on_slab");
