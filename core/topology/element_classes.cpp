@@ -103,9 +103,6 @@ void classifyFaces(Object& obj, double tol) {
 
 namespace {
 
-// Faces whose outward normals agree to within this (1 - cosine; about 0.08 degrees) meet tangentially.
-constexpr double kSmoothJoinCosine = 1e-6;
-
 // One point of a join seen from both faces: the point, both parameters and both outward normals.
 struct JoinProbe {
   Vec3 c, na, nb;
@@ -173,13 +170,13 @@ void classifyEdges(Object& obj, double tol) {
     e.straight = !e.closed && collinear(pts, 10 * tol);
     e.planarCurve = e.straight || coplanar(pts, 10 * tol);
     double hump = 0, bend = 0;
-    bool tangent = true;
+    bool tangent = true;  // every piece's join smooth (the builder's test: normals within 2 degrees)
     for (const EdgePiece& piece : e.pieces) {
       const SideJoin& j = obj.joins[piece.join];
+      tangent = tangent && j.smooth;
       for (int k = 1; k <= 3; ++k) {
         const JoinProbe pr = probeJoin(obj, j, j.a.t.lo + j.a.t.length() * k / 4.0);
         hump += humpMeasure(obj, j, pr, 1e-3);
-        tangent = tangent && pr.na.dot(pr.nb) > 1 - kSmoothJoinCosine;
         // A concave curve bends toward every contact direction the edge offers (all of its normal cone,
         // spanned by the two face normals): then a face touching it meets its neighbours first. Where the
         // curvature vector bends toward one face normal and away from the other (a dish rim: concave seen
