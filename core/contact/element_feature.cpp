@@ -137,6 +137,11 @@ Vec3 Feature::faceNormal(const double* x) const {
   return pose_.linear() * object_->patches[patch_].normal(x[0], x[1]);
 }
 
+Vec3 Feature::sideFaceNormal(const double* x) const {
+  const Vec2 uv = object_->patches[patch_].sidePoint(side_, x[0]);
+  return pose_.linear() * object_->patches[patch_].normal(uv.x(), uv.y());
+}
+
 bool Feature::atPole(const double* x, int& across) const {
   if (dim_ != 2) return false;
   const Patch& p = object_->patches[patch_];

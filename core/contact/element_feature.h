@@ -45,6 +45,9 @@ class Feature {
   // planar face's normal is constant, so there it is the limit with zero derivatives.
   bool jet(const double* x, FeatureJet& j) const;
   Vec3 faceNormal(const double* x) const;   // outward normal of a face feature (B frame)
+  // Edge features: the outward normal of the face whose side the edge piece runs along, at the edge's
+  // point x (B frame). At a smooth edge (Edge::smooth) it is both faces' normal there.
+  Vec3 sideFaceNormal(const double* x) const;
   // Patch and (u, v) of the feature point at x (for faces and edges); a vertex returns false.
   bool surfaceLocation(const double* x, int& patch, Vec2& uv) const;
   // Face features: is x on a side of the rectangle that collapses to a point (a pole)? across gets the

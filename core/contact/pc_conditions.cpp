@@ -163,6 +163,31 @@ std::vector<double> spreadAlong(const Feature& line, int k, const std::array<dou
   return out;
 }
 
+bool smoothEdge(const Object& o, const ElementRef& e) { return e.kind == ElementKind::Edge && o.edges[e.index].smooth; }
+
+// The rows a smooth edge adds (PointPair::seamA, seamB): the contact normal is its faces' normal.
+void seamRows(const PointPair& pp, const Feature& fa, const Feature& fb, const FeatureEval& ea, const FeatureEval& eb,
+              std::vector<double>& out) {
+  if (!pp.seamA && !pp.seamB) return;
+  // The normal of each side where it has one: a seam's faces', a face's own.
+  const Vec3 na = pp.seamA ? fa.sideFaceNormal(pp.xa.data()) : ea.n, nb = pp.seamB ? fb.sideFaceNormal(pp.xb.data()) : eb.n;
+  const bool normalA = pp.seamA || fa.dim() == 2, normalB = pp.seamB || fb.dim() == 2;
+  if (normalA && normalB) {
+    const Vec3 s = na + nb;
+    out.insert(out.end(), {s.x(), s.y(), s.z()});
+  } else if (normalA) {
+    out.push_back(eb.d[0].normalized().dot(na));  // B's crease edge lies in A's tangent plane
+  } else {
+    out.push_back(ea.d[0].normalized().dot(nb));
+  }
+}
+
+int seamRowCount(const PointPair& pp, int dimA, int dimB) {
+  if (!pp.seamA && !pp.seamB) return 0;
+  const bool normalA = pp.seamA || dimA == 2, normalB = pp.seamB || dimB == 2;
+  return normalA && normalB ? 3 : 1;
+}
+
 Tangency pointTangency(const PrincipalContact& pc, const Feature& fa, const Feature& fb, const NearestPair& np) {
   const ElementKind ka = pc.a.kind, kb = pc.b.kind;
   if (ka == ElementKind::Face && kb == ElementKind::Face) return Tangency::FaceFace;
@@ -307,6 +332,8 @@ std::vector<PCCondition> buildConditions(const ContactModel& m, const ContactFor
         pp.featureA = np.a.feature, pp.featureB = np.b.feature, pp.xa = np.a.x, pp.xb = np.b.x;
         const Feature fa = makeFeature(m.a(), pc.a, np.a.feature, pose), fb = makeFeature(m.b(), pc.b, np.b.feature, Pose::Identity());
         pp.tangency = pointTangency(pc, fa, fb, np);
+        pp.seamA = smoothEdge(m.a(), pc.a) && pc.b.kind != ElementKind::Vertex;
+        pp.seamB = smoothEdge(m.b(), pc.b) && pc.a.kind != ElementKind::Vertex;
         out.push_back({pc, {pp}});
       }
     }
@@ -338,6 +365,7 @@ void pairResiduals(const ContactModel& m, const PCCondition& c, size_t k, const 
     }
     case Tangency::None: break;
   }
+  seamRows(pp, fa, fb, ea, eb, out);
   if (pp.sameRulingAs >= 0) {
     // Both points on one ruling: the parameter across the rulings agrees.
     const PointPair& first = c.pairs[pp.sameRulingAs];
@@ -357,6 +385,7 @@ int pairRowCount(const PCCondition& c, size_t k) {
     case Tangency::EdgeFace: case Tangency::FaceEdge: rows += 1; break;
     case Tangency::None: break;
   }
+  rows += seamRowCount(pp, dimOf(c.pc.a), dimOf(c.pc.b));
   return rows + (pp.sameRulingAs >= 0 ? 1 : 0);
 }
 

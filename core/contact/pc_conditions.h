@@ -3,6 +3,8 @@
 // more point pairs (a point of A's element on B's element, r = p_A - p_B = 0) plus tangency terms:
 //   f-f point: r = 0 and n_A = -n_B            e-f point: r = 0 and t_A . n_B = 0
 //   v-f, v-e, v-v, e-e cross: r = 0            e-e touch: r = 0 and t_A x t_B = 0
+//   a smooth edge (a G1 seam) against a face or edge, besides its edge's terms: its faces' normal
+//   opposite a face's normal, or normal to an edge's tangent
 //   L: two points of the straight edge / ruling on the other element (+ tangency for ruled faces)
 //   PL: a point of A's plane on B's plane and opposite normals; a planar edge: three of its points.
 // Parameters along a line (or at a plane's point) are fixed so the points stay apart; the rest are
@@ -24,6 +26,10 @@ struct PointPair {
   std::array<bool, 2> fixedA{}, fixedB{};
   Tangency tangency = Tangency::None;
   int sameRulingAs = -1;              // index of the pair whose free A (or B) parameter this one shares
+  // A's (B's) element is a smooth edge (Edge::smooth) touching a face or edge: its faces' common
+  // normal is the contact normal too. A crease's conditions let the faces tilt across it, which at a
+  // smooth seam runs them into B (seamRows).
+  bool seamA = false, seamB = false;
 };
 
 struct PCCondition {

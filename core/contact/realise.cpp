@@ -351,8 +351,9 @@ RealiseResult realiseAnywhere(const ContactModel& m, const ContactFormation& cf,
   return last;
 }
 
-int contactDof(const ContactFormation& cf, const Object&, const Object&) {
+int contactDof(const ContactFormation& cf, const Object& a, const Object& b) {
   int codim = 0;
+  const auto smooth = [](const Object& o, const ElementRef& e) { return e.kind == ElementKind::Edge && o.edges[e.index].smooth; };
   for (const auto& [pc, n] : cf.entries()) {
     int c = 1;
     if (pc.type == ContactType::Line) c = 2;
@@ -361,6 +362,9 @@ int contactDof(const ContactFormation& cf, const Object&, const Object&) {
     else if ((pc.a.kind == ElementKind::Vertex && pc.b.kind == ElementKind::Edge) ||
              (pc.a.kind == ElementKind::Edge && pc.b.kind == ElementKind::Vertex))
       c = 2;
+    // A point contact on a smooth edge, with no vertex: its faces' normal is the contact normal, one
+    // condition more (pc_conditions' seam rows), for each side that is one.
+    else if (pc.type == ContactType::Point) c += int(smooth(a, pc.a)) + int(smooth(b, pc.b));
     codim += c * n;
   }
   return std::max(0, 6 - codim);

@@ -42,7 +42,8 @@ double solveConditions(const ContactModel& model, std::vector<PCCondition>& cond
                        bool translationOnly = false);
 
 // The generic number of degrees of freedom of the CF's contact manifold: 6 minus the codimensions of
-// its PCs (v-f 1, v-e 2, v-v 3, e-e cross 1, e-e touch 3, f-f / e-f point 1, line 2, plane 3).
+// its PCs (v-f 1, v-e 2, v-v 3, e-e cross 1, e-e touch 3, f-f / e-f point 1, line 2, plane 3; a point
+// contact one more for each smooth edge in it, when neither element is a vertex).
 int contactDof(const ContactFormation& cf, const Object& a, const Object& b);
 
 // A direction of A's motion: translation in units of the length scale, then a rotation vector (A

@@ -7,6 +7,7 @@
 #include "contact/analyse.h"
 #include "contact/pc_conditions.h"
 #include "contact/realise.h"
+#include "motion/compliant_motion.h"
 #include "test_helpers.h"
 
 namespace catlas {
@@ -48,6 +49,34 @@ TEST(Realise, Example3SeedHasThreePlaneContacts) {
   ASSERT_TRUE(r2.ok) << r2.message;
   EXPECT_EQ(contactDof(two, s.a, s.b), 0);
   EXPECT_EQ(manifoldDof(model, two, r2.pose, &r2.analysis), 1);
+}
+
+// The capsule of samples/capsule_on_slab: its seams eA0, eA1 join the cylinder and the hemispheres
+// tangentially (smooth edges). A seam touching the slab's top edge eB0 does so with the capsule's
+// surface tangent to that edge: the faces' common normal at the seam is the contact normal, so the
+// CF has 4 DOF, not a crease's 5, and every step along its manifold stays a contact of the seam
+// alone (with a crease's conditions the faces tilted across the seam ran into the slab). A seam on
+// the slab's top alone does not exist: tangent there, the capsule lies on the slab.
+TEST(Realise, ASmoothSeamTouchesWithItsFacesNormal) {
+  const Scene s = test::loadSample("capsule_on_slab");
+  const ContactModel model(s.a, s.b, s.tolerance);
+  const ContactFormation onEdge = parseContactFormation("{(eA1-P-eB0,1)}", s.a, s.b);
+  EXPECT_EQ(contactDof(onEdge, s.a, s.b), 4);
+  const RealiseResult r = realiseAnywhere(model, onEdge);
+  ASSERT_TRUE(r.ok) << r.message;
+  EXPECT_EQ(manifoldDof(model, onEdge, r.pose, &r.analysis), 4);
+  ASSERT_EQ(r.analysis.regions.size(), 1u);
+  const ContactRegion& c = r.analysis.regions[0];
+  const Feature seam = Feature::edgePiece(s.a, c.pc.a.index, c.featureA, r.pose);
+  EXPECT_NEAR(seam.sideFaceNormal(c.xa.data()).dot(c.normal), -1.0, 1e-6);  // the normal points from B to A
+  const std::vector<PoseTangent> tangents = manifoldTangents(model, onEdge, r.pose, &r.analysis);
+  ASSERT_EQ(tangents.size(), 4u);
+  for (const PoseTangent& t : tangents)
+    for (double sense : {1.0, -1.0}) {
+      const StepResult step = compliantStep(model, onEdge, moveAlong(model, r.pose, 0.02 * sense * t.normalized()), &r.analysis);
+      EXPECT_TRUE(step.ok) << step.analysis.cf.text(s.a, s.b) << (step.analysis.penetration ? " (penetration)" : "");
+    }
+  EXPECT_FALSE(realiseAnywhere(model, parseContactFormation("{(eA1-P-fB0,1)}", s.a, s.b)).ok);
 }
 
 TEST(Realise, ManifoldDofOfClosedFormContacts) {
