@@ -163,8 +163,6 @@ std::vector<double> spreadAlong(const Feature& line, int k, const std::array<dou
   return out;
 }
 
-bool smoothEdge(const Object& o, const ElementRef& e) { return e.kind == ElementKind::Edge && o.edges[e.index].smooth; }
-
 // The rows a smooth edge adds (PointPair::seamA, seamB): the contact normal is its faces' normal.
 void seamRows(const PointPair& pp, const Feature& fa, const Feature& fb, const FeatureEval& ea, const FeatureEval& eb,
               std::vector<double>& out) {
@@ -290,6 +288,8 @@ PCCondition planeCondition(const ContactModel& m, const PrincipalContact& pc, co
 }
 
 }  // namespace
+
+bool smoothEdge(const Object& o, const ElementRef& e) { return e.kind == ElementKind::Edge && o.edges[e.index].smooth; }
 
 std::vector<PCCondition> buildConditions(const ContactModel& m, const ContactFormation& cf, const Pose& pose,
                                          const Analysis* hint) {

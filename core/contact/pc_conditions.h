@@ -37,6 +37,10 @@ struct PCCondition {
   std::vector<PointPair> pairs;
 };
 
+// Is e an edge of o whose faces meet tangentially (Edge::smooth)? Its point contacts hold one
+// condition more (PointPair::seamA, seamB).
+bool smoothEdge(const Object& o, const ElementRef& e);
+
 // Conditions for every PC occurrence of cf, with parameters initialised from the pose (nearest points;
 // repeated PCs start at separate places).
 // When hint (analyse() at pose) already holds some of the PCs, their exact contact points start them.

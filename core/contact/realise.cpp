@@ -353,7 +353,6 @@ RealiseResult realiseAnywhere(const ContactModel& m, const ContactFormation& cf,
 
 int contactDof(const ContactFormation& cf, const Object& a, const Object& b) {
   int codim = 0;
-  const auto smooth = [](const Object& o, const ElementRef& e) { return e.kind == ElementKind::Edge && o.edges[e.index].smooth; };
   for (const auto& [pc, n] : cf.entries()) {
     int c = 1;
     if (pc.type == ContactType::Line) c = 2;
@@ -364,7 +363,7 @@ int contactDof(const ContactFormation& cf, const Object& a, const Object& b) {
       c = 2;
     // A point contact on a smooth edge, with no vertex: its faces' normal is the contact normal, one
     // condition more (pc_conditions' seam rows), for each side that is one.
-    else if (pc.type == ContactType::Point) c += int(smooth(a, pc.a)) + int(smooth(b, pc.b));
+    else if (pc.type == ContactType::Point) c += int(smoothEdge(a, pc.a)) + int(smoothEdge(b, pc.b));
     codim += c * n;
   }
   return std::max(0, 6 - codim);

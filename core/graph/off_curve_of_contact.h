@@ -19,7 +19,7 @@ struct HeldConfiguration {
 bool onCurveOfContact(const Analysis& an);
 
 // The first compliant step from pose along a tangent of its CF's manifold (each basis direction both
-// ways, short steps first) that keeps the CF and holds no curve of contact; nullopt when the pose holds
+// ways, the longest steps first) that keeps the CF and holds no curve of contact; nullopt when the pose holds
 // none, or when no step leaves it.
 std::optional<HeldConfiguration> offCurveOfContact(const ContactModel& m, const Pose& pose, const Analysis& an);
 
