@@ -741,20 +741,8 @@ struct Analyser {
   // The feature of element e (A's posed, B's as is) at its point nearest q (B frame), with its
   // parameters; false when q is farther than eps from it.
   bool featureAt(bool ofA, const ElementRef& e, const Vec3& q, Feature& f, std::array<double, 2>& x, Vec3& foot) const {
-    const Object& o = ofA ? m.a() : m.b();
-    const Pose& at = ofA ? pose : Pose::Identity();
-    const Projection pr = project(ofA, e, q);
-    if (pr.distance > eps) return false;
-    if (e.kind == ElementKind::Face) {
-      if (pr.patch < 0) return false;
-      f = Feature::face(o, pr.patch, at);
-    } else if (e.kind == ElementKind::Edge) {
-      if (pr.piece < 0) return false;
-      f = Feature::edgePiece(o, e.index, pr.piece, at);
-    } else {
-      return false;
-    }
-    x = {pr.uv.x(), pr.uv.y()};
+    Projection pr;
+    if (!featureNear(ofA, e, q, f, x, &pr) || pr.distance > eps) return false;
     foot = ofA ? Vec3(pose * pr.foot) : pr.foot;
     return true;
   }
@@ -1069,12 +1057,14 @@ struct Analyser {
     return sol.converged && std::abs(sol.gap) <= eps;
   }
 
-  // The feature (patch or piece) of edge or face e of A (ofA) or B at its point nearest q, and its
-  // parameters there.
-  bool featureNear(bool ofA, const ElementRef& e, const Vec3& q, Feature& f, std::array<double, 2>& x) const {
+  // The feature (patch or piece) of edge or face e of A (ofA) or B at its point nearest q (B frame),
+  // and its parameters there; the projection itself in *projection when asked.
+  bool featureNear(bool ofA, const ElementRef& e, const Vec3& q, Feature& f, std::array<double, 2>& x,
+                   Projection* projection = nullptr) const {
     const Object& o = ofA ? m.a() : m.b();
     const Pose& at = ofA ? pose : Pose::Identity();
     const Projection pr = project(ofA, e, q);
+    if (projection) *projection = pr;
     if (e.kind == ElementKind::Face && pr.patch >= 0)
       f = Feature::face(o, pr.patch, at);
     else if (e.kind == ElementKind::Edge && pr.piece >= 0)

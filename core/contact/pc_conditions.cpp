@@ -163,27 +163,37 @@ std::vector<double> spreadAlong(const Feature& line, int k, const std::array<dou
   return out;
 }
 
-// The rows a smooth edge adds (PointPair::seamA, seamB): the contact normal is its faces' normal.
+// What a smooth edge adds (PointPair::seamA, seamB), from which sides have a normal of their own (a
+// seam's faces', a face's): both, opposite normals; one, the other side's crease edge in its plane.
+enum class SeamTerm { None, OppositeNormals, EdgeOfBInAsPlane, EdgeOfAInBsPlane };
+
+SeamTerm seamTerm(const PointPair& pp, int dimA, int dimB) {
+  if (!pp.seamA && !pp.seamB) return SeamTerm::None;
+  const bool normalA = pp.seamA || dimA == 2, normalB = pp.seamB || dimB == 2;
+  if (normalA && normalB) return SeamTerm::OppositeNormals;
+  return normalA ? SeamTerm::EdgeOfBInAsPlane : SeamTerm::EdgeOfAInBsPlane;
+}
+
+// The rows of seamTerm: the contact normal is the seam's faces' normal.
 void seamRows(const PointPair& pp, const Feature& fa, const Feature& fb, const FeatureEval& ea, const FeatureEval& eb,
               std::vector<double>& out) {
-  if (!pp.seamA && !pp.seamB) return;
-  // The normal of each side where it has one: a seam's faces', a face's own.
+  if (!pp.seamA && !pp.seamB) return;  // the usual case: no seam, no normal to fetch
   const Vec3 na = pp.seamA ? fa.sideFaceNormal(pp.xa.data()) : ea.n, nb = pp.seamB ? fb.sideFaceNormal(pp.xb.data()) : eb.n;
-  const bool normalA = pp.seamA || fa.dim() == 2, normalB = pp.seamB || fb.dim() == 2;
-  if (normalA && normalB) {
-    const Vec3 s = na + nb;
-    out.insert(out.end(), {s.x(), s.y(), s.z()});
-  } else if (normalA) {
-    out.push_back(eb.d[0].normalized().dot(na));  // B's crease edge lies in A's tangent plane
-  } else {
-    out.push_back(ea.d[0].normalized().dot(nb));
+  switch (seamTerm(pp, fa.dim(), fb.dim())) {
+    case SeamTerm::OppositeNormals: {
+      const Vec3 s = na + nb;
+      out.insert(out.end(), {s.x(), s.y(), s.z()});
+      break;
+    }
+    case SeamTerm::EdgeOfBInAsPlane: out.push_back(eb.d[0].normalized().dot(na)); break;
+    case SeamTerm::EdgeOfAInBsPlane: out.push_back(ea.d[0].normalized().dot(nb)); break;
+    case SeamTerm::None: break;
   }
 }
 
 int seamRowCount(const PointPair& pp, int dimA, int dimB) {
-  if (!pp.seamA && !pp.seamB) return 0;
-  const bool normalA = pp.seamA || dimA == 2, normalB = pp.seamB || dimB == 2;
-  return normalA && normalB ? 3 : 1;
+  const SeamTerm t = seamTerm(pp, dimA, dimB);
+  return t == SeamTerm::None ? 0 : t == SeamTerm::OppositeNormals ? 3 : 1;
 }
 
 Tangency pointTangency(const PrincipalContact& pc, const Feature& fa, const Feature& fb, const NearestPair& np) {
