@@ -142,13 +142,13 @@ Vec3 Feature::sideFaceNormal(const double* x) const {
   return pose_.linear() * object_->patches[patch_].normal(uv.x(), uv.y());
 }
 
-bool Feature::atPole(const double* x, int& across) const {
+bool Feature::atPole(const double* x, int& across, double within) const {
   if (dim_ != 2) return false;
   const Patch& p = object_->patches[patch_];
   const double tol = 1e-9 * std::max(object_->size(), 1e-12);
   for (int k = 0; k < 2; ++k) {
     const Interval& r = range_[k];
-    const double e = 1e-7 * r.length();
+    const double e = within * r.length();
     for (double at : {r.lo, r.hi}) {
       if (std::abs(x[k] - at) > e) continue;
       const Interval& o = range_[1 - k];

@@ -51,8 +51,9 @@ class Feature {
   // Patch and (u, v) of the feature point at x (for faces and edges); a vertex returns false.
   bool surfaceLocation(const double* x, int& patch, Vec2& uv) const;
   // Face features: is x on a side of the rectangle that collapses to a point (a pole)? across gets the
-  // parameter that runs along that side (the angular one, for a surface of revolution).
-  bool atPole(const double* x, int& across) const;
+  // parameter that runs along that side (the angular one, for a surface of revolution). within: how
+  // near the side counts, as a fraction of the other parameter's range.
+  bool atPole(const double* x, int& across, double within = 1e-7) const;
   // Clamps x into the parameter box; returns true when it was already inside (with slack).
   bool clamp(double* x, double slack = 0) const;
 

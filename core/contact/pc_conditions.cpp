@@ -76,13 +76,16 @@ std::vector<NearestPair> nearestPairs(const ContactModel& m, const PrincipalCont
   return chosen;
 }
 
-// Moves face parameters at a pole a little inside the rectangle.
+// Moves face parameters at or near a pole to 1 % of the range inside the rectangle. Near counts too:
+// within a finite-difference step of the pole the Jacobian's step crosses it, where the normal
+// flips, and one huge entry hides the other conditions' rank (an ellipsoid's pole read 6 DOF).
 void offPole(const Feature& f, std::array<double, 2>& x) {
+  constexpr double inside = 1e-2;
   int across = -1;
-  if (!f.atPole(x.data(), across)) return;
+  if (!f.atPole(x.data(), across, inside)) return;
   const int k = 1 - across;
   const Interval r = f.range(k);
-  x[k] = x[k] <= r.mid() ? r.lo + 1e-2 * r.length() : r.hi - 1e-2 * r.length();
+  x[k] = x[k] <= r.mid() ? r.lo + inside * r.length() : r.hi - inside * r.length();
 }
 
 // The start of B's parameters for a point q (B frame) on element e of B.

@@ -92,6 +92,22 @@ TEST(Realise, ManifoldDofOfClosedFormContacts) {
   EXPECT_EQ(manifoldDof(sm, point, r.pose, &r.analysis), 5);
 }
 
+// A contact a hair off a pole of the sphere's parametrisation (closer than the Jacobian's
+// finite-difference step, where the normal flips across the pole) read 6 DOF: one huge column hid
+// the normal's rows. The conditions now start 1 % of the range off the pole.
+TEST(Realise, ManifoldDofNearAPoleIsAPointContacts) {
+  const Scene sphere = test::loadSample("sphere_on_slab");
+  const ContactModel sm(sphere.a, sphere.b, sphere.tolerance);
+  const ContactFormation point = parseContactFormation(sphere.seeds[0].cf, sphere.a, sphere.b);
+  for (double tilt : {0.0, 5e-7, -8e-7, 2e-6, 1e-3, M_PI - 5e-7, M_PI}) {
+    const Pose pose = poseFromVector({0, 0, 1, tilt, 0, 0});
+    const Analysis an = analyse(sm, pose);
+    ASSERT_EQ(an.cf, point) << "tilt " << tilt;
+    EXPECT_EQ(manifoldDof(sm, point, pose, &an), 5) << "tilt " << tilt;
+    EXPECT_EQ(manifoldTangents(sm, point, pose, &an).size(), 5u) << "tilt " << tilt;
+  }
+}
+
 TEST(Realise, Example1SeedFromTheScene) {
   const Scene s = test::loadSample("example1");
   const ContactModel model(s.a, s.b, s.tolerance);
