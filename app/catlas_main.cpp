@@ -227,14 +227,17 @@ int realiseCommand(std::vector<std::string> args) {
   }
   nlohmann::json j = analysisJson(s, r.pose, r.analysis);
   j["realised"] = r.ok;
-  j["dof"] = catlas::contactDof(cf, s.a, s.b);
+  // At a realised pose the rank of the conditions sees dependent PCs (a peg on a hole's bottom and
+  // against its wall: 2, where counting each PC alone gives 0); else the count per PC.
+  const int dof = r.ok ? catlas::manifoldDof(model, cf, r.pose, &r.analysis) : catlas::contactDof(cf, s.a, s.b);
+  j["dof"] = dof;
   if (!r.ok) j["message"] = r.message;
   if (json) std::cout << j.dump(2) << "\n";
   else {
     const auto v = catlas::poseToVector(r.pose);
     std::cout << (r.ok ? "realised" : r.message) << "\npose";
     for (double x : v) std::cout << " " << x;
-    std::cout << "\ndof " << catlas::contactDof(cf, s.a, s.b) << "\n" << analysisText(s, r.analysis);
+    std::cout << "\ndof " << dof << "\n" << analysisText(s, r.analysis);
   }
   return r.ok ? 0 : 1;
 }

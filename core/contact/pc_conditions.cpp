@@ -211,6 +211,25 @@ Tangency pointTangency(const PrincipalContact& pc, const Feature& fa, const Feat
   return Tangency::None;
 }
 
+// The parameter across the rulings of a line contact's face on one side (-1: not a ruled face, or
+// the two points on different patches): the line's own side runs along `along`; the other side's
+// rulings come from the model.
+int rulingAcross(const ContactModel& m, bool ofA, const ElementRef& e, int patch, int otherPatch, int along) {
+  if (e.kind != ElementKind::Face || patch != otherPatch || patch < 0) return -1;
+  if ((ofA ? m.a() : m.b()).faces[e.index].planar) return -1;
+  if (along >= 0) return 1 - along;
+  const int ruling = m.rulings(ofA)[patch];
+  return ruling == 1 ? 0 : ruling == 2 ? 1 : -1;
+}
+
+// The second point of a line contact shares the first's ruling on every ruled face side: on a ruled
+// face the line is one of its rulings (App. A), and only that holds the contact's codimension.
+void shareRulings(const ContactModel& m, const PointPair& first, PointPair& pp, int alongA, int alongB, const PrincipalContact& pc) {
+  pp.rulingAcrossA = rulingAcross(m, true, pc.a, pp.featureA, first.featureA, alongA);
+  pp.rulingAcrossB = rulingAcross(m, false, pc.b, pp.featureB, first.featureB, alongB);
+  if (pp.rulingAcrossA >= 0 || pp.rulingAcrossB >= 0) pp.sameRulingAs = 0;
+}
+
 PCCondition lineCondition(const ContactModel& m, const PrincipalContact& pc, const Pose& pose, const NearestPair& np) {
   PCCondition c{pc, {}};
   const Object& A = m.a();
@@ -234,7 +253,6 @@ PCCondition lineCondition(const ContactModel& m, const PrincipalContact& pc, con
     std::array<bool, 2>& fixed = lineOnA ? pp.fixedA : pp.fixedB;
     lx[along] = ts[k];
     fixed[along] = true;
-    if (k == 1 && lineEl.kind == ElementKind::Face) pp.sameRulingAs = 0;
     // The other side starts at the projection of the line point.
     const Vec3 q = line.point(lx.data());
     if (lineOnA) projectParams(m, pc.b, q, pp.featureB, pp.xb);
@@ -244,6 +262,7 @@ PCCondition lineCondition(const ContactModel& m, const PrincipalContact& pc, con
       pp.featureA = pc.a.kind == ElementKind::Face ? pr.patch : pr.piece;
       pp.xa = {pr.uv.x(), pr.uv.y()};
     }
+    if (k == 1) shareRulings(m, c.pairs[0], pp, lineOnA ? along : -1, lineOnA ? -1 : along, pc);
     if (k == 0 && pc.a.kind == ElementKind::Face && pc.b.kind == ElementKind::Face) pp.tangency = Tangency::FaceFace;
     if (k == 0 && pc.a.kind == ElementKind::Edge && pc.b.kind == ElementKind::Face && !B.faces[pc.b.index].planar)
       pp.tangency = Tangency::EdgeFace;
@@ -354,6 +373,19 @@ std::vector<PCCondition> buildConditions(const ContactModel& m, const ContactFor
   return out;
 }
 
+namespace {
+
+// How far apart two points' parameters across the rulings are, as a fraction of the range; the
+// short way round where the parameter is periodic (a cylinder's angle either side of its seam).
+double acrossGap(const Feature& f, int k, const std::array<double, 2>& x, const std::array<double, 2>& first) {
+  const double length = std::max(f.range(k).length(), 1e-12);
+  double d = (x[k] - first[k]) / length;
+  if (f.periodic(k)) d -= std::round(d);
+  return d;
+}
+
+}  // namespace
+
 void pairResiduals(const ContactModel& m, const PCCondition& c, size_t k, const Pose& pose, std::vector<double>& out) {
   const double L = m.lengthScale();
   const PointPair& pp = c.pairs[k];
@@ -382,11 +414,8 @@ void pairResiduals(const ContactModel& m, const PCCondition& c, size_t k, const 
   if (pp.sameRulingAs >= 0) {
     // Both points on one ruling: the parameter across the rulings agrees.
     const PointPair& first = c.pairs[pp.sameRulingAs];
-    const bool onA = pp.fixedA[0] || pp.fixedA[1];
-    const int across = onA ? (pp.fixedA[0] ? 1 : 0) : (pp.fixedB[0] ? 1 : 0);
-    const Feature& f = onA ? fa : fb;
-    const double a = onA ? pp.xa[across] : pp.xb[across], b = onA ? first.xa[across] : first.xb[across];
-    out.push_back((a - b) / std::max(f.range(across).length(), 1e-12));
+    if (pp.rulingAcrossA >= 0) out.push_back(acrossGap(fa, pp.rulingAcrossA, pp.xa, first.xa));
+    if (pp.rulingAcrossB >= 0) out.push_back(acrossGap(fb, pp.rulingAcrossB, pp.xb, first.xb));
   }
 }
 
@@ -399,7 +428,8 @@ int pairRowCount(const PCCondition& c, size_t k) {
     case Tangency::None: break;
   }
   rows += seamRowCount(pp, dimOf(c.pc.a), dimOf(c.pc.b));
-  return rows + (pp.sameRulingAs >= 0 ? 1 : 0);
+  if (pp.sameRulingAs >= 0) rows += int(pp.rulingAcrossA >= 0) + int(pp.rulingAcrossB >= 0);
+  return rows;
 }
 
 int pairParameterCount(const PCCondition& c, size_t k) {

@@ -25,7 +25,13 @@ struct PointPair {
   std::array<double, 2> xa{}, xb{};
   std::array<bool, 2> fixedA{}, fixedB{};
   Tangency tangency = Tangency::None;
-  int sameRulingAs = -1;              // index of the pair whose free A (or B) parameter this one shares
+  // Both points of a line contact on one ruling: sameRulingAs is the index of the first pair, and
+  // rulingAcrossA (rulingAcrossB) the parameter across A's (B's) rulings that must agree with its,
+  // -1 where that side is no ruled face. Both sides can be ruled (a cylinder on a cylinder); an edge
+  // on a ruled face shares only the face's (two points of the edge on the face would let the edge
+  // cut a chord, held tangent at one point only to first order).
+  int sameRulingAs = -1;
+  int rulingAcrossA = -1, rulingAcrossB = -1;
   // A's (B's) element is a smooth edge (Edge::smooth) touching a face or edge: its faces' common
   // normal is the contact normal too. A crease's conditions let the faces tilt across it, which at a
   // smooth seam runs them into B (seamRows).

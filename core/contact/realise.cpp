@@ -351,11 +351,30 @@ RealiseResult realiseAnywhere(const ContactModel& m, const ContactFormation& cf,
   return last;
 }
 
+namespace {
+
+// Lines a line contact's element holds, as a dimension of the 4-dimensional space of lines: a plane
+// holds a 2-parameter family, a ruled face its rulings (1), a straight edge itself (0).
+int linesHeld(const Object& o, const ElementRef& e) {
+  if (e.kind != ElementKind::Face) return 0;
+  return o.faces[e.index].planar ? 2 : 1;
+}
+
+// A line contact's codimension: the line must be one of both elements' (4 - dA - dB conditions on
+// the pose), and two faces must also be tangent along it (one more, the turn about the line). An
+// edge or a ruled face on a plane: 2; an edge along a cylinder, or a cylinder on a cylinder: 3.
+int lineCodimension(const PrincipalContact& pc, const Object& a, const Object& b) {
+  const bool twoFaces = pc.a.kind == ElementKind::Face && pc.b.kind == ElementKind::Face;
+  return 4 - linesHeld(a, pc.a) - linesHeld(b, pc.b) + int(twoFaces);
+}
+
+}  // namespace
+
 int contactDof(const ContactFormation& cf, const Object& a, const Object& b) {
   int codim = 0;
   for (const auto& [pc, n] : cf.entries()) {
     int c = 1;
-    if (pc.type == ContactType::Line) c = 2;
+    if (pc.type == ContactType::Line) c = lineCodimension(pc, a, b);
     else if (pc.type == ContactType::Plane) c = 3;
     else if (pc.a.kind == ElementKind::Vertex && pc.b.kind == ElementKind::Vertex) c = 3;
     else if ((pc.a.kind == ElementKind::Vertex && pc.b.kind == ElementKind::Edge) ||
@@ -401,7 +420,11 @@ std::vector<PoseTangent> manifoldTangents(const ContactModel& m, const ContactFo
   // Null space of J, then the span of its pose part.
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeFullV);
   const Eigen::VectorXd sv = svd.singularValues();
-  const double tol = 1e-6 * std::max(1.0, sv.size() ? sv[0] : 0.0);
+  // The pose holds the conditions within ε, not exactly: a dependent row's singular value is then of
+  // the residual's size, not zero (2e-6 for Example 2's plane on its cylinder, {(fA1-L-fB1,1)}),
+  // while two contacts close together hold a real but weak condition (1.2e-4 for Example 2's
+  // {(eA2-P-fB0,1),(vA1-P-fB0,1)}): the threshold lies between.
+  const double tol = 1e-5 * std::max(1.0, sv.size() ? sv[0] : 0.0);
   int rank = 0;
   for (long k = 0; k < sv.size(); ++k) rank += sv[k] > tol;
   const Eigen::MatrixXd null = svd.matrixV().rightCols(n - rank);

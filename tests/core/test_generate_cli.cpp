@@ -191,5 +191,26 @@ TEST(ClassifyCli, SaysWhenAContactIsACurve) {
   EXPECT_FALSE(tilted["contacts"][0].contains("along_curve"));
 }
 
+// `catlas realise` reports the DOF of the realised CF at its pose: the peg standing on the hole's
+// bottom against its wall keeps 2 (round the wall, and its spin), where counting each PC alone
+// gives 0 (the plane contact already holds the axes parallel); the cube's edge along the drum has
+// 3, a line of a cylinder being one of its rulings.
+TEST(RealiseCli, ReportsTheDofAtTheRealisedPose) {
+  const std::string dir = ::testing::TempDir() + "catlas_realise_test";
+  std::filesystem::create_directories(dir);
+  const std::string js = dir + "/realised.json";
+  struct Case { const char* scene; const char* cf; int dof; };
+  for (const Case& c : {Case{"peg_in_hole/scene.yaml", "{(fA0-L-fB2,1),(fA1-PL-fB3,1)}", 2},
+                        Case{"cube_on_drum/scene.yaml", "{(eA4-L-fB0,1)}", 3}}) {
+    ASSERT_EQ(runShell(std::string("\"") + CATLAS_CLI + "\" realise \"" + test::samplePath(c.scene) + "\" --cf \"" + c.cf +
+                       "\" --json > \"" + js + "\""), 0) << c.cf;
+    std::ifstream j(js);
+    const nlohmann::json r = nlohmann::json::parse(j);
+    EXPECT_EQ(r["cf"], c.cf);
+    EXPECT_EQ(r["realised"], true);
+    EXPECT_EQ(r["dof"], c.dof) << c.cf;
+  }
+}
+
 }  // namespace
 }  // namespace catlas

@@ -79,6 +79,45 @@ TEST(Realise, ASmoothSeamTouchesWithItsFacesNormal) {
   EXPECT_FALSE(realiseAnywhere(model, parseContactFormation("{(eA1-P-fB0,1)}", s.a, s.b)).ok);
 }
 
+// Every small step of a realised CF along its manifold's tangents, both ways, stays in the CF. Small:
+// 0.002 of the length scale (0.01 here), as a realised pose can lie 0.1 from its region's boundary.
+void expectTangentStepsCompliant(const ContactModel& m, const ContactFormation& cf, const RealiseResult& r, const Scene& s) {
+  for (const PoseTangent& t : manifoldTangents(m, cf, r.pose, &r.analysis))
+    for (double sense : {1.0, -1.0}) {
+      const StepResult step = compliantStep(m, cf, moveAlong(m, r.pose, 0.002 * sense * t.normalized()), &r.analysis);
+      EXPECT_TRUE(step.ok) << cf.text(s.a, s.b) << " stepped to " << step.analysis.cf.text(s.a, s.b)
+                           << (step.analysis.penetration ? " (penetration)" : "") << " along " << t.transpose();
+    }
+}
+
+// A line of a cylinder is one of its rulings: a one-parameter family, where a plane holds a
+// two-parameter one. The cube's edge along the drum's top can slide along the ruling, turn about it
+// and go round the drum: 3 DOF, one fewer than on a plane. Its face on the drum keeps 4 (the ruling,
+// two slides and a turn in the tangent plane); the peg's side along the hole's wall (two cylinders,
+// parallel) has 3: round the wall, along it, and spinning about its own axis.
+TEST(Realise, ALineOnACylinderIsOneOfItsRulings) {
+  const Scene drum = test::loadSample("cube_on_drum");
+  const ContactModel dm(drum.a, drum.b, drum.tolerance);
+  const Scene peg = test::loadSample("peg_in_hole");
+  const ContactModel pm(peg.a, peg.b, peg.tolerance);
+  struct Case { const Scene& s; const ContactModel& m; const char* cf; int dof; };
+  for (const Case& c : {Case{drum, dm, "{(eA4-L-fB0,1)}", 3}, Case{drum, dm, "{(fA1-L-fB0,1)}", 4},
+                        Case{peg, pm, "{(fA0-L-fB2,1)}", 3}}) {
+    const ContactFormation cf = parseContactFormation(c.cf, c.s.a, c.s.b);
+    EXPECT_EQ(contactDof(cf, c.s.a, c.s.b), c.dof) << c.cf;
+    const RealiseResult r = realiseAnywhere(c.m, cf);
+    ASSERT_TRUE(r.ok) << c.cf << ": " << r.message;
+    EXPECT_EQ(manifoldDof(c.m, cf, r.pose, &r.analysis), c.dof) << c.cf;
+    expectTangentStepsCompliant(c.m, cf, r, c.s);
+  }
+  // Standing on the hole's bottom against its wall, the peg keeps 2 of them: round the wall and the
+  // spin (the plane contact already holds the axes parallel).
+  const ContactFormation seed = parseContactFormation(peg.seeds[0].cf, peg.a, peg.b);
+  const RealiseResult r = realise(pm, seed, seedPose(peg));
+  ASSERT_TRUE(r.ok) << r.message;
+  EXPECT_EQ(manifoldDof(pm, seed, r.pose, &r.analysis), 2);
+}
+
 TEST(Realise, ManifoldDofOfClosedFormContacts) {
   const Scene cube = test::loadSample("cube_on_slab");
   const ContactModel cm(cube.a, cube.b, cube.tolerance);
