@@ -458,6 +458,20 @@ std::vector<double> freeParameters(const std::vector<PCCondition>& conds) {
   return x;
 }
 
+std::vector<ParameterRange> freeParameterRanges(const ContactModel& m, const std::vector<PCCondition>& conds) {
+  std::vector<ParameterRange> out;
+  for (const PCCondition& c : conds)
+    for (const PointPair& pp : c.pairs) {
+      const Feature fa = makeFeature(m.a(), c.pc.a, pp.featureA, Pose::Identity());
+      const Feature fb = makeFeature(m.b(), c.pc.b, pp.featureB, Pose::Identity());
+      for (int k = 0; k < dimOf(c.pc.a); ++k)
+        if (!pp.fixedA[k]) out.push_back({fa.range(k), fa.periodic(k)});
+      for (int k = 0; k < dimOf(c.pc.b); ++k)
+        if (!pp.fixedB[k]) out.push_back({fb.range(k), fb.periodic(k)});
+    }
+  return out;
+}
+
 void setFreeParameters(std::vector<PCCondition>& conds, const std::vector<double>& x) {
   size_t i = 0;
   for (PCCondition& c : conds)

@@ -66,6 +66,14 @@ int pairParameterCount(const PCCondition& c, size_t k);
 
 // Free parameters, gathered into / scattered from a flat vector (in condition order).
 std::vector<double> freeParameters(const std::vector<PCCondition>& conds);
+// The range of each of freeParameters, in the same order, and whether it wraps round (a closed
+// edge, a cylinder's angle): a difference quotient must not step out of a range that does not wrap,
+// where a pole's side folds the surface back.
+struct ParameterRange {
+  Interval range;
+  bool periodic = false;
+};
+std::vector<ParameterRange> freeParameterRanges(const ContactModel& m, const std::vector<PCCondition>& conds);
 void setFreeParameters(std::vector<PCCondition>& conds, const std::vector<double>& x);
 // Clamps every parameter into its element's domain.
 void clampParameters(const ContactModel& m, std::vector<PCCondition>& conds);

@@ -391,9 +391,15 @@ int contactDof(const ContactFormation& cf, const Object& a, const Object& b) {
 std::vector<PoseTangent> manifoldTangents(const ContactModel& m, const ContactFormation& cf, const Pose& pose, const Analysis* hint) {
   std::vector<PoseTangent> out;
   std::vector<PCCondition> conds = buildConditions(m, cf, pose, hint);
-  const std::vector<double> x0 = freeParameters(conds);
-  const int n = 6 + int(x0.size());
   const double L = m.lengthScale();
+  // Linearised where buildConditions put the conditions (1 % of the range off a pole), not solved
+  // onto the manifold first: that let a contact near another slide onto it (an edge's point onto
+  // its end vertex on the same face), whose dependency the rank then counted. Unsolved, a dependent
+  // row keeps a singular value of the residual's size (2e-6 for Example 2's {(fA1-L-fB1,1)}), and
+  // manifoldDof's generic count covers that.
+  const std::vector<double> x0 = freeParameters(conds);
+  const std::vector<ParameterRange> ranges = freeParameterRanges(m, conds);
+  const int n = 6 + int(x0.size());
   auto residuals = [&](const Eigen::VectorXd& z) {
     // z: translation (in units of L), rotation vector, then the free contact parameters.
     std::vector<double> x(x0.begin(), x0.end());
@@ -404,7 +410,8 @@ std::vector<PoseTangent> manifoldTangents(const ContactModel& m, const ContactFo
     return Eigen::Map<Eigen::VectorXd>(r.data(), long(r.size())).eval();
   };
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
-  const long rows = residuals(zero).size();
+  const Eigen::VectorXd r0 = residuals(zero);
+  const long rows = r0.size();
   if (rows == 0) {
     for (int k = 0; k < 6; ++k) out.push_back(PoseTangent::Unit(k));
     return out;
@@ -412,19 +419,23 @@ std::vector<PoseTangent> manifoldTangents(const ContactModel& m, const ContactFo
   Eigen::MatrixXd J(rows, n);
   const double h = 1e-6;
   for (int k = 0; k < n; ++k) {
+    // One-sided at a parameter's end, where a step out would cross a pole (the normal flips there).
+    bool forward = true, backward = true;
+    if (k >= 6 && !ranges[k - 6].periodic) {
+      forward = x0[k - 6] + h <= ranges[k - 6].range.hi;
+      backward = x0[k - 6] - h >= ranges[k - 6].range.lo;
+    }
     Eigen::VectorXd zp = zero, zm = zero;
     zp[k] = h, zm[k] = -h;
-    J.col(k) = (residuals(zp) - residuals(zm)) / (2 * h);
+    if (forward && backward) J.col(k) = (residuals(zp) - residuals(zm)) / (2 * h);
+    else if (forward) J.col(k) = (residuals(zp) - r0) / h;
+    else J.col(k) = (r0 - residuals(zm)) / h;
   }
   setFreeParameters(conds, x0);
   // Null space of J, then the span of its pose part.
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeFullV);
   const Eigen::VectorXd sv = svd.singularValues();
-  // The pose holds the conditions within ε, not exactly: a dependent row's singular value is then of
-  // the residual's size, not zero (2e-6 for Example 2's plane on its cylinder, {(fA1-L-fB1,1)}),
-  // while two contacts close together hold a real but weak condition (1.2e-4 for Example 2's
-  // {(eA2-P-fB0,1),(vA1-P-fB0,1)}): the threshold lies between.
-  const double tol = 1e-5 * std::max(1.0, sv.size() ? sv[0] : 0.0);
+  const double tol = 1e-6 * std::max(1.0, sv.size() ? sv[0] : 0.0);
   int rank = 0;
   for (long k = 0; k < sv.size(); ++k) rank += sv[k] > tol;
   const Eigen::MatrixXd null = svd.matrixV().rightCols(n - rank);
