@@ -906,6 +906,31 @@ struct Analyser {
     return true;
   }
 
+  // Two line regions of the same pair that overlap are one: k becomes their union. Seeds along a
+  // dome's disc lying against the slab's edge gave [3.0, 3.95], [4.03, 5.0] and [3.0, 5.0] of it,
+  // and the widest, sorted last, was inside neither of the others: {(fA1-L-eB3,3)}.
+  bool overlappingLinesJoined(Candidate& k, const Candidate& c) const {
+    if (k.regionDim != 1 || c.regionDim != 1 || k.fa.element() != c.fa.element() || k.fb.element() != c.fb.element()) return false;
+    if (k.points.size() < 2 || c.points.size() < 2) return false;
+    const bool overlap = withinRegion(k, c.points[0]) || withinRegion(k, c.points[1]) || withinRegion(c, k.points[0]) || withinRegion(c, k.points[1]);
+    if (!overlap) return false;
+    const Vec3 a = k.points[0], d = k.points[1] - k.points[0];
+    Vec3 lo = k.points[0], hi = k.points[1];
+    double tLo = 0, tHi = 1;
+    for (const Vec3& q : c.points) {
+      const double t = (q - a).dot(d) / d.squaredNorm();
+      if (t < tLo) tLo = t, lo = q;
+      if (t > tHi) tHi = t, hi = q;
+    }
+    k.points[0] = lo, k.points[1] = hi;
+    k.sol.gap = std::min(k.sol.gap, c.sol.gap);
+    return true;
+  }
+
+  bool samePairJoined(const Candidate& x, const Candidate& y) const {
+    return x.fa.element() == y.fa.element() && x.fb.element() == y.fb.element() && joinedWithinEps(x, y);
+  }
+
   // The inner points of the chord from x's contact point on A to q (B frame), cut in kChordSteps
   // equal steps and put back onto x's element of A; false where one lies farther than a quarter of
   // the chord's length from that element (the chord does not run along it).
@@ -1243,9 +1268,12 @@ struct Analyser {
           absorbed = true;
           break;
         }
+        if (overlappingLinesJoined(k, c)) {
+          absorbed = true;
+          break;
+        }
         // Farther apart than one point's tolerance, but one region of the same pair all the same.
-        if (c.regionDim == 0 && k.regionDim == 0 && c.fa.element() == k.fa.element() && c.fb.element() == k.fb.element() &&
-            joinedWithinEps(k, c)) {
+        if (c.regionDim == 0 && k.regionDim == 0 && samePairJoined(k, c)) {
           if (c.sol.gap < k.sol.gap) k = c;  // the region at its closest point
           absorbed = true;
           break;
@@ -1257,6 +1285,11 @@ struct Analyser {
       else
         kept.push_back(c);
     }
+    // A union can overlap a region kept before it.
+    for (size_t i = 0; i < kept.size(); ++i)
+      for (size_t j = i + 1; j < kept.size();)
+        if (overlappingLinesJoined(kept[i], kept[j])) kept.erase(kept.begin() + long(j)), j = i + 1;
+        else ++j;
     dropRuledOutBesideTheirContacts(kept);
     dropSaddlesBesideTheirContacts(kept);
     dropVerticesJoinedToTheirContacts(kept);

@@ -462,6 +462,21 @@ TEST(Analyse, TwoSeparateContactsOfAnEdgeOnAFaceCountTwice) {
 // along a circle: one connected region of one element pair each, so one PC (Def. 3.1). Every point of
 // the circle is a least gap; the candidate search found six of them on the rim and four on the torus,
 // which read {(fA0-P-eB0,6)} and {(fA0-P-fB0,4)}. Lowered 1e-3 both penetrate, raised both leave.
+// The dome's disc standing against the slab's edge eB3 along a diameter, its end 3e-6 past the
+// slab's corner: one line contact. Seeds along the edge gave three overlapping pieces of it, the
+// widest sorted last and inside neither of the others: {(fA1-L-eB3,3)}.
+TEST(Analyse, ADiscAgainstAnEdgeIsOneLineContact) {
+  const Scene s = test::loadSample("dome_on_slab");
+  const ContactModel model(s.a, s.b, s.tolerance);
+  const Analysis an = analyse(model, poseFromVector({-5.0014452823104802, 4.0000028790485658, -0.0019155280955314867,
+                                                     -1.3917229197505545, -0.01599684795256914, 2.7934924918869788}));
+  ASSERT_FALSE(an.penetration);
+  EXPECT_EQ(an.cf.text(s.a, s.b), "{(fA1-L-eB3,1)}");
+  ASSERT_EQ(an.regions.size(), 1u);
+  ASSERT_EQ(an.regions[0].points.size(), 2u);
+  EXPECT_NEAR((an.regions[0].points[0] - an.regions[0].points[1]).norm(), 2.0, 1e-3);  // the disc's diameter
+}
+
 TEST(Analyse, ASphereSeatedOnARoundRimTouchesItOnce) {
   // The rim's circle, radius 0.6, lies 1 from the centre 0.8 above it: lowered by 1e-3 the sphere
   // overlaps it by 1 - sqrt(0.36 + 0.799^2) = 8.0e-4.
