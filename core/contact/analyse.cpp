@@ -911,7 +911,7 @@ struct Analyser {
   // and the widest, sorted last, was inside neither of the others: {(fA1-L-eB3,3)}.
   bool overlappingLinesJoined(Candidate& k, const Candidate& c) const {
     if (k.regionDim != 1 || c.regionDim != 1 || k.fa.element() != c.fa.element() || k.fb.element() != c.fb.element()) return false;
-    if (k.points.size() < 2 || c.points.size() < 2) return false;
+    if (k.points.size() < 2 || c.points.size() < 2 || (k.points[1] - k.points[0]).squaredNorm() <= 0) return false;
     const bool overlap = withinRegion(k, c.points[0]) || withinRegion(k, c.points[1]) || withinRegion(c, k.points[0]) || withinRegion(c, k.points[1]);
     if (!overlap) return false;
     const Vec3 a = k.points[0], d = k.points[1] - k.points[0];

@@ -1,6 +1,7 @@
 #include "contact/projection.h"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 
 namespace catlas {
@@ -54,6 +55,44 @@ Vec2 coarseStart(const Patch& p, const Vec3& q) {
   return best;
 }
 
+// Is the side of p's rectangle where parameter k is `at` collapsed to one point (a pole: a disc's
+// centre in polar parameters, a sphere's apex)?
+bool poleSide(const Patch& p, int k, double at) {
+  const Interval& o = k == 0 ? p.v() : p.u();
+  auto point = [&](double t) { return k == 0 ? p.point(at, t) : p.point(t, at); };
+  const Vec3 a = point(o.lo), b = point(o.hi), c = point(o.mid());
+  const double tol = 1e-9 * std::max({1.0, a.norm(), (b - a).norm()});
+  return (a - b).norm() <= tol && (a - c).norm() <= tol;
+}
+
+// Newton stalls at a pole: the parameter along the collapsed side moves nothing there, so a point
+// beside the pole on the far side of the start's angle stays pinned to the pole (a disc's points
+// within 0.06 of its centre projected onto the centre). Newton again from the nearest of a ring of
+// points just off the pole finds it (one run, not one per ring point: where the foot is the pole,
+// at a quarter disc's corner, every retry is in vain, and Example 3's plane contacts meet many).
+Projection offThePole(const Patch& p, const std::array<bool, 2>& seams, const Vec3& q, Projection pr) {
+  for (int k = 0; k < 2; ++k) {
+    const Interval& r = k == 0 ? p.u() : p.v();
+    const double e = 1e-9 * r.length();
+    const double at = (k == 0 ? pr.uv.x() : pr.uv.y()) <= r.lo + e ? r.lo : r.hi;
+    if (std::abs((k == 0 ? pr.uv.x() : pr.uv.y()) - at) > e || !poleSide(p, k, at)) continue;
+    const Interval& around = k == 0 ? p.v() : p.u();
+    const double off = at == r.lo ? r.lo + 0.05 * r.length() : r.hi - 0.05 * r.length();
+    constexpr int kRing = 8;
+    Vec2 start = Vec2::Zero();
+    double nearest = 1e300;
+    for (int i = 0; i < kRing; ++i) {
+      const double t = around.lo + around.length() * (i + 0.5) / kRing;
+      const Vec2 uv = k == 0 ? Vec2(off, t) : Vec2(t, off);
+      const double d = (p.point(uv) - q).squaredNorm();
+      if (d < nearest) nearest = d, start = uv;
+    }
+    const Projection again = projectToPatch(p, seams, q, start);
+    if (again.distance < pr.distance - 1e-15) pr = again;
+  }
+  return pr;
+}
+
 }  // namespace
 
 Projection projectToFace(const Object& o, int face, const Vec3& q, int hintPatch, const Vec2* hintUV) {
@@ -67,6 +106,7 @@ Projection projectToFace(const Object& o, int face, const Vec3& q, int hintPatch
       const Projection again = projectToPatch(p, seams, q, coarseStart(p, q));
       if (again.distance < pr.distance) pr = again;
     }
+    if (pr.onBoundary) pr = offThePole(p, seams, q, pr);
     pr.patch = pi;
     if (pr.distance < best.distance - 1e-15 || (!pr.onBoundary && best.onBoundary && pr.distance <= best.distance + 1e-12))
       best = pr;

@@ -475,6 +475,11 @@ TEST(Analyse, ADiscAgainstAnEdgeIsOneLineContact) {
   ASSERT_EQ(an.regions.size(), 1u);
   ASSERT_EQ(an.regions[0].points.size(), 2u);
   EXPECT_NEAR((an.regions[0].points[0] - an.regions[0].points[1]).norm(), 2.0, 1e-3);  // the disc's diameter
+  // A hair lower and turned: the line's following stopped 0.027 from the disc's centre, where the
+  // projection onto the disc stalled at its pole, and read two pieces, {(fA1-L-eB3,2)}.
+  const Analysis lower = analyse(model, poseFromVector({-5.0023765575455625, 4.000007771348506, -0.0031455700358287903,
+                                                        -1.3905200776559654, -0.016498353745918928, 2.7933437176488654}));
+  EXPECT_EQ(lower.cf.text(s.a, s.b), "{(fA1-L-eB3,1)}");
 }
 
 TEST(Analyse, ASphereSeatedOnARoundRimTouchesItOnce) {

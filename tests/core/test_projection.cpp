@@ -33,6 +33,22 @@ TEST_F(ProjectionAcrossASeam, APointJustShortOfTheSeamIsOnTheDisc) {
   EXPECT_TRUE(projectToFace(b, bottom, Vec3(3.5, -0.01, -3)).onBoundary);
 }
 
+// A point beside a disc's centre (the pole of its polar parameters) projects onto the disc, not
+// onto the centre: from the coarse grid's start at the pole Newton could not turn the angle there,
+// and every point within 0.06 of the centre on the far side kept the centre as its foot.
+TEST_F(ProjectionAcrossASeam, APointBesideADiscsCentreIsOnTheDisc) {
+  const Object& b = scene_->b;
+  const int bottom = faceNamed(b, "fB4");
+  for (const double r : {1e-4, 0.004, 0.03, 0.06})
+    for (int k = 0; k < 8; ++k) {
+      const double a = 2 * M_PI * (k + 0.3) / 8;
+      const Vec3 q(r * std::cos(a), r * std::sin(a), -3);
+      const Projection on = projectToFace(b, bottom, q);
+      EXPECT_LT(on.distance, 1e-9) << "r " << r << " angle " << a;
+      EXPECT_NEAR((on.foot - q).norm(), 0, 1e-9) << "r " << r << " angle " << a;
+    }
+}
+
 TEST_F(ProjectionAcrossASeam, ThePegLyingAcrossTheBottomDiscsSeamTouchesAlongOneLine) {
   // Under the block, axis along x turned 0.01 about z: its lowest line crosses fB4's seam at x = 1.5.
   // Rotation vector of Rz(0.01) Ry(pi/2); the peg runs from x = -0.5 to 3.5, the disc ends at x = 3.
