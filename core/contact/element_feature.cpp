@@ -151,11 +151,7 @@ bool Feature::atPole(const double* x, int& across, double within) const {
     const double e = within * r.length();
     for (double at : {r.lo, r.hi}) {
       if (std::abs(x[k] - at) > e) continue;
-      const Interval& o = range_[1 - k];
-      const Vec3 a = k == 0 ? p.point(at, o.lo) : p.point(o.lo, at);
-      const Vec3 b = k == 0 ? p.point(at, o.hi) : p.point(o.hi, at);
-      const Vec3 c = k == 0 ? p.point(at, o.mid()) : p.point(o.mid(), at);
-      if ((a - b).norm() < tol && (a - c).norm() < tol) {
+      if (p.sideIsAPoint(k, at, tol)) {
         across = 1 - k;
         return true;
       }

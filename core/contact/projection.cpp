@@ -55,16 +55,6 @@ Vec2 coarseStart(const Patch& p, const Vec3& q) {
   return best;
 }
 
-// Is the side of p's rectangle where parameter k is `at` collapsed to one point (a pole: a disc's
-// centre in polar parameters, a sphere's apex)?
-bool poleSide(const Patch& p, int k, double at) {
-  const Interval& o = k == 0 ? p.v() : p.u();
-  auto point = [&](double t) { return k == 0 ? p.point(at, t) : p.point(t, at); };
-  const Vec3 a = point(o.lo), b = point(o.hi), c = point(o.mid());
-  const double tol = 1e-9 * std::max({1.0, a.norm(), (b - a).norm()});
-  return (a - b).norm() <= tol && (a - c).norm() <= tol;
-}
-
 // Newton stalls at a pole: the parameter along the collapsed side moves nothing there, so a point
 // beside the pole on the far side of the start's angle stays pinned to the pole (a disc's points
 // within 0.06 of its centre projected onto the centre). Newton again from the nearest of a ring of
@@ -75,7 +65,8 @@ Projection offThePole(const Patch& p, const std::array<bool, 2>& seams, const Ve
     const Interval& r = k == 0 ? p.u() : p.v();
     const double e = 1e-9 * r.length();
     const double at = (k == 0 ? pr.uv.x() : pr.uv.y()) <= r.lo + e ? r.lo : r.hi;
-    if (std::abs((k == 0 ? pr.uv.x() : pr.uv.y()) - at) > e || !poleSide(p, k, at)) continue;
+    const Vec3 corner = k == 0 ? p.point(at, p.v().lo) : p.point(p.u().lo, at);
+    if (std::abs((k == 0 ? pr.uv.x() : pr.uv.y()) - at) > e || !p.sideIsAPoint(k, at, 1e-9 * std::max(1.0, corner.norm()))) continue;
     const Interval& around = k == 0 ? p.v() : p.u();
     const double off = at == r.lo ? r.lo + 0.05 * r.length() : r.hi - 0.05 * r.length();
     constexpr int kRing = 8;

@@ -79,6 +79,13 @@ Patch::Patch(Expression x, Expression y, Expression z, Interval u, Interval v)
 
 Vec3 Patch::point(double u, double v) const { return {x_(u, v), y_(u, v), z_(u, v)}; }
 
+bool Patch::sideIsAPoint(int k, double at, double tol) const {
+  const Interval& o = k == 0 ? v_ : u_;
+  auto on = [&](double t) { return k == 0 ? point(at, t) : point(t, at); };
+  const Vec3 a = on(o.lo), b = on(o.hi), c = on(o.mid());
+  return (a - b).norm() < tol && (a - c).norm() < tol;
+}
+
 // Exact jet from the three formulas' programs; false when a formula has none or the jet is not finite
 // there (sqrt at 0, a pole of the parametrisation's formulas): then the stencils below are used.
 bool Patch::exactJet(double u, double v, SurfaceJet& j) const {

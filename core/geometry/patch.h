@@ -50,6 +50,9 @@ class Patch {
 
   Vec3 point(double u, double v) const;
   Vec3 point(const Vec2& uv) const { return point(uv.x(), uv.y()); }
+  // Is the side of the rectangle where parameter k (0: u, 1: v) is `at` one point, within tol (a
+  // pole: a disc's centre in polar parameters, a sphere's apex)? Its ends and middle are compared.
+  bool sideIsAPoint(int k, double at, double tol) const;
   // First derivatives only (Newton / Gauss-Newton steps need no more).
   void firstDerivatives(double u, double v, Vec3& su, Vec3& sv) const;
   // Point and first derivatives together (one pass of the formulas' programs when exact).
