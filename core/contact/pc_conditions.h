@@ -5,7 +5,8 @@
 //   v-f, v-e, v-v, e-e cross: r = 0            e-e touch: r = 0 and t_A x t_B = 0
 //   a smooth edge (a G1 seam) against a face or edge, besides its edge's terms: its faces' normal
 //   opposite a face's normal, or normal to an edge's tangent
-//   L: two points of the straight edge / ruling on the other element (+ tangency for ruled faces)
+//   L: two points of the straight edge / ruling on the other element (+ tangency for ruled faces),
+//      the second on the first's ruling of every ruled face side
 //   PL: a point of A's plane on B's plane and opposite normals; a planar edge: three of its points.
 // Parameters along a line (or at a plane's point) are fixed so the points stay apart; the rest are
 // unknowns of the solve, next to the pose.

@@ -63,10 +63,10 @@ Vec2 coarseStart(const Patch& p, const Vec3& q) {
 Projection offThePole(const Patch& p, const std::array<bool, 2>& seams, const Vec3& q, Projection pr) {
   for (int k = 0; k < 2; ++k) {
     const Interval& r = k == 0 ? p.u() : p.v();
-    const double e = 1e-9 * r.length();
-    const double at = (k == 0 ? pr.uv.x() : pr.uv.y()) <= r.lo + e ? r.lo : r.hi;
+    const double x = k == 0 ? pr.uv.x() : pr.uv.y(), e = 1e-9 * r.length();
+    const double at = x <= r.lo + e ? r.lo : r.hi;
     const Vec3 corner = k == 0 ? p.point(at, p.v().lo) : p.point(p.u().lo, at);
-    if (std::abs((k == 0 ? pr.uv.x() : pr.uv.y()) - at) > e || !p.sideIsAPoint(k, at, 1e-9 * std::max(1.0, corner.norm()))) continue;
+    if (std::abs(x - at) > e || !p.sideIsAPoint(k, at, 1e-9 * std::max(1.0, corner.norm()))) continue;
     const Interval& around = k == 0 ? p.v() : p.u();
     const double off = at == r.lo ? r.lo + 0.05 * r.length() : r.hi - 0.05 * r.length();
     constexpr int kRing = 8;

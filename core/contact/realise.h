@@ -42,8 +42,10 @@ double solveConditions(const ContactModel& model, std::vector<PCCondition>& cond
                        bool translationOnly = false);
 
 // The generic number of degrees of freedom of the CF's contact manifold: 6 minus the codimensions of
-// its PCs (v-f 1, v-e 2, v-v 3, e-e cross 1, e-e touch 3, f-f / e-f point 1, line 2, plane 3; a point
-// contact one more for each smooth edge in it, when neither element is a vertex).
+// its PCs (v-f 1, v-e 2, v-v 3, e-e 1, f-f / e-f point 1, plane 3; a point contact one more for each
+// smooth edge in it, when neither element is a vertex; a line 4 minus the lines each element holds,
+// plus 1 for two faces: 2 on a plane, 3 along a ruled face). An edge-edge touch (tangent, 3) is a
+// configuration of the PC, not the PC, so only the rank at a pose (manifoldDof) sees it.
 int contactDof(const ContactFormation& cf, const Object& a, const Object& b);
 
 // A direction of A's motion: translation in units of the length scale, then a rotation vector (A
