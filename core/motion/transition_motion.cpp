@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <iostream>
 
+#include "contact/normal_cone.h"
 #include "contact/projection.h"
 #include "contact/realise.h"
 #include "motion/cf_curve.h"
@@ -309,6 +310,18 @@ std::optional<Roll> rollOntoFace(const ContactModel& m, int face, const Pose& po
   if (axis.norm() < 1e-9) return std::nullopt;
   return Roll{axis.normalized(), std::atan2(axis.norm(), -nf.dot(n))};
 }
+
+// A representative normal of B's edge or vertex where region r touches it: the middle of its normal
+// cone. An edge or vertex admits a range of contact normals, and the region's normal is one of them,
+// often a face's beside it (the normal of A's surface there); a face of A laid along that face meets
+// it as well. Turned to face the cone's middle instead, the face meets the edge or vertex alone.
+std::optional<Vec3> coneMiddleOfB(const ContactModel& m, const ContactRegion& r) {
+  const ElementRef& e = r.pc.b;
+  if (e.kind == ElementKind::Face) return std::nullopt;
+  const Feature f = e.kind == ElementKind::Edge ? Feature::edgePiece(m.b(), e.index, std::max(0, r.featureB), Pose::Identity())
+                                                : Feature::vertex(m.b(), e.index, Pose::Identity());
+  return coneAt(f, r.xb.data(), m.stars(false)).mean();
+}
 }  // namespace
 
 // Where the keep motion should take A for the change: the contact moved onto the new element.
@@ -375,8 +388,10 @@ namespace {
 // about the contact point so that A's surface towards the new element comes down onto B (the contact
 // point of A moves: slidingB with rotation); from B's edge or vertex onto a face A rolls about it.
 // remaining: how far the new element still is, in steps (for CATLAS_DEBUG_MOTION's trace).
+// aimAtCone: a roll onto a face of A lays it facing the middle of B's edge's or vertex's normal cone,
+// not along the contact normal.
 std::optional<Twist> guidedStep(const ContactModel& m, const TracePoint& p, const PrincipalContact& f, const PrincipalContact& t,
-                                const StepSize& step, double turn, double& remaining) {
+                                const StepSize& step, double turn, bool aimAtCone, double& remaining) {
   remaining = 0;
   const ContactRegion* reg = nullptr;
   for (const ContactRegion& r : p.analysis.regions)
@@ -409,7 +424,8 @@ std::optional<Twist> guidedStep(const ContactModel& m, const TracePoint& p, cons
   if (!(t.a == f.a)) {
     if (ontoBoundedFace(m.a(), f, t)) {
       // Onto a face the contact is on already: roll towards laying it along B, a step at a time.
-      const std::optional<Roll> roll = rollOntoFace(m, t.a.index, p.pose, c, n);
+      const std::optional<Vec3> middle = aimAtCone ? coneMiddleOfB(m, *reg) : std::nullopt;
+      const std::optional<Roll> roll = rollOntoFace(m, t.a.index, p.pose, c, middle ? *middle : n);
       if (!roll) return std::nullopt;
       remaining = roll->angle / step.angular;
       tw.rotation = std::min(step.angular, roll->angle) * roll->axis;
@@ -451,7 +467,7 @@ void noteMet(const StepOutcome& o, const std::vector<Pose>& path, std::vector<Me
 }
 
 bool guidedKeepMotionTurned(const ContactModel& m, const TraceProblem& pb, const Hypothesis& h, TracePoint& p,
-                            std::vector<Pose>& path, double turn, std::vector<MetContact>* met) {
+                            std::vector<Pose>& path, double turn, bool aimAtCone, std::vector<MetContact>* met) {
   const PrincipalContact& f = h.changedFrom.front();
   const PrincipalContact& t = h.changedTo.front();
   const int maxSteps = std::min(pb.N, 200);
@@ -462,7 +478,7 @@ bool guidedKeepMotionTurned(const ContactModel& m, const TraceProblem& pb, const
   int held = 0;
   for (int k = 0; k < maxSteps; ++k) {
     double remaining = 0;
-    const std::optional<Twist> tw = guidedStep(m, p, f, t, pb.step, turn, remaining);
+    const std::optional<Twist> tw = guidedStep(m, p, f, t, pb.step, turn, aimAtCone, remaining);
     if (!tw) return changeHere(pb, p, path);
     const StepOutcome o = tryPossibleStepMotions(pb, p, applyTwist(p.pose, *tw));
     if (std::getenv("CATLAS_DEBUG_MOTION"))
@@ -527,17 +543,24 @@ bool guidedKeepMotion(const ContactModel& m, const TraceProblem& pb, const Hypot
   // An A-side change may head for any part of A's new element: the nearest first, then others. (Not
   // onto a face the contact is on already: guidedStep rolls that face down, whatever the turn.)
   const PrincipalContact &f = h.changedFrom.front(), &t = h.changedTo.front();
-  const bool aSide = !(t.a == f.a) && t.b == f.b && !ontoBoundedFace(m.a(), f, t);
-  for (double turn : {0.0, M_PI / 2, -M_PI / 2, M_PI}) {
+  const bool onto = !(t.a == f.a) && t.b == f.b && ontoBoundedFace(m.a(), f, t);
+  const bool aSide = !(t.a == f.a) && t.b == f.b && !onto;
+  auto attempt = [&](double turn, bool aimAtCone) {
     TracePoint q = p;
     std::vector<Pose> steps;
-    if (guidedKeepMotionTurned(m, pb, h, q, steps, turn, met)) {
-      p = q;
-      path.insert(path.end(), steps.begin(), steps.end());
-      return true;
-    }
+    if (!guidedKeepMotionTurned(m, pb, h, q, steps, turn, aimAtCone, met)) return false;
+    p = q;
+    path.insert(path.end(), steps.begin(), steps.end());
+    return true;
+  };
+  for (double turn : {0.0, M_PI / 2, -M_PI / 2, M_PI}) {
+    if (attempt(turn, false)) return true;
     if (!aSide || pb.cancelled()) break;
   }
+  // Onto a face of A bounded by the contact, at B's edge or vertex: laid along the contact normal the
+  // face may come down on a face of B beside it instead (the rim of a dome on a slab's corner, the
+  // normal the slab's top): lay it facing the middle of the edge's or vertex's normal cone.
+  if (onto && f.b.kind != ElementKind::Face && !pb.cancelled()) return attempt(0.0, true);
   return false;
 }
 
