@@ -455,9 +455,32 @@ struct Analyser {
     return std::abs(dirs[0].dot(dirs[1])) > 1 - 1e-9 ? dirs[0] : Vec3::Zero();
   }
 
+  // The known points and the points halfway from their centroid to each, when the known points span
+  // more than 20 eps every way and some of those inner points lie on both faces of c; none
+  // otherwise. A curved edge's points along the other face span only its sagitta, and a sliver of
+  // overlap a few eps wide is the edge's reading within the tolerance: Example 3's octant lying
+  // flush beside the notch's rim, its edge along the rim's arc, spans 0.0014 (6.7 eps) at state 544
+  // and 0.0024 (11.7 eps) at state 1143, and keeps reading as the curved edge's plane contact.
+  std::vector<Vec3> overlapBetween(const Candidate& c, const std::vector<Vec3>& known) const {
+    if (known.size() < 3 || width(convexOutline(known, c.sol.normal), c.sol.normal) < 20 * eps) return {};
+    const Vec3 centre = centroid(known);
+    std::vector<Vec3> inner;
+    auto onBoth = [&](const Vec3& q) { return onElement(true, c.fa.element(), q, eps) && onElement(false, c.fb.element(), q, eps); };
+    if (onBoth(centre)) inner.push_back(centre);
+    for (const Vec3& q : known)
+      if (onBoth(0.5 * (centre + q))) inner.push_back(0.5 * (centre + q));
+    if (inner.empty()) return {};
+    inner.insert(inner.end(), known.begin(), known.end());
+    return inner;
+  }
+
   // Points of a planar face of one object that lie on a planar face of the other, as an outline.
-  std::vector<Vec3> planeOverlap(const Candidate& c) const {
-    std::vector<Vec3> inside;
+  // known: points on both faces' boundaries found otherwise (the regions of elements bounding the
+  // two faces), which outline an overlap too small for the faces' samples. They count only when
+  // points between them lie on both faces too: a curved edge of one face lying in the other's plane
+  // just outside it touches the other along the curve alone, an outline with area but none inside.
+  std::vector<Vec3> planeOverlap(const Candidate& c, const std::vector<Vec3>& known = {}) const {
+    std::vector<Vec3> inside = overlapBetween(c, known);
     const ElementRef ea = c.fa.element(), eb = c.fb.element();
     // Only samples inside the other face's bounding box can lie on it.
     Vec3 loA = Vec3::Constant(1e300), hiA = Vec3::Constant(-1e300), loB = loA, hiB = hiA;
@@ -547,6 +570,20 @@ struct Analyser {
     }
     hull.resize(k > 0 ? k - 1 : 0);
     return hull;
+  }
+
+  // A convex outline's least width: over its sides, the farthest corner from the side's line.
+  static double width(const std::vector<Vec3>& hull, const Vec3& n) {
+    if (hull.size() < 3) return 0;
+    double least = 1e300;
+    for (size_t i = 0; i < hull.size(); ++i) {
+      const Vec3 side = hull[(i + 1) % hull.size()] - hull[i];
+      const Vec3 across = n.cross(side).normalized();
+      double far = 0;
+      for (const Vec3& q : hull) far = std::max(far, std::abs((q - hull[i]).dot(across)));
+      least = std::min(least, far);
+    }
+    return least;
   }
 
   static double area(const std::vector<Vec3>& poly, const Vec3& n) {
@@ -786,10 +823,19 @@ struct Analyser {
           // One point contact alone is no sign of a face within eps: it takes a line or a second one.
           if (c.regionDim == 0 && countTouching(typed, fa, fb) < 2) continue;
           Candidate face;
-          if (facesWithinEps(fa, fb, face)) found.push_back(face);
+          if (facesWithinEps(fa, fb, regionPointsWithin(typed, fa, fb), face)) found.push_back(face);
         }
     }
     typed.insert(typed.end(), found.begin(), found.end());  // after the loop: c refers into typed
+  }
+
+  // The points of the regions whose elements bound faces fa (of A) and fb (of B), or are those faces.
+  std::vector<Vec3> regionPointsWithin(const std::vector<Candidate>& typed, int fa, int fb) const {
+    std::vector<Vec3> out;
+    for (const Candidate& t : typed)
+      if (related(m.a(), {ElementKind::Face, fa}, t.fa.element()) && related(m.b(), {ElementKind::Face, fb}, t.fb.element()))
+        out.insert(out.end(), t.points.begin(), t.points.end());
+    return out;
   }
 
   std::vector<int> planarFacesHolding(const Object& o, const ElementRef& e) const {
@@ -815,8 +861,10 @@ struct Analyser {
 
   // True, with the plane-contact candidate, when every sample of each face whose foot on the other's
   // plane lies on the other face is within eps of that plane, and the overlap has area. The first
-  // sample found farther ends the test: a face tilted by more than a hair rejects at once.
-  bool facesWithinEps(int fa, int fb, Candidate& out) const {
+  // sample found farther ends the test: a face tilted by more than a hair rejects at once. known:
+  // points of the overlap from the regions of the faces' bounding elements (a disc lying over a
+  // slab's corner by 0.05 holds none of the faces' samples, only the two edges' lines).
+  bool facesWithinEps(int fa, int fb, const std::vector<Vec3>& known, Candidate& out) const {
     const Face& FA = m.a().faces[size_t(fa)];
     const Face& FB = m.b().faces[size_t(fb)];
     const Vec3 nA = pose.linear() * FA.planeNormal, nB = FB.planeNormal;
@@ -855,7 +903,7 @@ struct Analyser {
     const int patchA = FA.patches.front(), patchB = FB.patches.front();
     out = Candidate{Feature::face(m.a(), patchA, pose), Feature::face(m.b(), patchB, Pose::Identity()), {}, ContactType::Plane, false, {}, 2, false};
     out.sol.normal = nB;
-    const std::vector<Vec3> outline = planeOverlap(out);
+    const std::vector<Vec3> outline = planeOverlap(out, known);
     if (outline.size() < 3 || area(outline, nB) < 1e-6 * L * L) return false;
     out.points = outline;
     // The region's centre on each face: its parameters and points, and the gap there.
@@ -1014,6 +1062,24 @@ struct Analyser {
         drop[i] = j != i && kept[j].regionDim > 0 && relatedPairs(kept[j], c) && joinedToRegion(kept[j], c.points[0]);
     }
     eraseFlagged(kept, drop);
+  }
+
+  // Two convex solids touch in one convex region (the points of A within eps of B are A's part of a
+  // convex set), so several regions between them are one: a surface resting on a face near its edge
+  // passes within eps over the edge as well, and read {(fA0-P-eB1,1),(fA0-P-fB0,1)}. The region
+  // belongs to the pair of the largest elements (Def. 3.1), when one kept region's pair holds every
+  // other's (the face and the edge bounding it); else the readings stay as they are.
+  void oneRegionOfConvexObjects(std::vector<Candidate>& kept) const {
+    if (!m.convexPair() || kept.size() < 2) return;
+    for (const Candidate& k : kept) {
+      bool holdsAll = true;
+      for (const Candidate& c : kept)
+        holdsAll = holdsAll && related(m.a(), k.fa.element(), c.fa.element()) && related(m.b(), k.fb.element(), c.fb.element());
+      if (!holdsAll) continue;
+      const Candidate one = k;
+      kept = {one};
+      return;
+    }
   }
 
   // Point contacts of one element pair that lie on one curved region of contact are one PC (Def.
@@ -1294,6 +1360,7 @@ struct Analyser {
     dropSaddlesBesideTheirContacts(kept);
     dropVerticesJoinedToTheirContacts(kept);
     joinPointsAlongOneCurvedRegion(kept);
+    oneRegionOfConvexObjects(kept);
     for (const Candidate& c : kept) {
       ContactRegion r;
       r.pc = {c.fa.element(), c.fb.element(), c.type};

@@ -181,6 +181,7 @@ ContactModel::ContactModel(const Object& a, const Object& b, double relTol) : a_
   serial_ = ++models;
   length_ = std::max({a.size(), b.size(), 1e-12});
   epsilon_ = relTol * length_;
+  convexPair_ = isConvexSolid(a) && isConvexSolid(b);
   spacing_ = std::min(a.size(), b.size()) / kSamplesAcross;
   const double usedA = sampleObject(a, spacing_, samplesA_, gridsA_);
   const double usedB = sampleObject(b, spacing_, samplesB_, gridsB_);

@@ -70,6 +70,8 @@ class ContactModel {
   double lengthScale() const { return length_; }
   double sampleSpacing() const { return spacing_; }
   double candidateRadius() const { return radius_; }
+  // Both objects bound convex solids (isConvexSolid): they touch in one region at most.
+  bool convexPair() const { return convexPair_; }
 
   const std::vector<SurfaceSample>& samples(bool ofA) const { return ofA ? samplesA_ : samplesB_; }
   const std::vector<PatchGrid>& grids(bool ofA) const { return ofA ? gridsA_ : gridsB_; }
@@ -116,6 +118,7 @@ class ContactModel {
   const Object* b_;
   std::uint64_t serial_;
   double length_ = 1, epsilon_ = 1e-5, spacing_ = 0.1, radius_ = 0.2;
+  bool convexPair_ = false;
   std::vector<SurfaceSample> samplesA_, samplesB_;
   std::vector<PatchGrid> gridsA_, gridsB_;
   std::vector<SampleTile> tilesA_;

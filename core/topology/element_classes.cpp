@@ -211,4 +211,14 @@ void classifyVertices(Object& obj) {
   }
 }
 
+bool isConvexSolid(const Object& obj) {
+  for (const Face& f : obj.faces)
+    if (f.shape != FaceShape::Flat && f.shape != FaceShape::Convex) return false;
+  for (const Edge& e : obj.edges)
+    if (!e.smooth && !e.hump) return false;
+  for (const Vertex& v : obj.vertices)
+    if (v.cls != VertexClass::Convex) return false;
+  return !obj.faces.empty();
+}
+
 }  // namespace catlas

@@ -13,6 +13,11 @@ void classifyFaces(Object& object, double tolerance);
 void classifyEdges(Object& object, double tolerance);
 void classifyVertices(Object& object);
 
+// Does the object bound a convex solid? Every face flat or convex, every edge a hump (or a smooth
+// seam), every vertex convex: a closed surface convex everywhere bounds a convex solid. Two convex
+// solids touch in one convex region, which is one principal contact.
+bool isConvexSolid(const Object& object);
+
 // Used by the classifiers and tested on its own: are the points of a u- or v-isoline family straight?
 bool isolinesStraight(const Patch& patch, bool alongV, double tolerance);
 

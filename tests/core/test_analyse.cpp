@@ -11,6 +11,7 @@
 #include "contact/realise.h"
 #include "graph/audit.h"
 #include "test_helpers.h"
+#include "topology/element_classes.h"
 
 namespace catlas {
 namespace {
@@ -480,6 +481,67 @@ TEST(Analyse, ADiscAgainstAnEdgeIsOneLineContact) {
   const Analysis lower = analyse(model, poseFromVector({-5.0023765575455625, 4.000007771348506, -0.0031455700358287903,
                                                         -1.3905200776559654, -0.016498353745918928, 2.7933437176488654}));
   EXPECT_EQ(lower.cf.text(s.a, s.b), "{(fA1-L-eB3,1)}");
+}
+
+TEST(Analyse, ConvexSolidsAreToldApartFromTheRest) {
+  for (const char* convex : {"dome_on_slab", "sphere_on_slab", "cube_on_slab", "capsule_on_slab"}) {
+    const Scene s = test::loadSample(convex);
+    EXPECT_TRUE(isConvexSolid(s.a)) << convex;
+    EXPECT_TRUE(isConvexSolid(s.b)) << convex;
+  }
+  const Scene ex2 = test::loadSample("example2");  // a dish on a cylinder: its dish is a valley
+  EXPECT_FALSE(isConvexSolid(ex2.b));
+  const Scene ex3 = test::loadSample("example3");  // a sphere's octant in a notched sphere
+  EXPECT_TRUE(isConvexSolid(ex3.a));
+  EXPECT_FALSE(isConvexSolid(ex3.b));
+  const Scene torus = test::loadSample("torus_on_slab");
+  EXPECT_FALSE(isConvexSolid(torus.a));
+}
+
+TEST(Analyse, TwoConvexSolidsTouchInOneRegion) {
+  // The dome tilted onto its rim on the slab's top, 0.002-0.004 from the corner vB0 (and, the second
+  // pose, vB1): the corner is within eps of the rim as well, and the pose read as two contacts,
+  // {(eA0-P-fB0,1),(eA0-P-vB0,1)}. Two convex solids touch in one region, which is the face's.
+  const Scene s = test::loadSample("dome_on_slab");
+  const ContactModel model(s.a, s.b, s.tolerance);
+  ASSERT_TRUE(model.convexPair());
+  for (const std::array<double, 6>& p :
+       {std::array<double, 6>{-4.4840857264993561, -5.8404114165478296, 0.1659551546080601, -0.15177152457707765, 0.18812679969012661,
+                              2.8674637013405873},
+        std::array<double, 6>{5.9799689284520863, -4.853903413312544, 0.13533915408300079, -0.063140628883791586, -0.12959691051940972,
+                              1.1921760264073751}}) {
+    const Analysis an = analyse(model, poseFromVector(p));
+    ASSERT_FALSE(an.penetration);
+    EXPECT_EQ(an.cf.text(s.a, s.b), "{(eA0-P-fB0,1)}");
+  }
+  // Example 2's dish is no convex solid: A may touch it in two places.
+  const Scene ex2 = test::loadSample("example2");
+  EXPECT_FALSE(ContactModel(ex2.a, ex2.b, ex2.tolerance).convexPair());
+}
+
+TEST(Analyse, ADiscOverlappingASlabsCornerByAHairIsAPlaneContact) {
+  // The dome standing on its disc (radius 1) in the slab's top plane, its centre (-5-s, -5-s) off the
+  // corner vB0 = (-5, -5): the disc overlaps the top face in a curved triangle whose two straight
+  // sides, along the edges at the corner, are sqrt(1-s^2)-s long. At s = 0.69 that is 0.034: no
+  // sample of either face lies in it, and it read as the two edges' line contacts,
+  // {(fA1-L-eB0,1),(fA1-L-eB3,1)}. Those lines outline it.
+  const Scene s = test::loadSample("dome_on_slab");
+  const ContactModel model(s.a, s.b, s.tolerance);
+  for (double off : {0.5, 0.66, 0.68, 0.69}) {
+    const Analysis an = analyse(model, poseFromVector({-5 - off, -5 - off, 0, 0, 0, 0}));
+    ASSERT_FALSE(an.penetration) << off;
+    EXPECT_EQ(an.cf.text(s.a, s.b), "{(fA1-PL-fB0,1)}") << off;
+    ASSERT_EQ(an.regions.size(), 1u) << off;
+    // The outline holds the corner and stays within the overlap.
+    const double side = -off + std::sqrt(1 - off * off);
+    bool corner = false;
+    for (const Vec3& q : an.regions[0].points) {
+      corner |= (q - Vec3(-5, -5, 0)).norm() < 1e-6;
+      EXPECT_GE(q.x(), -5 - 1e-6) << off;
+      EXPECT_LE(q.x(), -5 + side + 1e-3) << off;
+    }
+    EXPECT_TRUE(corner) << off;
+  }
 }
 
 TEST(Analyse, ASphereSeatedOnARoundRimTouchesItOnce) {
