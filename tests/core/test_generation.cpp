@@ -91,6 +91,27 @@ TEST(Generation, ASphereInAHoleReachesEveryElementItCanTouch) {
   EXPECT_GE(a.distinct.size(), 4u);
 }
 
+// An ellipsoid on the slab (samples/ellipsoid_on_slab): two convex solids, so one point contact with
+// each of the slab's 26 elements and nothing else. Tilted near an edge or a corner the ellipsoid's
+// flat underside passes within eps over the edge as well, and an audit of 2 000 samples read 11
+// two-PC CFs such as {(fA0-P-eB1,1),(fA0-P-fB0,1)}, all "missing"; they are one region, the face's.
+TEST(Generation, AnEllipsoidOnTheSlabTouchesEachElementOnceAndNothingElse) {
+  const Grown grown = growTheScenesSeed("ellipsoid_on_slab");
+  const Scene& s = *grown.scene;
+  const ContactModel& model = *grown.model;
+  const ContactGraph& g = grown.graph;
+  std::set<std::string> expected;
+  for (int k = 0; k < int(s.b.faces.size()); ++k) expected.insert("{(fA0-P-" + s.b.faces[k].name + ",1)}");
+  for (int k = 0; k < int(s.b.edges.size()); ++k) expected.insert("{(fA0-P-" + s.b.edges[k].name + ",1)}");
+  for (int k = 0; k < int(s.b.vertices.size()); ++k) expected.insert("{(fA0-P-" + s.b.vertices[k].name + ",1)}");
+  ASSERT_EQ(expected.size(), 26u);
+  EXPECT_EQ(grown.cfs, expected);
+  const VerifyReport v = verifyGraph(model, g);
+  EXPECT_TRUE(v.failures.empty()) << v.failures.front();
+  const AuditReport a = auditGraph(model, g, 500, 1, nullptr, 1, 2);
+  EXPECT_TRUE(a.missing.empty()) << a.missing.size() << " missing, e.g. " << a.missing.front().cf.text(s.a, s.b);
+}
+
 // The unit sphere seated on a round rim (samples/sphere_on_rim): its pose touches along the whole rim,
 // so the seed is moved one compliant step off that circle (offCurveOfContact) and grows from there.
 // Too big for the hole, it touches the rim, the block's top and outer wall, their edge, the bottom
