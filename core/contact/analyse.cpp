@@ -476,11 +476,24 @@ struct Analyser {
 
   // Points of a planar face of one object that lie on a planar face of the other, as an outline.
   // known: points on both faces' boundaries found otherwise (the regions of elements bounding the
-  // two faces), which outline an overlap too small for the faces' samples. They count only when
-  // points between them lie on both faces too: a curved edge of one face lying in the other's plane
-  // just outside it touches the other along the curve alone, an outline with area but none inside.
-  std::vector<Vec3> planeOverlap(const Candidate& c, const std::vector<Vec3>& known = {}) const {
-    std::vector<Vec3> inside = overlapBetween(c, known);
+  // two faces), which outline an overlap too small for the faces' samples: used only when the
+  // samples outline none. They count only when points between them lie on both faces too: a curved
+  // edge of one face lying in the other's plane just outside it touches the other along the curve
+  // alone, an outline with area but none inside.
+  // knownPoints() gives them, called only then (it walks every region found).
+  template <class KnownPoints>
+  std::vector<Vec3> planeOverlap(const Candidate& c, KnownPoints knownPoints) const {
+    std::vector<Vec3> outline = sampledOverlap(c);
+    if (outline.size() >= 3 && area(outline, c.sol.normal) >= 1e-6 * L * L) return outline;
+    std::vector<Vec3> inside = overlapBetween(c, knownPoints());
+    if (inside.empty()) return outline;
+    inside.insert(inside.end(), outline.begin(), outline.end());
+    return convexOutline(inside, c.sol.normal);
+  }
+
+  // The outline of the faces' samples that lie on the other face.
+  std::vector<Vec3> sampledOverlap(const Candidate& c) const {
+    std::vector<Vec3> inside;
     const ElementRef ea = c.fa.element(), eb = c.fb.element();
     // Only samples inside the other face's bounding box can lie on it.
     Vec3 loA = Vec3::Constant(1e300), hiA = Vec3::Constant(-1e300), loB = loA, hiB = hiA;
@@ -617,7 +630,7 @@ struct Analyser {
     const bool planarA = ea.kind == ElementKind::Face && A.faces[ea.index].planar;
     const bool planarB = eb.kind == ElementKind::Face && B.faces[eb.index].planar;
     if (planarA && planarB) {
-      const std::vector<Vec3> outline = planeOverlap(c);
+      const std::vector<Vec3> outline = sampledOverlap(c);
       if (outline.size() < 3 || area(outline, c.sol.normal) < 1e-6 * L * L) return false;
       c.type = ContactType::Plane, c.regionDim = 2, c.points = outline;
       return true;
@@ -823,7 +836,7 @@ struct Analyser {
           // One point contact alone is no sign of a face within eps: it takes a line or a second one.
           if (c.regionDim == 0 && countTouching(typed, fa, fb) < 2) continue;
           Candidate face;
-          if (facesWithinEps(fa, fb, regionPointsWithin(typed, fa, fb), face)) found.push_back(face);
+          if (facesWithinEps(fa, fb, typed, face)) found.push_back(face);
         }
     }
     typed.insert(typed.end(), found.begin(), found.end());  // after the loop: c refers into typed
@@ -861,10 +874,11 @@ struct Analyser {
 
   // True, with the plane-contact candidate, when every sample of each face whose foot on the other's
   // plane lies on the other face is within eps of that plane, and the overlap has area. The first
-  // sample found farther ends the test: a face tilted by more than a hair rejects at once. known:
-  // points of the overlap from the regions of the faces' bounding elements (a disc lying over a
-  // slab's corner by 0.05 holds none of the faces' samples, only the two edges' lines).
-  bool facesWithinEps(int fa, int fb, const std::vector<Vec3>& known, Candidate& out) const {
+  // sample found farther ends the test: a face tilted by more than a hair rejects at once. typed:
+  // the regions found, whose points on the faces' bounding elements outline an overlap too small
+  // for the samples (a disc lying over a slab's corner by 0.03 holds none of them, only the two
+  // edges' lines).
+  bool facesWithinEps(int fa, int fb, const std::vector<Candidate>& typed, Candidate& out) const {
     const Face& FA = m.a().faces[size_t(fa)];
     const Face& FB = m.b().faces[size_t(fb)];
     const Vec3 nA = pose.linear() * FA.planeNormal, nB = FB.planeNormal;
@@ -903,7 +917,7 @@ struct Analyser {
     const int patchA = FA.patches.front(), patchB = FB.patches.front();
     out = Candidate{Feature::face(m.a(), patchA, pose), Feature::face(m.b(), patchB, Pose::Identity()), {}, ContactType::Plane, false, {}, 2, false};
     out.sol.normal = nB;
-    const std::vector<Vec3> outline = planeOverlap(out, known);
+    const std::vector<Vec3> outline = planeOverlap(out, [&] { return regionPointsWithin(typed, fa, fb); });
     if (outline.size() < 3 || area(outline, nB) < 1e-6 * L * L) return false;
     out.points = outline;
     // The region's centre on each face: its parameters and points, and the gap there.
