@@ -6,18 +6,14 @@
 
 #include <cmath>
 
-#include "contact/analyse.h"
-#include "graph/ln_hypothesis.h"
-#include "motion/compliant_motion.h"
-#include "motion/transition_motion.h"
-#include "sample_fixture.h"
+#include "transition_fixture.h"
 
 namespace catlas {
 namespace {
 
 inline constexpr char kDomeOnSlab[] = "dome_on_slab";
 
-class GuidedKeepMotion : public test::SampleSuite<kDomeOnSlab> {
+class GuidedKeepMotion : public test::TransitionSuite<kDomeOnSlab> {
  protected:
   // The dome lying on its side at the corner: its disc vertical, its rim's lowest point on vB0, the
   // hemisphere bulging over the slab's top (its axis a radians off +x, towards -y). The sphere is
@@ -41,13 +37,6 @@ class GuidedKeepMotion : public test::SampleSuite<kDomeOnSlab> {
     st.regions = an.regions;
     return st;
   }
-  static Hypothesis hypothesisTo(const GraphState& from, const std::string& target) {
-    const ContactFormation t = cf(target);
-    for (const Hypothesis& h : hypothesiseLN(from.cf, scene_->a, scene_->b))
-      if (h.cf == t) return h;
-    ADD_FAILURE() << "no hypothesis " << target;
-    return {};
-  }
 };
 
 TEST_F(GuidedKeepMotion, TheRimOnACornerTurnsTheDiscToFaceTheCornerAlone) {
@@ -59,18 +48,9 @@ TEST_F(GuidedKeepMotion, TheRimOnACornerTurnsTheDiscToFaceTheCornerAlone) {
   // spanned by -x, -y and +z, so the disc must face into the corner: its outward normal a mix of +x,
   // +y and -z, the hemisphere above and outside the slab.
   const Hypothesis h = hypothesisTo(from, "{(fA1-P-vB0,1)}");
-  TransitionSettings s;
-  s.step = stepSizeFor(*model_, GenerationParameters{});
-  const TransitionResult r = findTransition(*model_, from, h, s);
-  ASSERT_TRUE(r.feasible) << r.whyNot;
+  const TransitionResult r = findTransition(*model_, from, h, settings());
+  expectCompliant(r, from, h);
   EXPECT_EQ(r.search, "guided");
-  ASSERT_GE(r.motion.size(), 2u);
-  for (size_t k = 0; k < r.motion.size(); ++k) {
-    const Analysis an = analyse(*model_, r.motion[k]);
-    EXPECT_FALSE(an.penetration) << "pose " << k;
-    EXPECT_TRUE(an.cf == from.cf || an.cf == h.cf) << "pose " << k << ": " << an.cf.text(scene_->a, scene_->b);
-  }
-  EXPECT_EQ(analyse(*model_, r.motion.back()).cf, h.cf);
   // The disc's outward normal is A's -z.
   const Vec3 discNormal = -r.reached.linear().col(2);
   EXPECT_GT(discNormal.x(), 0);

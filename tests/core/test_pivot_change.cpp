@@ -10,14 +10,14 @@
 #include "graph/ln_hypothesis.h"
 #include "motion/compliant_motion.h"
 #include "motion/transition_motion.h"
-#include "sample_fixture.h"
+#include "transition_fixture.h"
 
 namespace catlas {
 namespace {
 
 inline constexpr char kPegInHole[] = "peg_in_hole";
 
-class PegInHole : public test::SampleSuite<kPegInHole> {
+class PegInHole : public test::TransitionSuite<kPegInHole> {
  protected:
   static Pose translated(double x, double z) {
     Pose p = Pose::Identity();
@@ -34,29 +34,6 @@ class PegInHole : public test::SampleSuite<kPegInHole> {
     EXPECT_EQ(an.cf, st.cf) << an.cf.text(scene_->a, scene_->b);
     st.regions = an.regions;
     return st;
-  }
-  static Hypothesis hypothesisTo(const GraphState& from, const std::string& target) {
-    const ContactFormation t = cf(target);
-    for (const Hypothesis& h : hypothesiseLN(from.cf, scene_->a, scene_->b))
-      if (h.cf == t) return h;
-    ADD_FAILURE() << "no hypothesis " << target;
-    return {};
-  }
-  // verify's test of an arc: every pose holds CF_i or CF_h, none penetrates, the last holds CF_h.
-  static void expectCompliant(const TransitionResult& r, const GraphState& from, const Hypothesis& h) {
-    ASSERT_TRUE(r.feasible) << r.whyNot;
-    ASSERT_GE(r.motion.size(), 2u);
-    for (size_t k = 0; k < r.motion.size(); ++k) {
-      const Analysis an = analyse(*model_, r.motion[k]);
-      EXPECT_FALSE(an.penetration) << "pose " << k;
-      EXPECT_TRUE(an.cf == from.cf || an.cf == h.cf) << "pose " << k << ": " << an.cf.text(scene_->a, scene_->b);
-    }
-    EXPECT_EQ(analyse(*model_, r.motion.back()).cf, h.cf);
-  }
-  static TransitionSettings settings() {
-    TransitionSettings s;
-    s.step = stepSizeFor(*model_, GenerationParameters{});
-    return s;
   }
   // The change from the state of fromCf at pose to toCf, found by the rotation of Sec. 4.4.
   static TransitionResult pivotTo(const std::string& fromCf, const Pose& pose, const std::string& toCf) {
