@@ -455,9 +455,9 @@ struct Analyser {
     return std::abs(dirs[0].dot(dirs[1])) > 1 - 1e-9 ? dirs[0] : Vec3::Zero();
   }
 
-  // The known points and the points halfway from their centroid to each, when the known points span
-  // more than 20 eps every way and some of those inner points lie on both faces of c; none
-  // otherwise. A curved edge's points along the other face span only its sagitta, and a sliver of
+  // The known points with their centroid and the points halfway from it to each, those of these
+  // inner points that lie on both faces of c, when the known points span more than 20 eps every way
+  // and some inner point does; none otherwise. A curved edge's points along the other face span only its sagitta, and a sliver of
   // overlap a few eps wide is the edge's reading within the tolerance: Example 3's octant lying
   // flush beside the notch's rim, its edge along the rim's arc, spans 0.0014 (6.7 eps) at state 544
   // and 0.0024 (11.7 eps) at state 1143, and keeps reading as the curved edge's plane contact.
@@ -475,12 +475,14 @@ struct Analyser {
   }
 
   // Points of a planar face of one object that lie on a planar face of the other, as an outline.
-  // known: points on both faces' boundaries found otherwise (the regions of elements bounding the
-  // two faces), which outline an overlap too small for the faces' samples: used only when the
-  // samples outline none. They count only when points between them lie on both faces too: a curved
-  // edge of one face lying in the other's plane just outside it touches the other along the curve
-  // alone, an outline with area but none inside.
-  // knownPoints() gives them, called only then (it walks every region found).
+  // Known points on both faces' boundaries (the regions of elements bounding the two faces) outline
+  // an overlap too small for the faces' samples, used only when the samples outline none. They
+  // count only when points between them lie on both faces too: a curved edge of one face lying in
+  // the other's plane just outside it touches the other along the curve alone, an outline with area
+  // but none inside. knownPoints() gives them, called only then (it walks every region found).
+  // knownPoints() gives them, called only then (it walks every region found). No sample lies in such
+  // an overlap to tell a tilted face from a flush one, so the faces' tilt across its whole extent
+  // must stay within eps.
   template <class KnownPoints>
   std::vector<Vec3> planeOverlap(const Candidate& c, KnownPoints knownPoints) const {
     std::vector<Vec3> outline = sampledOverlap(c);
@@ -488,6 +490,12 @@ struct Analyser {
     std::vector<Vec3> inside = overlapBetween(c, knownPoints());
     if (inside.empty()) return outline;
     inside.insert(inside.end(), outline.begin(), outline.end());
+    const Vec3 nA = pose.linear() * m.a().faces[size_t(c.fa.element().index)].planeNormal;
+    const Vec3 nB = m.b().faces[size_t(c.fb.element().index)].planeNormal;
+    double extent = 0;
+    for (const Vec3& p : inside)
+      for (const Vec3& q : inside) extent = std::max(extent, (p - q).norm());
+    if (nA.cross(nB).norm() * extent > eps) return outline;
     return convexOutline(inside, c.sol.normal);
   }
 

@@ -215,7 +215,7 @@ bool isConvexSolid(const Object& obj) {
   for (const Face& f : obj.faces)
     if (f.shape != FaceShape::Flat && f.shape != FaceShape::Convex) return false;
   for (const Edge& e : obj.edges)
-    if (!e.smooth && !e.hump) return false;
+    if (!e.hump) return false;
   for (const Vertex& v : obj.vertices)
     if (v.cls != VertexClass::Convex) return false;
   return !obj.faces.empty();

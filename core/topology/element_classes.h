@@ -13,9 +13,10 @@ void classifyFaces(Object& object, double tolerance);
 void classifyEdges(Object& object, double tolerance);
 void classifyVertices(Object& object);
 
-// Does the object bound a convex solid? Every face flat or convex, every edge a hump (or a smooth
-// seam), every vertex convex: a closed surface convex everywhere bounds a convex solid. Two convex
-// solids touch in one convex region, which is one principal contact.
+// Does the object bound a convex solid? Every face flat or convex, every edge a hump (a tangent
+// seam between convex faces is one), every vertex convex: a closed connected surface convex
+// everywhere bounds a convex solid (an object file describes one closed surface). Two convex solids
+// touch in one convex region, which is one principal contact.
 bool isConvexSolid(const Object& object);
 
 // Used by the classifiers and tested on its own: are the points of a u- or v-isoline family straight?

@@ -496,6 +496,9 @@ TEST(Analyse, ConvexSolidsAreToldApartFromTheRest) {
   EXPECT_FALSE(isConvexSolid(ex3.b));
   const Scene torus = test::loadSample("torus_on_slab");
   EXPECT_FALSE(isConvexSolid(torus.a));
+  const Scene peg = test::loadSample("peg_in_hole");  // the block's hole: a concave wall and rim
+  EXPECT_TRUE(isConvexSolid(peg.a));
+  EXPECT_FALSE(isConvexSolid(peg.b));
 }
 
 TEST(Analyse, TwoConvexSolidsTouchInOneRegion) {
@@ -532,16 +535,51 @@ TEST(Analyse, ADiscOverlappingASlabsCornerByAHairIsAPlaneContact) {
     ASSERT_FALSE(an.penetration) << off;
     EXPECT_EQ(an.cf.text(s.a, s.b), "{(fA1-PL-fB0,1)}") << off;
     ASSERT_EQ(an.regions.size(), 1u) << off;
-    // The outline holds the corner and stays within the overlap.
-    const double side = -off + std::sqrt(1 - off * off);
+    // The outline holds the corner and stays within the overlap: on the slab's top, in the disc.
+    const Vec3 centre(-5 - off, -5 - off, 0);
     bool corner = false;
     for (const Vec3& q : an.regions[0].points) {
       corner |= (q - Vec3(-5, -5, 0)).norm() < 1e-6;
-      EXPECT_GE(q.x(), -5 - 1e-6) << off;
-      EXPECT_LE(q.x(), -5 + side + 1e-3) << off;
+      EXPECT_GE(q.x(), -5 - model.epsilon()) << off;
+      EXPECT_GE(q.y(), -5 - model.epsilon()) << off;
+      EXPECT_LE((q - centre).norm(), 1 + model.epsilon()) << off;
     }
     EXPECT_TRUE(corner) << off;
   }
+  // Tilted by 0.02 rad about the line through the corner across the diagonal, the disc rises over
+  // the slab and touches it at the corner (its edges stay within eps of the top for 0.02 from the
+  // corner): no plane contact. (Tilted at all, the edges read no lines here, so the outline of known
+  // points is never tried; its tilt test, the faces' angle times the points' extent within eps, is a
+  // safeguard.)
+  const Vec3 corner(-5, -5, 0);
+  Pose seated = Pose::Identity();
+  seated.translation() = Vec3(-5.69, -5.69, 0);
+  Pose tilt = Pose::Identity();
+  tilt.linear() = Eigen::AngleAxisd(0.02, Vec3(1, -1, 0).normalized()).toRotationMatrix();
+  tilt.translation() = corner - tilt.linear() * corner;
+  const Analysis tilted = analyse(model, tilt * seated);
+  EXPECT_FALSE(tilted.penetration);
+  EXPECT_EQ(tilted.cf.text(s.a, s.b).find("PL"), std::string::npos) << tilted.cf.text(s.a, s.b);
+}
+
+TEST(Analyse, ACurvedEdgeLyingFlushBesideAFaceKeepsItsPlaneContact) {
+  // Example 3's octant lying in the notch's plane beside its rim: at state 544 of the kept partial
+  // graph B's rim arc eB3 lies along A's quarter disc fA1 (A's straight edge along the arc, a sliver
+  // 0.0014 = 6.7 eps wide between them); at state 1143 A's arc eA3 lies on B's quarter disc fB3 by
+  // its rim (0.0024 = 11.7 eps). Narrower than 20 eps, each reads as the curved edge's plane contact
+  // (Fig. 7b), not the faces' overlap.
+  const Scene s = test::loadSample("example3");
+  const ContactModel model(s.a, s.b, s.tolerance);
+  const Analysis at544 = analyse(model, poseFromRowMajor({-0.9752588378865297, 3.2484502222622703e-17, 0.2210660514964164, 2.502584937869553,
+                                                          -3.778309353956051e-17, -1.0000000000000004, -1.9739772999916507e-17,
+                                                          -3.1077522474746524e-15, 0.2210660514964164, -2.7603947378152864e-17,
+                                                          0.9752588378865293, 2.50752438402178, 0, 0, 0, 1}));
+  EXPECT_EQ(at544.cf.text(s.a, s.b), "{(fA1-PL-eB3,1)}");
+  const Analysis at1143 = analyse(model, poseFromRowMajor({-0.15278594455031086, 1.4747480276560268e-10, -0.988259305621692, 4.995828584258874,
+                                                           -0.9882593056216922, -4.524120726782446e-12, 0.15278594455031103,
+                                                           -0.1290965571338995, 1.806098350634051e-11, 0.9999999999999997,
+                                                           1.4643458565774335e-10, -2.9505045257589737e-10, 0, 0, 0, 1}));
+  EXPECT_EQ(at1143.cf.text(s.a, s.b), "{(eA3-PL-fB3,1)}");
 }
 
 TEST(Analyse, ASphereSeatedOnARoundRimTouchesItOnce) {

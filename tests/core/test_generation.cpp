@@ -93,8 +93,9 @@ TEST(Generation, ASphereInAHoleReachesEveryElementItCanTouch) {
 
 // An ellipsoid on the slab (samples/ellipsoid_on_slab): two convex solids, so one point contact with
 // each of the slab's 26 elements and nothing else. Tilted near an edge or a corner the ellipsoid's
-// flat underside passes within eps over the edge as well, and an audit of 2 000 samples read 11
-// two-PC CFs such as {(fA0-P-eB1,1),(fA0-P-fB0,1)}, all "missing"; they are one region, the face's.
+// flat underside passes within eps over the edge as well, and the settling audit below (500 samples)
+// read 11 two-PC CFs such as {(fA0-P-eB1,1),(fA0-P-fB0,1)}, all "missing"; they are one region, the
+// face's.
 TEST(Generation, AnEllipsoidOnTheSlabTouchesEachElementOnceAndNothingElse) {
   const Grown grown = growTheScenesSeed("ellipsoid_on_slab");
   const Scene& s = *grown.scene;

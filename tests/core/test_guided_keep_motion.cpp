@@ -16,7 +16,8 @@ inline constexpr char kDomeOnSlab[] = "dome_on_slab";
 class GuidedKeepMotion : public test::TransitionSuite<kDomeOnSlab> {
  protected:
   // The dome lying on its side at the corner: its disc vertical, its rim's lowest point on vB0, the
-  // hemisphere bulging over the slab's top (its axis a radians off +x, towards -y). The sphere is
+  // hemisphere bulging towards +x (over the slab's top, and past its side y = -5: its axis a radians
+  // off +x, towards -y). The sphere is
   // tangent to the top face at that point, so the contact normal analyse reports is the top's, +z.
   static Pose rimOnCorner(double a) {
     Pose p = Pose::Identity();
