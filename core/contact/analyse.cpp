@@ -457,10 +457,11 @@ struct Analyser {
 
   // The known points with their centroid and the points halfway from it to each, those of these
   // inner points that lie on both faces of c, when the known points span more than 20 eps every way
-  // and some inner point does; none otherwise. A curved edge's points along the other face span only its sagitta, and a sliver of
-  // overlap a few eps wide is the edge's reading within the tolerance: Example 3's octant lying
-  // flush beside the notch's rim, its edge along the rim's arc, spans 0.0014 (6.7 eps) at state 544
-  // and 0.0024 (11.7 eps) at state 1143, and keeps reading as the curved edge's plane contact.
+  // and some inner point does; none otherwise. A curved edge's points along the other face span
+  // only its sagitta, and a sliver of overlap a few eps wide is the edge's reading within the
+  // tolerance: Example 3's octant lying flush beside the notch's rim, its edge along the rim's arc,
+  // spans 0.0014 (6.7 eps) at state 544 and 0.0024 (11.7 eps) at state 1143, and keeps reading as
+  // the curved edge's plane contact.
   std::vector<Vec3> overlapBetween(const Candidate& c, const std::vector<Vec3>& known) const {
     if (known.size() < 3 || width(convexOutline(known, c.sol.normal), c.sol.normal) < 20 * eps) return {};
     const Vec3 centre = centroid(known);
@@ -479,10 +480,9 @@ struct Analyser {
   // an overlap too small for the faces' samples, used only when the samples outline none. They
   // count only when points between them lie on both faces too: a curved edge of one face lying in
   // the other's plane just outside it touches the other along the curve alone, an outline with area
-  // but none inside. knownPoints() gives them, called only then (it walks every region found).
-  // knownPoints() gives them, called only then (it walks every region found). No sample lies in such
-  // an overlap to tell a tilted face from a flush one, so the faces' tilt across its whole extent
-  // must stay within eps.
+  // but none inside. knownPoints() gives them, called only then (it walks every region found). No
+  // sample lies in such an overlap to tell a tilted face from a flush one, so the faces' tilt across
+  // its whole extent must stay within eps.
   template <class KnownPoints>
   std::vector<Vec3> planeOverlap(const Candidate& c, KnownPoints knownPoints) const {
     std::vector<Vec3> outline = sampledOverlap(c);
