@@ -501,7 +501,8 @@ bool guidedKeepMotionTurned(const ContactModel& m, const TraceProblem& pb, const
       if (changeHere(pb, p, path)) return true;
       // Blocked by another contact: as FindNewStart does, slide one step back or sideways (slidingA
       // along the contact plane) and aim again from there.
-      if (o.obstacle.index < 0 || escapes >= 24) return false;
+      // (The second aim, at a normal cone's middle, gets fewer: where it helps it needs none.)
+      if (o.obstacle.index < 0 || escapes >= (aimAtCone ? 4 : 24)) return false;
       bool moved = false;
       const Vec3 n = p.analysis.regions.empty() ? Vec3::UnitZ() : p.analysis.regions.front().normal;
       const Vec3 c = p.analysis.regions.empty() ? p.pose.translation() : p.analysis.regions.front().points.front();
