@@ -491,11 +491,10 @@ struct Analyser {
     if (inside.empty()) return outline;
     inside.insert(inside.end(), outline.begin(), outline.end());
     const Vec3 nA = pose.linear() * m.a().faces[size_t(c.fa.element().index)].planeNormal;
-    const Vec3 nB = m.b().faces[size_t(c.fb.element().index)].planeNormal;
     double extent = 0;
     for (const Vec3& p : inside)
       for (const Vec3& q : inside) extent = std::max(extent, (p - q).norm());
-    if (nA.cross(nB).norm() * extent > eps) return outline;
+    if (nA.cross(c.sol.normal).norm() * extent > eps) return outline;  // sol.normal: B's plane's normal
     return convexOutline(inside, c.sol.normal);
   }
 
