@@ -525,6 +525,12 @@ int main(int argc, char** argv) {
   if (args.empty()) return usage("no command given");
   const std::string cmd = args.front();
   args.erase(args.begin());
+  // `catlas generate --help` asks for help, not for a scene called "--help".
+  const bool helpAsked = std::find_if(args.begin(), args.end(), [](const std::string& a) { return a == "--help" || a == "-h"; }) != args.end();
+  if (cmd == "--help" || cmd == "-h" || cmd == "help" || helpAsked) {
+    std::cout << kUsage;
+    return 0;
+  }
   try {
     if (cmd == "inspect") return inspect(args);
     if (cmd == "import-mesh") return importMesh(args);
@@ -533,10 +539,6 @@ int main(int argc, char** argv) {
     if (cmd == "generate") return generateCommand(args);
     if (cmd == "verify") return verifyCommand(args);
     if (cmd == "audit") return auditCommand(args);
-    if (cmd == "--help" || cmd == "help") {
-      std::cout << kUsage;
-      return 0;
-    }
     return usage("unknown command '" + cmd + "'");
   } catch (const catlas::InputError& e) {
     std::cerr << "catlas: error: " << e.what() << "\n";

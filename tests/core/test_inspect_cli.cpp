@@ -226,5 +226,15 @@ TEST(InspectCli, TextReportAndUsage) {
   EXPECT_EQ(runCli("no-such-command 2>/dev/null").exitCode, 2);
 }
 
+TEST(InspectCli, HelpAfterACommandPrintsTheUsage) {
+  // Before, `catlas generate --help` took "--help" for the scene file and failed to open it.
+  for (const char* line : {"--help", "help", "generate --help", "audit -h", "classify x.yaml --help"}) {
+    const CliResult r = runCli(std::string(line) + " 2>/dev/null");
+    EXPECT_EQ(r.exitCode, 0) << line;
+    EXPECT_NE(r.out.find("usage: catlas <command>"), std::string::npos) << line << ":\n" << r.out;
+    EXPECT_NE(r.out.find("generate SCENE"), std::string::npos) << line;
+  }
+}
+
 }  // namespace
 }  // namespace catlas
