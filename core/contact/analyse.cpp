@@ -11,6 +11,7 @@
 #include <iostream>
 #include <map>
 #include <set>
+#include <span>
 
 #include "contact/appendix_a.h"
 #include "contact/pair_solver.h"
@@ -46,7 +47,9 @@ struct Seed {
 
 // A samples that look deeper than eps inside B by their nearest B sample's tangent plane; confirmed
 // on the exact face when the nearest point is inside the face (where the plane's side is the solid's).
-double sampledDepth(const ContactModel& m, const Pose& pose, const std::vector<NearPair>& suspects) {
+// With firstBeyondEps it stops at the first confirmed depth beyond eps: analyse() wants only the
+// verdict (half the poses a search analyses penetrate), analyseDeepest() the deepest.
+double sampledDepth(const ContactModel& m, const Pose& pose, std::span<const NearPair> suspects, bool firstBeyondEps) {
   double depth = 0;
   const auto& SA = m.samples(true);
   const auto& SB = m.samples(false);
@@ -67,11 +70,15 @@ double sampledDepth(const ContactModel& m, const Pose& pose, const std::vector<N
     if (best.patch < 0 || best.onBoundary) continue;
     const double sd = (q - best.foot).dot(m.b().patches[best.patch].normal(best.uv.x(), best.uv.y()));
     depth = std::max(depth, -sd);
+    if (firstBeyondEps && depth > m.epsilon()) break;
   }
   return depth;
 }
 
-std::vector<Seed> findSeeds(const ContactModel& m, const Pose& pose, std::vector<NearPair>& suspects) {
+// With earlyDepth set, the suspects are confirmed tile by tile, and the search stops (no seeds) at the
+// first depth beyond eps, which it stores there: analyse() wants only the verdict of a penetrating
+// pose, and the rest of the broad phase would only find seeds it never solves.
+std::vector<Seed> findSeeds(const ContactModel& m, const Pose& pose, std::vector<NearPair>& suspects, double* earlyDepth = nullptr) {
   const auto& SA = m.samples(true);
   const auto& SB = m.samples(false);
   const double r = m.candidateRadius();
@@ -104,6 +111,7 @@ std::vector<Seed> findSeeds(const ContactModel& m, const Pose& pose, std::vector
   std::vector<int> hit;
   const double r2 = r * r, r2Loose = r2 * (1 + 1e-9);
   const std::vector<int>& tileOrder = m.tileSamplesA();
+  size_t confirmed = 0;  // suspects[0, confirmed) are known to lie within eps (earlyDepth only)
   for (const SampleTile& tile : m.tilesA()) {
     if (!anyNear[tile.patch]) continue;
     const std::vector<char>& nearB = near[tile.patch];
@@ -153,6 +161,14 @@ std::vector<Seed> findSeeds(const ContactModel& m, const Pose& pose, std::vector
       // The nearest B sample's tangent plane estimates the signed distance; deep ones are suspects.
       if (nearest >= 0 && (q - SB[nearest].p).dot(SB[nearest].n) < -m.epsilon())
         suspects.push_back({i, nearest, std::sqrt(nd)});
+    }
+    if (earlyDepth && suspects.size() > confirmed) {
+      const std::span<const NearPair> fresh(suspects.data() + confirmed, suspects.size() - confirmed);
+      confirmed = suspects.size();
+      if (const double d = sampledDepth(m, pose, fresh, true); d > m.epsilon()) {
+        *earlyDepth = d;
+        return {};
+      }
     }
   }
   std::vector<Seed> seeds;
@@ -1246,11 +1262,12 @@ struct Analyser {
     Analysis out;
     std::vector<Candidate> cands;
     std::vector<NearPair> suspects;
-    const std::vector<Seed> seeds = findSeeds(m, pose, suspects);
     // Surfaces crossing at an angle: samples of A lie inside B though no stationary point is near.
-    const double crossingDepth = sampledDepth(m, pose, suspects);
-    // Half the poses a search analyses penetrate; the verdict is known here for a quarter of them,
-    // and the pair solves below (half a call's cost) would only find how deep.
+    // Half the poses a search analyses penetrate; the verdict is known from the samples for a
+    // quarter of them, and the pair solves below (half a call's cost) would only find how deep.
+    double earlyDepth = 0;
+    const std::vector<Seed> seeds = findSeeds(m, pose, suspects, deepest ? nullptr : &earlyDepth);
+    const double crossingDepth = deepest ? sampledDepth(m, pose, suspects, false) : earlyDepth;
     if (!deepest && crossingDepth > eps) {
       out.penetration = true;
       out.depth = crossingDepth;
