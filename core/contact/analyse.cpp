@@ -318,14 +318,22 @@ struct Analyser {
     return pr;
   }
 
+  // A point farther than tol from a planar face's plane (with the face's own deviation from it, and
+  // a hair for rounding) is farther than tol from the face: no projection needed. Most samples
+  // sampledOverlap tries for two planar faces touching at a point or along a line are such.
+  static bool farFromPlane(const Face& f, const Vec3& q, double tol, double size) {
+    return f.planar && std::abs(f.planeNormal.dot(q) - f.planeOffset) > tol + 2 * f.planeDeviation + 1e-12 * size;
+  }
+
   // On element e within tol (the closure counts: a point on its boundary is on it).
   // A face's own vertices count directly: where a face's parametrisation collapses to a corner (a
   // quarter disc in polar coordinates), projecting onto the corner need not converge.
   bool onElement(bool ofA, const ElementRef& e, const Vec3& qB, double tol) const {
-    if (project(ofA, e, qB).distance <= tol) return true;
-    if (e.kind != ElementKind::Face) return false;
     const Object& o = ofA ? m.a() : m.b();
     const Vec3 q = ofA ? Vec3(inv * qB) : qB;
+    if (e.kind == ElementKind::Face && farFromPlane(o.faces[e.index], q, tol, o.size())) return false;
+    if (project(ofA, e, qB).distance <= tol) return true;
+    if (e.kind != ElementKind::Face) return false;
     auto atVertex = [&](const ElementRef& v) {
       return v.kind == ElementKind::Vertex && (o.vertices[v.index].position - q).norm() <= tol;
     };

@@ -89,6 +89,8 @@ void classifyFaces(Object& obj, double tol) {
       if (n.dot(outward) < 0) n = -n, off = -off;
       face.planeNormal = n;
       face.planeOffset = off;
+      face.planeDeviation = 0;
+      for (const Vec3& q : pts) face.planeDeviation = std::max(face.planeDeviation, std::abs(n.dot(q) - off));
       face.shape = FaceShape::Flat;
       face.ruled = true;
       continue;

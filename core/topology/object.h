@@ -54,6 +54,10 @@ struct Face {
   FaceShape shape = FaceShape::Flat;
   Vec3 planeNormal = Vec3::Zero();  // outward, when planar
   double planeOffset = 0;           // n . x = offset, when planar
+  // The largest |n . x - offset| over the points the planarity test took (0 for an exact plane; up to
+  // the test's tolerance for a face flat within it): a point farther than this plus a tolerance from
+  // the plane lies farther than the tolerance from the face.
+  double planeDeviation = 0;
   std::vector<int> edges;           // bounding elements (Def. 2.2)
   std::vector<int> vertices;
 };

@@ -140,6 +140,27 @@ TEST(Topology, OutwardOrientation) {
   EXPECT_NEAR(s.b.faces[0].planeNormal.z(), 1.0, 1e-12);
 }
 
+TEST(Topology, APlanarFaceRecordsHowFarItStrays) {
+  // analyse() skips projecting a point onto a planar face when the point is farther from its plane
+  // than eps plus this deviation: for an exact plane the deviation must be rounding only.
+  for (const char* sample : {"example3", "cube_on_slab", "peg_in_hole"}) {
+    const Scene s = test::loadSample(sample);
+    for (const Object* o : {&s.a, &s.b})
+      for (const Face& f : o->faces) {
+        if (!f.planar) {
+          EXPECT_EQ(f.planeDeviation, 0) << sample << " " << f.name;
+          continue;
+        }
+        EXPECT_LT(f.planeDeviation, 1e-12 * o->size()) << sample << " " << f.name;
+        for (int pi : f.patches) {
+          const Patch& p = o->patches[pi];
+          const Vec3 q = p.point(p.u().lo + 0.3 * p.u().length(), p.v().lo + 0.7 * p.v().length());
+          EXPECT_NEAR(f.planeNormal.dot(q), f.planeOffset, 1e-12 * o->size()) << sample << " " << f.name;
+        }
+      }
+  }
+}
+
 TEST(Topology, AdjacencyOfExample3) {
   const Scene s = test::loadSample("example3");
   const ElementRef e0 = *s.b.findElement("eB0");
