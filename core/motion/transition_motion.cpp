@@ -30,6 +30,15 @@ bool immediatelyInfeasible(const Hypothesis& h, const Object&, const Object&) {
   return false;
 }
 
+std::optional<PrincipalContact> pcAnalyseNeverReads(const ContactFormation& cf, const Object& a, const Object& b) {
+  for (const auto& [pc, n] : cf.entries()) {
+    const bool planarA = pc.a.kind == ElementKind::Face && a.faces[pc.a.index].planar;
+    const bool planarB = pc.b.kind == ElementKind::Face && b.faces[pc.b.index].planar;
+    if (planarA && planarB && pc.type == ContactType::Line) return pc;
+  }
+  return std::nullopt;
+}
+
 TransitionResult tryRemove(const ContactModel& m, const GraphState& from, const ContactFormation& keep, const StepSize& step) {
   TransitionResult r;
   // Directions: away along each removed contact's normal; turned about each kept contact (about its
@@ -624,6 +633,10 @@ TransitionResult findTransition(const ContactModel& m, const GraphState& from, c
   TransitionResult r;
   if (immediatelyInfeasible(h, m.a(), m.b())) {
     r.whyNot = "Fig. 14: a kept v-v PC allows only rotation";
+    return r;
+  }
+  if (const auto pc = pcAnalyseNeverReads(h.cf, m.a(), m.b())) {
+    r.whyNot = pcText(*pc, m.a(), m.b()) + ": two planar faces meet along a line only at an edge of one of them, and analyse() reads that line as the edge's (Def. 3.1)";
     return r;
   }
   if (h.removal) return tryRemove(m, from, h.cf, settings.step);
