@@ -25,6 +25,12 @@ namespace {
 // such curved edges stay within eps of each other in the examples) by 2e-5, below any scene's eps.
 constexpr double kTangentEdgesSine = 1e-3;
 
+// A region's normal is one of a valley's face normals when their cosine is above 1 minus this (an
+// angle of 1.4e-3): regions read within eps take the face's own normal, so they match exactly.
+constexpr double kValleyNormalMatch = 1e-6;
+
+bool hollow(const LocalCone& c) { return c.kind == LocalCone::Kind::Valley || c.kind == LocalCone::Kind::ConcaveVertex; }
+
 // ---------- candidates: A samples with a B sample near them, grouped into connected patches ----------
 
 struct NearPair {
@@ -1373,10 +1379,30 @@ struct Analyser {
       for (const Vec3& p : c.points) inside = inside && withinRegion(k, p);
       return c.regionDim == 0 ? withinRegion(k, c.points[0]) : inside;
     };
+    // A contact in a valley of B (or of A) presses on each of the valley's faces. A larger region holding
+    // it stands for it only when, together with the other regions holding it, it has each of those
+    // normals: the octant's three faces flush in the notch hold its edges in the notch's creases, but
+    // a disc flat on the notch's floor with its rim against the wall at the crease also touches the
+    // wall, and read as the floor's plane contact alone that contact was lost.
+    auto unexplainedValley = [&](const Candidate& c) {
+      std::vector<Vec3> pressed;  // the valley's normals, from B to A
+      const LocalCone cb = coneAt(c.fb, c.sol.xb.data(), m.stars(false));
+      const LocalCone ca = coneAt(c.fa, c.sol.xa.data(), m.stars(true));
+      if (hollow(cb)) pressed = cb.faceNormals;
+      else if (hollow(ca))
+        for (const Vec3& n : ca.faceNormals) pressed.push_back(-n);
+      for (const Vec3& n : pressed) {
+        bool held = false;
+        for (const Candidate& k : kept) held = held || (k.regionDim > c.regionDim && absorbs(k, c) && k.sol.normal.dot(n) > 1 - kValleyNormalMatch);
+        if (!held) return true;
+      }
+      return false;
+    };
     for (const Candidate& c : typed) {
       bool absorbed = false;
+      const bool valleyLeftOver = unexplainedValley(c);
       for (Candidate& k : kept) {
-        if (absorbs(k, c)) {
+        if (absorbs(k, c) && !(valleyLeftOver && k.regionDim > c.regionDim)) {
           absorbed = true;
           break;
         }
@@ -1391,7 +1417,8 @@ struct Analyser {
           break;
         }
       }
-      for (size_t i = 0; !absorbed && i < absorbedOnes.size(); ++i) absorbed = absorbs(*absorbedOnes[i], c);
+      for (size_t i = 0; !absorbed && i < absorbedOnes.size(); ++i)
+        absorbed = absorbs(*absorbedOnes[i], c) && !(valleyLeftOver && absorbedOnes[i]->regionDim > c.regionDim);
       if (absorbed)
         absorbedOnes.push_back(&c);
       else

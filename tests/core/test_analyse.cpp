@@ -413,6 +413,27 @@ TEST(Analyse, Example3CornerSlidOutOfTheNotch) {
             "{(fA1-PL-fB2,1),(fA2-PL-fB1,1)}");
 }
 
+// A contact in B's crease presses on both of the crease's faces. The octant's quarter disc fA3 flat on
+// the notch's floor fB3, turned so that its arc eA5 touches the wall fB2 at the crease eB1 between
+// them (the arc's point (0, -2.1, 0), inside the arc): the floor's plane contact holds that point, but
+// not the wall's push on it. Before, the pose read {(fA3-PL-fB3,1)} and the wall contact was lost.
+TEST(Analyse, ADiscOnTheFloorWithItsArcAgainstTheWallAtTheCreaseTouchesBoth) {
+  const Scene s = test::loadSample("example3");
+  const ContactModel model(s.a, s.b, s.tolerance);
+  const std::string turned = " 0 0 1.8707963267948966";  // a quarter turn and 0.3 about z
+  EXPECT_EQ(analyse(model, parsePose("2 -2.1 0" + turned)).cf.text(s.a, s.b), "{(eA5-P-eB1,1),(fA3-PL-fB3,1)}");
+  // Pressed into the wall by half eps, the same; off it by 5 eps, the floor alone; lifted off the
+  // floor by 5 eps, the arc on the wall alone.
+  const double eps = model.epsilon();
+  EXPECT_EQ(analyse(model, parsePose(std::to_string(2 - 0.5 * eps) + " -2.1 0" + turned)).cf.text(s.a, s.b),
+            "{(eA5-P-eB1,1),(fA3-PL-fB3,1)}");
+  EXPECT_EQ(analyse(model, parsePose(std::to_string(2 + 5 * eps) + " -2.1 0" + turned)).cf.text(s.a, s.b), "{(fA3-PL-fB3,1)}");
+  EXPECT_EQ(analyse(model, parsePose("2 -2.1 " + std::to_string(5 * eps) + turned)).cf.text(s.a, s.b), "{(eA5-P-fB2,1)}");
+  // In the seed the three plane contacts hold every crease A's edges lie in: nothing is added.
+  EXPECT_EQ(analyse(model, parsePose("0 0 0 0 0 -1.5707963267948966")).cf.text(s.a, s.b),
+            "{(fA1-PL-fB2,1),(fA2-PL-fB1,1),(fA3-PL-fB3,1)}");
+}
+
 TEST(Analyse, Example1LensAtTheBottomOfTheDish) {
   const Scene s = test::loadSample("example1");
   const ContactModel model(s.a, s.b, s.tolerance);
