@@ -10,6 +10,7 @@
 #include <unordered_map>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <set>
 #include <span>
 
@@ -1375,34 +1376,46 @@ struct Analyser {
       const bool relA = related(m.a(), k.fa.element(), c.fa.element()) || related(m.a(), c.fa.element(), k.fa.element());
       const bool relB = related(m.b(), k.fb.element(), c.fb.element()) || related(m.b(), c.fb.element(), k.fb.element());
       if (!relA || !relB) return false;
-      bool inside = true;
-      for (const Vec3& p : c.points) inside = inside && withinRegion(k, p);
-      return c.regionDim == 0 ? withinRegion(k, c.points[0]) : inside;
+      if (c.regionDim == 0) return withinRegion(k, c.points[0]);
+      for (const Vec3& p : c.points)
+        if (!withinRegion(k, p)) return false;
+      return true;
     };
     // A contact in a valley of B (or of A) presses on each of the valley's faces. A larger region holding
     // it stands for it only when, together with the other regions holding it, it has each of those
     // normals: the octant's three faces flush in the notch hold its edges in the notch's creases, but
     // a disc flat on the notch's floor with its rim against the wall at the crease also touches the
     // wall, and read as the floor's plane contact alone that contact was lost.
-    auto unexplainedValley = [&](const Candidate& c) {
-      std::vector<Vec3> pressed;  // the valley's normals, from B to A
-      const LocalCone cb = coneAt(c.fb, c.sol.xb.data(), m.stars(false));
-      const LocalCone ca = coneAt(c.fa, c.sol.xa.data(), m.stars(true));
-      if (hollow(cb)) pressed = cb.faceNormals;
-      else if (hollow(ca))
-        for (const Vec3& n : ca.faceNormals) pressed.push_back(-n);
-      for (const Vec3& n : pressed) {
-        bool held = false;
-        for (const Candidate& k : kept) held = held || (k.regionDim > c.regionDim && absorbs(k, c) && k.sol.normal.dot(n) > 1 - kValleyNormalMatch);
-        if (!held) return true;
-      }
-      return false;
-    };
     for (const Candidate& c : typed) {
       bool absorbed = false;
-      const bool valleyLeftOver = unexplainedValley(c);
-      for (Candidate& k : kept) {
-        if (absorbs(k, c) && !(valleyLeftOver && k.regionDim > c.regionDim)) {
+      // absorbs(kept[i], c), asked once each (it projects points): -1 not asked yet.
+      std::vector<signed char> said(kept.size(), -1);
+      auto keptAbsorbs = [&](size_t i) {
+        if (said[i] < 0) said[i] = absorbs(kept[i], c) ? 1 : 0;
+        return said[i] == 1;
+      };
+      // Asked only of a candidate a larger region would absorb: is it in a valley whose normals the
+      // larger regions holding it do not all have?
+      std::optional<bool> valleyLeftOver;
+      auto leftOver = [&] {
+        if (valleyLeftOver) return *valleyLeftOver;
+        std::vector<Vec3> pressed;  // the valley's normals, from B to A
+        const LocalCone cb = coneAt(c.fb, c.sol.xb.data(), m.stars(false));
+        if (hollow(cb)) pressed = cb.faceNormals;
+        else if (const LocalCone ca = coneAt(c.fa, c.sol.xa.data(), m.stars(true)); hollow(ca))
+          for (const Vec3& n : ca.faceNormals) pressed.push_back(-n);
+        valleyLeftOver = false;
+        for (const Vec3& n : pressed) {
+          bool held = false;  // the normal test first
+          for (size_t i = 0; i < said.size() && !held; ++i)
+            held = kept[i].regionDim > c.regionDim && kept[i].sol.normal.dot(n) > 1 - kValleyNormalMatch && keptAbsorbs(i);
+          if (!held) valleyLeftOver = true;
+        }
+        return *valleyLeftOver;
+      };
+      for (size_t i = 0; i < said.size(); ++i) {
+        Candidate& k = kept[i];
+        if (keptAbsorbs(i) && !(k.regionDim > c.regionDim && leftOver())) {
           absorbed = true;
           break;
         }
@@ -1418,7 +1431,7 @@ struct Analyser {
         }
       }
       for (size_t i = 0; !absorbed && i < absorbedOnes.size(); ++i)
-        absorbed = absorbs(*absorbedOnes[i], c) && !(valleyLeftOver && absorbedOnes[i]->regionDim > c.regionDim);
+        absorbed = absorbs(*absorbedOnes[i], c) && !(absorbedOnes[i]->regionDim > c.regionDim && leftOver());
       if (absorbed)
         absorbedOnes.push_back(&c);
       else
