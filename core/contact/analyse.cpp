@@ -30,7 +30,6 @@ constexpr double kTangentEdgesSine = 1e-3;
 // angle of 1.4e-3): regions read within eps take the face's own normal, so they match exactly.
 constexpr double kValleyNormalMatch = 1e-6;
 
-bool hollow(const LocalCone& c) { return c.kind == LocalCone::Kind::Valley || c.kind == LocalCone::Kind::ConcaveVertex; }
 
 // ---------- candidates: A samples with a B sample near them, grouped into connected patches ----------
 
@@ -1401,8 +1400,8 @@ struct Analyser {
         if (valleyLeftOver) return *valleyLeftOver;
         std::vector<Vec3> pressed;  // the valley's normals, from B to A
         const LocalCone cb = coneAt(c.fb, c.sol.xb.data(), m.stars(false));
-        if (hollow(cb)) pressed = cb.faceNormals;
-        else if (const LocalCone ca = coneAt(c.fa, c.sol.xa.data(), m.stars(true)); hollow(ca))
+        if (cb.hollow()) pressed = cb.faceNormals;
+        else if (const LocalCone ca = coneAt(c.fa, c.sol.xa.data(), m.stars(true)); ca.hollow())
           for (const Vec3& n : ca.faceNormals) pressed.push_back(-n);
         valleyLeftOver = false;
         for (const Vec3& n : pressed) {

@@ -47,8 +47,7 @@ bool LocalCone::contains(const Vec3& d, double tol) const {
 }
 
 bool conesCompatible(const LocalCone& a, const LocalCone& b, const Vec3& n, double tol) {
-  const bool aHollow = a.kind == LocalCone::Kind::Valley || a.kind == LocalCone::Kind::ConcaveVertex;
-  const bool bHollow = b.kind == LocalCone::Kind::Valley || b.kind == LocalCone::Kind::ConcaveVertex;
+  const bool aHollow = a.hollow(), bHollow = b.hollow();
   if (aHollow && bHollow) return false;
   if (aHollow) {  // b must fit into a's hollow: b's cone holds the reverse of each of a's face normals
     for (const Vec3& m : a.faceNormals)

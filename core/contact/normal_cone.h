@@ -15,6 +15,8 @@ struct LocalCone {
   std::vector<Vec3> star;         // vertex: unit directions from the vertex to nearby surface points
   Vec3 tangent = Vec3::Zero();    // edge: unit tangent
   Vec3 mean() const;              // a representative outward direction
+  // A valley edge or concave vertex: what touches it presses on each of its faces.
+  bool hollow() const { return kind == Kind::Valley || kind == Kind::ConcaveVertex; }
   bool contains(const Vec3& d, double tol) const;
 };
 
