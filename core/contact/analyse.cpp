@@ -30,7 +30,6 @@ constexpr double kTangentEdgesSine = 1e-3;
 // angle of 1.4e-3): regions read within eps take the face's own normal, so they match exactly.
 constexpr double kValleyNormalMatch = 1e-6;
 
-
 // ---------- candidates: A samples with a B sample near them, grouped into connected patches ----------
 
 struct NearPair {

@@ -29,15 +29,6 @@ class GuidedKeepMotion : public test::TransitionSuite<kDomeOnSlab> {
     p.translation() = Vec3(-5, -5, 1);
     return p;
   }
-  static GraphState stateAt(const Pose& pose) {
-    GraphState st;
-    st.id = 0;
-    st.pose = pose;
-    const Analysis an = analyse(*model_, pose);
-    st.cf = an.cf;
-    st.regions = an.regions;
-    return st;
-  }
 };
 
 TEST_F(GuidedKeepMotion, TheRimOnACornerTurnsTheDiscToFaceTheCornerAlone) {

@@ -48,11 +48,7 @@ TEST_F(NeverReadPcs, TheBottomFaceTippedOffTheSlabReadsAsItsPlaneOrItsEdgeNeverA
 }
 
 TEST_F(NeverReadPcs, AHypothesisOfTwoPlanarFacesInALineIsRejectedBeforeAnySearch) {
-  GraphState from;
-  from.pose = tipped(0.2);
-  const Analysis an = analyse(*model_, from.pose);
-  from.cf = an.cf;
-  from.regions = an.regions;
+  const GraphState from = stateAt(tipped(0.2));
   ASSERT_EQ(from.cf.entries().size(), 1u) << from.cf.text(scene_->a, scene_->b);
   const PrincipalContact edge = from.cf.entries().begin()->first;
   ASSERT_EQ(edge.type, ContactType::Line);

@@ -25,14 +25,8 @@ class PegInHole : public test::TransitionSuite<kPegInHole> {
     return p;
   }
   static GraphState stateAt(const std::string& cfText, const Pose& pose) {
-    GraphState st;
-    st.id = 0;
-    st.cf = cf(cfText);
-    st.pose = pose;
-    const Analysis an = analyse(*model_, pose);
-    EXPECT_FALSE(an.penetration);
-    EXPECT_EQ(an.cf, st.cf) << an.cf.text(scene_->a, scene_->b);
-    st.regions = an.regions;
+    const GraphState st = TransitionSuite::stateAt(pose);
+    EXPECT_EQ(st.cf, cf(cfText)) << st.cf.text(scene_->a, scene_->b);
     return st;
   }
   // The change from the state of fromCf at pose to toCf, found by the rotation of Sec. 4.4.

@@ -24,6 +24,18 @@ class TransitionSuite : public SampleSuite<Sample> {
     ADD_FAILURE() << "no hypothesis " << target;
     return {};
   }
+  // The state at a pose: the CF and regions analyse() reads there (a pose that penetrates is a
+  // broken test set-up).
+  static GraphState stateAt(const Pose& pose) {
+    GraphState st;
+    st.id = 0;
+    st.pose = pose;
+    const Analysis an = analyse(*Base::model_, pose);
+    EXPECT_FALSE(an.penetration) << "the state's pose penetrates, depth " << an.depth;
+    st.cf = an.cf;
+    st.regions = an.regions;
+    return st;
+  }
   // verify's test of an arc: every pose holds CF_i or CF_h, none penetrates, the last holds CF_h.
   static void expectCompliant(const TransitionResult& r, const GraphState& from, const Hypothesis& h) {
     ASSERT_TRUE(r.feasible) << r.whyNot;
