@@ -17,6 +17,7 @@
 
 #include "contact/analyse.h"
 #include "contact/appendix_a.h"
+#include "contact/never_read.h"
 #include "contact/realise.h"
 #include "contact/pose.h"
 #include "graph/generator.h"
@@ -214,6 +215,8 @@ int realiseCommand(std::vector<std::string> args) {
   std::string why;
   if (!catlas::possibleContactFormation(cf, s.a, s.b, &why))
     throw catlas::InputError({"", 0, "CF", cfText}, "ruled out by App. A: " + why);
+  if (const std::optional<std::string> never = catlas::whyNoPoseReads(cf, s.a, s.b))
+    throw catlas::InputError({"", 0, "CF", cfText}, "no pose reads it: " + *never);
   const catlas::ContactModel model(s.a, s.b, s.tolerance);
   catlas::RealiseResult r;
   if (!poseText.empty()) {

@@ -1,5 +1,7 @@
 #include "contact/realise.h"
 
+#include "contact/never_read.h"
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
@@ -194,6 +196,13 @@ RealiseResult realiseKeepingHeldPose(const ContactModel& m, const ContactFormati
 RealiseResult realise(const ContactModel& m, const ContactFormation& cf, const Pose& start, const RealiseOptions& opt) {
   RealiseResult best;
   best.residual = 1e300;
+  if (std::optional<std::string> why = whyNoPoseReads(cf, m.a(), m.b())) {
+    // No start helps: say why instead of searching.
+    best.pose = start;
+    best.analysis = analyse(m, start);
+    best.message = "no pose reads " + cf.text(m.a(), m.b()) + ": " + *why;
+    return best;
+  }
   std::mt19937 rng(opt.seed);
   Pose from = start;
   for (int s = 0; s < opt.starts; ++s) {
@@ -324,6 +333,7 @@ RealiseResult realiseBeside(const ContactModel& m, const ContactFormation& cf, c
 RealiseResult realiseAnywhere(const ContactModel& m, const ContactFormation& cf, const RealiseOptions& opt) {
   // Orientations: the 24 rotations of a cube, then A is put just above B.
   RealiseResult last;
+  if (whyNoPoseReads(cf, m.a(), m.b())) return realise(m, cf, Pose::Identity(), opt);  // says why
   std::vector<Eigen::Matrix3d> rotations;
   for (int i = 0; i < 3; ++i)
     for (int s : {1, -1})

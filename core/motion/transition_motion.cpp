@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <iostream>
 
+#include "contact/never_read.h"
 #include "contact/normal_cone.h"
 #include "contact/projection.h"
 #include "contact/realise.h"
@@ -28,15 +29,6 @@ bool immediatelyInfeasible(const Hypothesis& h, const Object&, const Object&) {
     if (eeToEv) return true;
   }
   return false;
-}
-
-std::optional<PrincipalContact> pcAnalyseNeverReads(const ContactFormation& cf, const Object& a, const Object& b) {
-  for (const auto& [pc, n] : cf.entries()) {
-    const bool planarA = pc.a.kind == ElementKind::Face && a.faces[pc.a.index].planar;
-    const bool planarB = pc.b.kind == ElementKind::Face && b.faces[pc.b.index].planar;
-    if (planarA && planarB && pc.type == ContactType::Line) return pc;
-  }
-  return std::nullopt;
 }
 
 TransitionResult tryRemove(const ContactModel& m, const GraphState& from, const ContactFormation& keep, const StepSize& step) {
@@ -635,8 +627,8 @@ TransitionResult findTransition(const ContactModel& m, const GraphState& from, c
     r.whyNot = "Fig. 14: a kept v-v PC allows only rotation";
     return r;
   }
-  if (const auto pc = pcAnalyseNeverReads(h.cf, m.a(), m.b())) {
-    r.whyNot = pcText(*pc, m.a(), m.b()) + ": two planar faces meet along a line only at an edge of one of them, and analyse() reads that line as the edge's (Def. 3.1)";
+  if (std::optional<std::string> why = whyNoPoseReads(h.cf, m.a(), m.b())) {
+    r.whyNot = std::move(*why);
     return r;
   }
   if (h.removal) return tryRemove(m, from, h.cf, settings.step);

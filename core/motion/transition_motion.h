@@ -68,13 +68,6 @@ std::optional<Pose> keepMotionGoal(const ContactModel& m, const GraphState& from
 // Fig. 14: true when the hypothesis can be rejected without constructing any motion.
 bool immediatelyInfeasible(const Hypothesis& h, const Object& a, const Object& b);
 
-// A PC of cf that no pose can show, because analyse() attributes its region to other elements: two
-// planar faces in a line contact. App. A allows it (planes are ruled surfaces), but two planar faces
-// touching along a segment inside both would cross each other's solid unless coplanar, and coplanar
-// faces overlapping along a line alone meet at an edge of one of them. In Example 3 such hypotheses
-// took 12 % of 2 000 hypotheses' time, each a full search that could only fail. nullopt when none.
-std::optional<PrincipalContact> pcAnalyseNeverReads(const ContactFormation& cf, const Object& a, const Object& b);
-
 // Removal: one small step keeping `keep` that leaves exactly `keep` (the removed PCs broken).
 TransitionResult tryRemove(const ContactModel& m, const GraphState& from, const ContactFormation& keep, const StepSize& step);
 

@@ -212,5 +212,19 @@ TEST(RealiseCli, ReportsTheDofAtTheRealisedPose) {
   }
 }
 
+// A CF no pose reads (contact/never_read.h), as a CF App. A rules out: an error naming the CF and
+// why, exit code 2, before any search.
+TEST(RealiseCli, ACfNoPoseReadsIsAnErrorThatSaysWhy) {
+  const std::string dir = ::testing::TempDir() + "catlas_realise_test";
+  std::filesystem::create_directories(dir);
+  const std::string err = dir + "/never.txt";
+  ASSERT_EQ(runShell(std::string("\"") + CATLAS_CLI + "\" realise \"" + test::samplePath("example3/scene.yaml") +
+                     "\" --cf \"{(vA1-P-fB1,1),(vA1-P-fB3,1)}\" 2> \"" + err + "\""), 2);
+  std::ifstream e(err);
+  const std::string text((std::istreambuf_iterator<char>(e)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("{(vA1-P-fB1,1),(vA1-P-fB3,1)}"), std::string::npos) << text;
+  EXPECT_NE(text.find("no pose reads it: vA1 is in 2 PCs"), std::string::npos) << text;
+}
+
 }  // namespace
 }  // namespace catlas
