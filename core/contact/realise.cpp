@@ -1,7 +1,5 @@
 #include "contact/realise.h"
 
-#include "contact/never_read.h"
-
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
@@ -9,6 +7,7 @@
 #include <sstream>
 
 #include "contact/element_feature.h"
+#include "contact/never_read.h"
 #include "contact/pc_conditions.h"
 
 namespace catlas {
