@@ -7,6 +7,8 @@
 //     between the corner's wall fB0 (x = 0) and floor fB2 (z = 0).
 //   - A straight edge in a point contact with a straight concave edge: on samples/cube_in_corner, a
 //     cube edge across the same crease.
+//   - A planar face in a point contact with a ruled face: on samples/cylinder_on_slab, the cylinder
+//     (radius 1, length 4 along x) lying on the slab and lifted at one end.
 // The hypotheses themselves come from states of Example 3's kept partial graph, where such
 // hypotheses were searched in full before.
 #include <gtest/gtest.h>
@@ -22,6 +24,8 @@ namespace {
 inline constexpr char kCubeOnSlab[] = "cube_on_slab";
 inline constexpr char kConeInCorner[] = "cone_in_corner";
 inline constexpr char kCubeInCorner[] = "cube_in_corner";
+inline constexpr char kCylinderOnSlab[] = "cylinder_on_slab";
+inline constexpr char kExample2[] = "example2";
 
 template <const char* Sample>
 class NeverReadSuite : public test::TransitionSuite<Sample> {
@@ -129,20 +133,19 @@ class NeverReadInExample3 : public NeverReadSuite<test::kExample3> {
 // A's arc eA3 on the notch's floor fB3 and its vertex vA1 on the wall fB1 (state 87 of the kept
 // partial graph); the arc's contact moved to vA1 would put vA1 on both faces.
 TEST_F(NeverReadInExample3, AHypothesisPuttingAVertexOnTwoFacesIsRejectedBeforeAnySearch) {
-      const GraphState from = stateAt(poseFromRowMajor({-0.0002410415974210878, 0.9999999709494723, 4.98401722303282e-08,
-                                                        0.029410325063936822, 0.12944784501493656, 3.125173708158976e-05,
-                                                        -0.991586231471735, -0.258895690029873, -0.9915862026671894,
-                                                        -0.00023900707751181062, -0.129447848787377, 1.9999999428756141, 0, 0, 0,
-                                                        1}));
-      ASSERT_EQ(text(from.cf), "{(eA3-P-fB3,1),(vA1-P-fB1,1)}");
-      const Hypothesis h = hypothesisTo(from, "{(vA1-P-fB1,1),(vA1-P-fB3,1)}");
-      std::uint64_t calls = 1;
-      const TransitionResult r = rejected(from, h, calls);
-      EXPECT_FALSE(r.feasible);
-      EXPECT_NE(r.whyNot.find("vA1 is in 2 PCs"), std::string::npos) << r.whyNot;
-      EXPECT_EQ(calls, 0u);
-      // The arc's contact moved onto the crease between the floor and the wall instead: searched.
-      EXPECT_FALSE(neverRead(hypothesisTo(from, "{(eA3-P-eB0,1),(vA1-P-fB1,1)}").cf));
+  const GraphState from = stateAt(
+      poseFromRowMajor({-0.0002410415974210878, 0.9999999709494723, 4.98401722303282e-08, 0.029410325063936822,
+                        0.12944784501493656, 3.125173708158976e-05, -0.991586231471735, -0.258895690029873, -0.9915862026671894,
+                        -0.00023900707751181062, -0.129447848787377, 1.9999999428756141, 0, 0, 0, 1}));
+  ASSERT_EQ(text(from.cf), "{(eA3-P-fB3,1),(vA1-P-fB1,1)}");
+  const Hypothesis h = hypothesisTo(from, "{(vA1-P-fB1,1),(vA1-P-fB3,1)}");
+  std::uint64_t calls = 1;
+  const TransitionResult r = rejected(from, h, calls);
+  EXPECT_FALSE(r.feasible);
+  EXPECT_NE(r.whyNot.find("vA1 is in 2 PCs"), std::string::npos) << r.whyNot;
+  EXPECT_EQ(calls, 0u);
+  // The arc's contact moved onto the crease between the floor and the wall instead: searched.
+  EXPECT_FALSE(neverRead(hypothesisTo(from, "{(eA3-P-eB0,1),(vA1-P-fB1,1)}").cf));
 }
 
 // ---- A straight edge across a straight concave edge ----
@@ -189,20 +192,69 @@ TEST_F(AStraightEdgeAcrossAValley, CrossingTheCreaseTheEdgeEntersAFace) {
 // A's straight edge eA2 along the notch's wall fB2 and its vertex vA2 on the other wall fB1 (state 24
 // of the kept partial graph); the edge's contact moved onto the crease eB2 between them.
 TEST_F(NeverReadInExample3, AHypothesisOfAStraightEdgeAcrossACreaseIsRejectedBeforeAnySearch) {
-      const GraphState from = stateAt(poseFromRowMajor({0.12593646954873458, 0.9920383085534552, 1.0524716739417307e-11,
-                                                        -1.0560467441241822e-11, -0.9920383085534552, 0.12593646954873458,
-                                                        2.716914193334977e-09, -0.25187293909746905, 2.6939575144071128e-09,
-                                                        -3.5259950359702534e-10, 1.0, 0.04242524239716048, 0, 0, 0, 1}));
-      ASSERT_EQ(text(from.cf), "{(eA2-L-fB2,1),(vA2-P-fB1,1)}");
-      const Hypothesis h = hypothesisTo(from, "{(eA2-P-eB2,1),(vA2-P-fB1,1)}");
-      std::uint64_t calls = 1;
-      const TransitionResult r = rejected(from, h, calls);
-      EXPECT_FALSE(r.feasible);
-      EXPECT_NE(r.whyNot.find("eA2-P-eB2: a straight edge meeting a straight concave edge at a point"), std::string::npos)
-          << r.whyNot;
-      EXPECT_EQ(calls, 0u);
-      // Along the crease it is a line contact, which is searched.
-      EXPECT_FALSE(neverRead(hypothesisTo(from, "{(eA2-L-eB2,1),(vA2-P-fB1,1)}").cf));
+  const GraphState from =
+      stateAt(poseFromRowMajor({0.12593646954873458, 0.9920383085534552, 1.0524716739417307e-11, -1.0560467441241822e-11,
+                                -0.9920383085534552, 0.12593646954873458, 2.716914193334977e-09, -0.25187293909746905,
+                                2.6939575144071128e-09, -3.5259950359702534e-10, 1.0, 0.04242524239716048, 0, 0, 0, 1}));
+  ASSERT_EQ(text(from.cf), "{(eA2-L-fB2,1),(vA2-P-fB1,1)}");
+  const Hypothesis h = hypothesisTo(from, "{(eA2-P-eB2,1),(vA2-P-fB1,1)}");
+  std::uint64_t calls = 1;
+  const TransitionResult r = rejected(from, h, calls);
+  EXPECT_FALSE(r.feasible);
+  EXPECT_NE(r.whyNot.find("eA2-P-eB2: a straight edge meeting a straight concave edge at a point"), std::string::npos)
+      << r.whyNot;
+  EXPECT_EQ(calls, 0u);
+  // Along the crease it is a line contact, which is searched.
+  EXPECT_FALSE(neverRead(hypothesisTo(from, "{(eA2-L-eB2,1),(vA2-P-fB1,1)}").cf));
+}
+
+// ---- A planar face in a point contact with a ruled face ----
+
+class APlaneMeetsARuledFaceAlongARuling : public NeverReadSuite<kCylinderOnSlab> {
+ protected:
+  // The cylinder lying on the slab along its lowest ruling (y = 0, z = -1 in A's frame), turned by
+  // `a` about the y axis through the ruling's end at x = 2, so that the other end lifts.
+  static Pose lifted(double a) {
+    const Vec3 endOnA(2, 0, -1), endOnB(2, 0, 0);
+    Pose p = Pose::Identity();
+    p.linear() = Eigen::AngleAxisd(a, Vec3::UnitY()).toRotationMatrix();
+    p.translation() = endOnB - p.linear() * endOnA;
+    return p;
+  }
+};
+
+TEST_F(APlaneMeetsARuledFaceAlongARuling, TheCylinderLiftedAtOneEndReadsItsRulingOrItsRimNeverAPoint) {
+  bool sawRuling = false, sawRim = false;
+  for (double a = 1e-9; a < 0.5; a *= 1.7) {
+    const Analysis an = analyse(*model_, lifted(a));
+    ASSERT_FALSE(an.penetration) << a;
+    EXPECT_FALSE(neverRead(an.cf)) << "lifted by " << a << ": " << text(an.cf);
+    sawRuling |= text(an.cf) == "{(fA0-L-fB0,1)}";
+    for (const auto& [pc, n] : an.cf.entries()) sawRim |= pc.a.kind == ElementKind::Edge && pc.type == ContactType::Point;
+  }
+  // Within eps along its length it lies on the ruling; lifted more, on the rim's lowest point.
+  EXPECT_TRUE(sawRuling);
+  EXPECT_TRUE(sawRim);
+}
+
+class PlanarFaceOnTheCylinderInExample2 : public NeverReadSuite<kExample2> {};
+
+// Example 2: A's planar face fA1 along the dish's cylinder fB1, in line contact on a ruling (state 29
+// of the kept graph); the same PC as a point contact is rejected before any search.
+TEST_F(PlanarFaceOnTheCylinderInExample2, ItsPointContactIsRejectedBeforeAnySearch) {
+  const GraphState from =
+      stateAt(poseFromRowMajor({-0.5470928555533534, -0.5376884043741027, -0.6415454677605539, -0.050509320098929805,
+                                -0.34889130901160575, 0.8431436294022681, -0.40912549993191266, 3.5259018992736726,
+                                0.7608970113613568, 0.0, -0.6488726670937472, 6.445254658524149, 0.0, 0.0, 0.0, 1.0}));
+  ASSERT_EQ(text(from.cf), "{(fA1-L-fB1,1)}");
+  const Hypothesis h = hypothesisTo(from, "{(fA1-P-fB1,1)}");
+  const std::uint64_t before = analyseCallsOnThisThread();
+  const TransitionResult r = findTransition(*model_, from, h, settings());
+  EXPECT_EQ(analyseCallsOnThisThread() - before, 0u);
+  EXPECT_FALSE(r.feasible);
+  EXPECT_NE(r.whyNot.find("fA1-P-fB1: a planar face touching a ruled face inside both"), std::string::npos) << r.whyNot;
+  // A straight edge on the cylinder at a point is no such case: it crosses the ruling.
+  EXPECT_FALSE(neverRead(cf("{(eA1-P-fB1,1)}")));
 }
 
 }  // namespace
