@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "contact/never_read.h"
 #include "transition_fixture.h"
@@ -33,6 +34,25 @@ class NeverReadSuite : public test::TransitionSuite<Sample> {
   using Base = test::TransitionSuite<Sample>;
   static bool neverRead(const ContactFormation& c) { return whyNoPoseReads(c, Base::scene_->a, Base::scene_->b).has_value(); }
   static std::string text(const ContactFormation& c) { return c.text(Base::scene_->a, Base::scene_->b); }
+  // A turned by `a` about `axis` through its point `onA`, which stays at `onB` (B's frame).
+  static Pose turnedAbout(const Vec3& axis, const Vec3& onA, const Vec3& onB, double a) {
+    Pose p = Pose::Identity();
+    p.linear() = Eigen::AngleAxisd(a, axis).toRotationMatrix();
+    p.translation() = onB - p.linear() * onA;
+    return p;
+  }
+  // The CFs read as A turns so by 1e-9 to 0.5 rad (a factor 1.7 a step): none penetrates, and none is
+  // one that no pose reads.
+  static std::vector<ContactFormation> readingsTurning(const Vec3& axis, const Vec3& onA, const Vec3& onB) {
+    std::vector<ContactFormation> out;
+    for (double a = 1e-9; a < 0.5; a *= 1.7) {
+      const Analysis an = analyse(*Base::model_, turnedAbout(axis, onA, onB, a));
+      EXPECT_FALSE(an.penetration) << "turned by " << a;
+      EXPECT_FALSE(neverRead(an.cf)) << "turned by " << a << ": " << text(an.cf);
+      out.push_back(an.cf);
+    }
+    return out;
+  }
 };
 
 // ---- Two planar faces in a line contact ----
@@ -40,26 +60,17 @@ class NeverReadSuite : public test::TransitionSuite<Sample> {
 class PlanarFacesInALine : public NeverReadSuite<kCubeOnSlab> {
  protected:
   // The cube tipped by `a` about its bottom edge along x at y = -0.5, that edge on the slab.
-  static Pose tipped(double a) {
-    const Vec3 pivotOnA(0, -0.5, -0.5), pivotOnB(0, -0.5, 0);
-    Pose p = Pose::Identity();
-    p.linear() = Eigen::AngleAxisd(a, Vec3::UnitX()).toRotationMatrix();
-    p.translation() = pivotOnB - p.linear() * pivotOnA;
-    return p;
-  }
+  static Pose tipped(double a) { return turnedAbout(Vec3::UnitX(), kEdgeOnA, kEdgeOnB, a); }
+  static inline const Vec3 kEdgeOnA{0, -0.5, -0.5}, kEdgeOnB{0, -0.5, 0};
 };
 
 TEST_F(PlanarFacesInALine, TheBottomFaceTippedOffTheSlabReadsAsItsPlaneOrItsEdgeNeverAsALine) {
   bool sawPlane = false, sawEdgeLine = false;
-  for (double a = 1e-9; a < 0.5; a *= 1.7) {
-    const Analysis an = analyse(*model_, tipped(a));
-    ASSERT_FALSE(an.penetration) << a;
-    EXPECT_FALSE(neverRead(an.cf)) << "tipped by " << a << ": " << text(an.cf);
-    for (const auto& [pc, n] : an.cf.entries()) {
+  for (const ContactFormation& c : readingsTurning(Vec3::UnitX(), kEdgeOnA, kEdgeOnB))
+    for (const auto& [pc, n] : c.entries()) {
       sawPlane |= pc.type == ContactType::Plane && pc.a.kind == ElementKind::Face;
       sawEdgeLine |= pc.type == ContactType::Line && pc.a.kind == ElementKind::Edge;
     }
-  }
   // Both sides of the tilt within eps are met: flat on the slab, then on its edge.
   EXPECT_TRUE(sawPlane);
   EXPECT_TRUE(sawEdgeLine);
@@ -212,25 +223,16 @@ TEST_F(NeverReadInExample3, AHypothesisOfAStraightEdgeAcrossACreaseIsRejectedBef
 
 class APlaneMeetsARuledFaceAlongARuling : public NeverReadSuite<kCylinderOnSlab> {
  protected:
-  // The cylinder lying on the slab along its lowest ruling (y = 0, z = -1 in A's frame), turned by
-  // `a` about the y axis through the ruling's end at x = 2, so that the other end lifts.
-  static Pose lifted(double a) {
-    const Vec3 endOnA(2, 0, -1), endOnB(2, 0, 0);
-    Pose p = Pose::Identity();
-    p.linear() = Eigen::AngleAxisd(a, Vec3::UnitY()).toRotationMatrix();
-    p.translation() = endOnB - p.linear() * endOnA;
-    return p;
-  }
+  // The cylinder lying on the slab along its lowest ruling (y = 0, z = -1 in A's frame), turned about
+  // the y axis through the ruling's end at x = 2, so that the other end lifts.
+  static inline const Vec3 kEndOnA{2, 0, -1}, kEndOnB{2, 0, 0};
 };
 
 TEST_F(APlaneMeetsARuledFaceAlongARuling, TheCylinderLiftedAtOneEndReadsItsRulingOrItsRimNeverAPoint) {
   bool sawRuling = false, sawRim = false;
-  for (double a = 1e-9; a < 0.5; a *= 1.7) {
-    const Analysis an = analyse(*model_, lifted(a));
-    ASSERT_FALSE(an.penetration) << a;
-    EXPECT_FALSE(neverRead(an.cf)) << "lifted by " << a << ": " << text(an.cf);
-    sawRuling |= text(an.cf) == "{(fA0-L-fB0,1)}";
-    for (const auto& [pc, n] : an.cf.entries()) sawRim |= pc.a.kind == ElementKind::Edge && pc.type == ContactType::Point;
+  for (const ContactFormation& c : readingsTurning(Vec3::UnitY(), kEndOnA, kEndOnB)) {
+    sawRuling |= text(c) == "{(fA0-L-fB0,1)}";
+    for (const auto& [pc, n] : c.entries()) sawRim |= pc.a.kind == ElementKind::Edge && pc.type == ContactType::Point;
   }
   // Within eps along its length it lies on the ruling; lifted more, on the rim's lowest point.
   EXPECT_TRUE(sawRuling);
