@@ -192,6 +192,13 @@ RealiseResult realiseKeepingHeldPose(const ContactModel& m, const ContactFormati
   return realise(m, cf, pose);
 }
 
+namespace {
+// realise()'s and realiseAnywhere()'s message for a CF no pose reads (contact/never_read.h).
+std::string noPoseReads(const ContactModel& m, const ContactFormation& cf, const std::string& why) {
+  return "no pose reads " + cf.text(m.a(), m.b()) + ": " + why;
+}
+}  // namespace
+
 RealiseResult realise(const ContactModel& m, const ContactFormation& cf, const Pose& start, const RealiseOptions& opt) {
   RealiseResult best;
   best.residual = 1e300;
@@ -199,7 +206,7 @@ RealiseResult realise(const ContactModel& m, const ContactFormation& cf, const P
     // No start helps: say why instead of searching.
     best.pose = start;
     best.analysis = analyse(m, start);
-    best.message = "no pose reads " + cf.text(m.a(), m.b()) + ": " + *why;
+    best.message = noPoseReads(m, cf, *why);
     return best;
   }
   std::mt19937 rng(opt.seed);
@@ -332,7 +339,10 @@ RealiseResult realiseBeside(const ContactModel& m, const ContactFormation& cf, c
 RealiseResult realiseAnywhere(const ContactModel& m, const ContactFormation& cf, const RealiseOptions& opt) {
   // Orientations: the 24 rotations of a cube, then A is put just above B.
   RealiseResult last;
-  if (whyNoPoseReads(cf, m.a(), m.b())) return realise(m, cf, Pose::Identity(), opt);  // says why
+  if (std::optional<std::string> why = whyNoPoseReads(cf, m.a(), m.b())) {
+    last.message = noPoseReads(m, cf, *why);  // no orientation helps
+    return last;
+  }
   std::vector<Eigen::Matrix3d> rotations;
   for (int i = 0; i < 3; ++i)
     for (int s : {1, -1})
