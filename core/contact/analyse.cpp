@@ -1096,20 +1096,27 @@ struct Analyser {
     eraseFlagged(kept, drop);
   }
 
-  // A vertex's point contact beside a line or plane contact of related elements, joined to its
-  // region within eps, is part of that region (Def. 3.1: one connected region, one PC). Example 2's
+  // A vertex's point contact beside a contact of related elements, joined to its region within eps,
+  // is part of that region (Def. 3.1: one connected region, one PC). Example 2's
   // quarter ellipsoid with its planar face fA2 along a generator of the cylinder fB1: the line leaves
   // the face across the straight edge eA1, which runs 0.02 rad off the generator, and the pole vA1
   // at eA1's end, 0.26 farther, is 5e-6 from the cylinder, as is all of eA1 between. It read as a
-  // second contact, vA1-P-fB1, beside fA2-L-fB1. Apart by more than eps somewhere between, the
-  // vertex stays a contact of its own.
+  // second contact, vA1-P-fB1, beside fA2-L-fB1. The region may be a point of the edge the vertex
+  // ends: Example 3's arc eA4 dipping 2.7e-6 into the notch face fB2 0.0037 from its end vA2, which
+  // lies on fB2, read {(eA4-P-fB2,1),(vA2-P-fB2,1),...}. A point region of a vertex holds no other
+  // vertex's contact. Apart by more than eps somewhere between, the vertex stays a contact of its own.
   void dropVerticesJoinedToTheirContacts(std::vector<Candidate>& kept) const {
+    const auto atVertex = [](const Candidate& c) {
+      return c.fa.element().kind == ElementKind::Vertex || c.fb.element().kind == ElementKind::Vertex;
+    };
     std::vector<bool> drop(kept.size(), false);
     for (size_t i = 0; i < kept.size(); ++i) {
       const Candidate& c = kept[i];
-      if (c.regionDim != 0 || (c.fa.element().kind != ElementKind::Vertex && c.fb.element().kind != ElementKind::Vertex)) continue;
-      for (size_t j = 0; j < kept.size() && !drop[i]; ++j)
-        drop[i] = j != i && kept[j].regionDim > 0 && relatedPairs(kept[j], c) && joinedToRegion(kept[j], c.points[0]);
+      if (c.regionDim != 0 || !atVertex(c)) continue;
+      for (size_t j = 0; j < kept.size() && !drop[i]; ++j) {
+        const Candidate& k = kept[j];
+        drop[i] = j != i && (k.regionDim > 0 || !atVertex(k)) && relatedPairs(k, c) && joinedToRegion(k, c.points[0]);
+      }
     }
     eraseFlagged(kept, drop);
   }

@@ -333,6 +333,32 @@ TEST(Analyse, AnEdgeTouchAtAnEdgesEndIsTheVertexContact) {
   EXPECT_EQ(r.cf, "{(fA3-PL-fB2,1)}");
 }
 
+// A curved edge's point contact joined within eps to the vertex at its end is one region, the edge's
+// (Def. 3.1: a contact at a point of an edge belongs to the edge). Example 3's audit pose: the arc eA4
+// dips 2.7e-6 into the notch face fB2 0.0037 from its end vertex vA2, which lies on fB2, and the gap
+// along the arc between stays within eps. It read as a second PC, vA2-P-fB2, until 2026-12-24.
+TEST(Analyse, AVertexBesideItsEdgesPointContactIsTheEdgesContact) {
+  const Reading r = readAt("example3", "1.5671706866626711 -2.0000000000053242 2.3141827439616063 "
+                                       "-0.49725654524317559 0.23869248311859334 0.87876413606846349");
+  EXPECT_FALSE(r.an.penetration);
+  EXPECT_EQ(r.cf, "{(eA4-P-fB2,1),(fA0-P-fB1,1)}");
+}
+
+// The same on a concave face: Example 2's elliptic edge eA2 lying almost conformally in the dish fB0,
+// touching it 0.008 from its pole vA1, which is on the dish too, within eps all the way between (state
+// 15 of the kept Example 2 (a) graph until 2026-12-24, read {(eA2-P-fB0,1),(vA1-P-fB0,1)}). Where the
+// two contacts lie far apart, on the paraboloid fB2 (4.5 between them), they stay two PCs.
+TEST(Analyse, AVertexJoinedToItsEdgesContactInADishIsTheEdgesContact) {
+  EXPECT_EQ(readAt("example2", "0.47088150235232334 -0.07518492226219879 4.884366969100652 "
+                               "0.898220906155288 2.6770808514955022 -0.6888666709925817")
+                .cf,
+            "{(eA2-P-fB0,1)}");
+  EXPECT_EQ(readAt("example2", "1.6438153161138815 -0.748273574086997 -3.2685081086007775 "
+                               "0.40530329195622483 2.280841503174582 1.292445343376403")
+                .cf,
+            "{(eA2-P-fB2,1),(vA2-P-fB2,1)}");
+}
+
 // Example 3's octant with its disc fA1 flat on the notch face fB2, its straight edge eA1 along fB1 and
 // its corner vA1 down on fB3: vA1 is a corner of fA1, so it lies in the crease between fB2 and fB3, a
 // point of that edge (Def. 3.1: of the edge, not of fB3), and on the boundary of fA1's plane contact
