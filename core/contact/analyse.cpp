@@ -1104,7 +1104,10 @@ struct Analyser {
   // second contact, vA1-P-fB1, beside fA2-L-fB1. The region may be a point of the edge the vertex
   // ends: Example 3's arc eA4 dipping 2.7e-6 into the notch face fB2 0.0037 from its end vA2, which
   // lies on fB2, read {(eA4-P-fB2,1),(vA2-P-fB2,1),...}. A point region of a vertex holds no other
-  // vertex's contact. Apart by more than eps somewhere between, the vertex stays a contact of its own.
+  // vertex's contact, and a vertex in a valley (a crease of the notch) stays beside a point region
+  // unless kept contacts of related elements have each of the valley's normals: it presses on each
+  // of the valley's faces, and a point of the edge on one of them does not. Apart by more than eps
+  // somewhere between, the vertex stays a contact of its own.
   void dropVerticesJoinedToTheirContacts(std::vector<Candidate>& kept) const {
     const auto atVertex = [](const Candidate& c) {
       return c.fa.element().kind == ElementKind::Vertex || c.fb.element().kind == ElementKind::Vertex;
@@ -1115,10 +1118,33 @@ struct Analyser {
       if (c.regionDim != 0 || !atVertex(c)) continue;
       for (size_t j = 0; j < kept.size() && !drop[i]; ++j) {
         const Candidate& k = kept[j];
-        drop[i] = j != i && (k.regionDim > 0 || !atVertex(k)) && relatedPairs(k, c) && joinedToRegion(k, c.points[0]);
+        drop[i] = j != i && (k.regionDim > 0 || !atVertex(k)) && relatedPairs(k, c) && joinedToRegion(k, c.points[0]) &&
+                  (k.regionDim > 0 || valleyHeldBesides(c, kept));
       }
     }
     eraseFlagged(kept, drop);
+  }
+
+  // The normals of the valley c's contact lies in (B's concave edge or vertex, else A's), from B to
+  // A; none where it lies in no valley. A contact in a valley presses on each of its faces.
+  std::vector<Vec3> valleyNormals(const Candidate& c) const {
+    std::vector<Vec3> pressed;
+    const LocalCone cb = coneAt(c.fb, c.sol.xb.data(), m.stars(false));
+    if (cb.hollow()) pressed = cb.faceNormals;
+    else if (const LocalCone ca = coneAt(c.fa, c.sol.xa.data(), m.stars(true)); ca.hollow())
+      for (const Vec3& n : ca.faceNormals) pressed.push_back(-n);
+    return pressed;
+  }
+
+  // Every normal of the valley c lies in is some kept contact's of elements related to c's.
+  bool valleyHeldBesides(const Candidate& c, const std::vector<Candidate>& kept) const {
+    for (const Vec3& n : valleyNormals(c)) {
+      bool held = false;
+      for (const Candidate& k : kept)
+        held = held || (&k != &c && k.sol.normal.dot(n) > 1 - kValleyNormalMatch && relatedPairs(k, c));
+      if (!held) return false;
+    }
+    return true;
   }
 
   // Two convex solids touch in one convex region (the points of A within eps of B are A's part of a
@@ -1404,13 +1430,8 @@ struct Analyser {
       std::optional<bool> valleyLeftOver;
       auto leftOver = [&] {
         if (valleyLeftOver) return *valleyLeftOver;
-        std::vector<Vec3> pressed;  // the valley's normals, from B to A
-        const LocalCone cb = coneAt(c.fb, c.sol.xb.data(), m.stars(false));
-        if (cb.hollow()) pressed = cb.faceNormals;
-        else if (const LocalCone ca = coneAt(c.fa, c.sol.xa.data(), m.stars(true)); ca.hollow())
-          for (const Vec3& n : ca.faceNormals) pressed.push_back(-n);
         valleyLeftOver = false;
-        for (const Vec3& n : pressed) {
+        for (const Vec3& n : valleyNormals(c)) {
           bool held = false;  // the normal test first
           for (size_t i = 0; i < said.size() && !held; ++i)
             held = kept[i].regionDim > c.regionDim && kept[i].sol.normal.dot(n) > 1 - kValleyNormalMatch && keptAbsorbs(i);

@@ -344,6 +344,17 @@ TEST(Analyse, AVertexBesideItsEdgesPointContactIsTheEdgesContact) {
   EXPECT_EQ(r.cf, "{(eA4-P-fB2,1),(fA0-P-fB1,1)}");
 }
 
+// A vertex in a crease presses on both of its faces, and its edge's point on one of them holds only
+// that one's normal: the vertex stays. Example 3's state 99 (kept partial graph, 2026-12-24): the arc
+// eA5 touches the notch face fB3 beside its end vA1, which lies in the crease eB1 between fB2 and fB3,
+// and its other end vA2 is on fB1.
+TEST(Analyse, AVertexInACreaseStaysBesideItsEdgesPointOnOneFace) {
+  const Reading r = readAt("example3", "0.002247643063276478 -0.003457593707071615 1.999999988972723 "
+                                       "1.2073166576003642 1.2107659602987855 -1.2088037324993794");
+  EXPECT_FALSE(r.an.penetration);
+  EXPECT_EQ(r.cf, "{(eA5-P-fB3,1),(vA1-P-eB1,1),(vA2-P-fB1,1)}");
+}
+
 // The same on a concave face: Example 2's elliptic edge eA2 lying almost conformally in the dish fB0,
 // touching it 0.008 from its pole vA1, which is on the dish too, within eps all the way between (state
 // 15 of the kept Example 2 (a) graph until 2026-12-24, read {(eA2-P-fB0,1),(vA1-P-fB0,1)}). Where the
