@@ -1118,8 +1118,9 @@ struct Analyser {
       if (c.regionDim != 0 || !atVertex(c)) continue;
       for (size_t j = 0; j < kept.size() && !drop[i]; ++j) {
         const Candidate& k = kept[j];
-        drop[i] = j != i && (k.regionDim > 0 || !atVertex(k)) && relatedPairs(k, c) && joinedToRegion(k, c.points[0]) &&
-                  (k.regionDim > 0 || valleyHeldBesides(c, kept));
+        const bool pointRegion = k.regionDim == 0;
+        if (j == i || (pointRegion && atVertex(k)) || !relatedPairs(k, c)) continue;
+        drop[i] = joinedToRegion(k, c.points[0]) && (!pointRegion || valleyHeldBesides(c, kept));
       }
     }
     eraseFlagged(kept, drop);
