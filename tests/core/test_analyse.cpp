@@ -65,6 +65,14 @@ Reading readAt(const char* sample, const char* pose) {
   return r;
 }
 
+// At the pose the sample's objects do not penetrate and analyse reads exactly cf.
+::testing::AssertionResult readsAt(const char* sample, const char* pose, const std::string& cf) {
+  const Reading r = readAt(sample, pose);
+  if (r.an.penetration) return ::testing::AssertionFailure() << sample << " penetrates at " << pose;
+  if (r.cf != cf) return ::testing::AssertionFailure() << sample << " reads " << r.cf << ", not " << cf;
+  return ::testing::AssertionSuccess();
+}
+
 TEST(Analyse, SphereRestingOnAPlaneIsAPointContact) {
   expectCase({"sphere_on_slab", pose6(0.3, -1.2, 1, 0.4, 0.1, 2), -Vec3::UnitZ(), "{(fA0-P-fB0,1)}"});
 }
@@ -327,10 +335,9 @@ TEST(Analyse, TangentRimsTouchAtTheirCommonPoint) {
 // a point of that edge, not of fB1, and vA2 and eB2 bound fA3 and fB2, whose plane region holds the
 // point: no PC of its own (Def. 3.1). It read as vA2-P-fB1 beside the plane contact until 2026-12-18.
 TEST(Analyse, AnEdgeTouchAtAnEdgesEndIsTheVertexContact) {
-  const Reading r = readAt("example3", "3.2681490503380923e-16 -1.9999999786549425 3.0002803824144779 "
-                                       "-0.00011474626348266378 1.5707963237489759 -0.00011474626348239313");
-  EXPECT_FALSE(r.an.penetration);
-  EXPECT_EQ(r.cf, "{(fA3-PL-fB2,1)}");
+  EXPECT_TRUE(readsAt("example3", "3.2681490503380923e-16 -1.9999999786549425 3.0002803824144779 "
+                                  "-0.00011474626348266378 1.5707963237489759 -0.00011474626348239313",
+                      "{(fA3-PL-fB2,1)}"));
 }
 
 // A curved edge's point contact joined within eps to the vertex at its end is one region, the edge's
@@ -338,21 +345,19 @@ TEST(Analyse, AnEdgeTouchAtAnEdgesEndIsTheVertexContact) {
 // dips 2.7e-6 into the notch face fB2 0.0037 from its end vertex vA2, which lies on fB2, and the gap
 // along the arc between stays within eps. It read as a second PC, vA2-P-fB2, until 2026-12-24.
 TEST(Analyse, AVertexBesideItsEdgesPointContactIsTheEdgesContact) {
-  const Reading r = readAt("example3", "1.5671706866626711 -2.0000000000053242 2.3141827439616063 "
-                                       "-0.49725654524317559 0.23869248311859334 0.87876413606846349");
-  EXPECT_FALSE(r.an.penetration);
-  EXPECT_EQ(r.cf, "{(eA4-P-fB2,1),(fA0-P-fB1,1)}");
+  EXPECT_TRUE(readsAt("example3", "1.5671706866626711 -2.0000000000053242 2.3141827439616063 "
+                                  "-0.49725654524317559 0.23869248311859334 0.87876413606846349",
+                      "{(eA4-P-fB2,1),(fA0-P-fB1,1)}"));
 }
 
 // A vertex in a crease presses on both of its faces, and its edge's point on one of them holds only
-// that one's normal: the vertex stays. Example 3's state 99 (kept partial graph, 2026-12-24): the arc
-// eA5 touches the notch face fB3 beside its end vA1, which lies in the crease eB1 between fB2 and fB3,
-// and its other end vA2 is on fB1.
+// that one's normal: the vertex stays. Example 3's state 99 (the kept partial graph of 2026-12-24,
+// 18:10): the arc eA5 touches the notch face fB3 beside its end vA1, which lies in the crease eB1
+// between fB2 and fB3, and its other end vA2 is on fB1.
 TEST(Analyse, AVertexInACreaseStaysBesideItsEdgesPointOnOneFace) {
-  const Reading r = readAt("example3", "0.002247643063276478 -0.003457593707071615 1.999999988972723 "
-                                       "1.2073166576003642 1.2107659602987855 -1.2088037324993794");
-  EXPECT_FALSE(r.an.penetration);
-  EXPECT_EQ(r.cf, "{(eA5-P-fB3,1),(vA1-P-eB1,1),(vA2-P-fB1,1)}");
+  EXPECT_TRUE(readsAt("example3", "0.002247643063276478 -0.003457593707071615 1.999999988972723 "
+                                  "1.2073166576003642 1.2107659602987855 -1.2088037324993794",
+                      "{(eA5-P-fB3,1),(vA1-P-eB1,1),(vA2-P-fB1,1)}"));
 }
 
 // The same on a concave face: Example 2's elliptic edge eA2 lying almost conformally in the dish fB0,
@@ -360,14 +365,12 @@ TEST(Analyse, AVertexInACreaseStaysBesideItsEdgesPointOnOneFace) {
 // 15 of the kept Example 2 (a) graph until 2026-12-24, read {(eA2-P-fB0,1),(vA1-P-fB0,1)}). Where the
 // two contacts lie far apart, on the paraboloid fB2 (4.5 between them), they stay two PCs.
 TEST(Analyse, AVertexJoinedToItsEdgesContactInADishIsTheEdgesContact) {
-  EXPECT_EQ(readAt("example2", "0.47088150235232334 -0.07518492226219879 4.884366969100652 "
-                               "0.898220906155288 2.6770808514955022 -0.6888666709925817")
-                .cf,
-            "{(eA2-P-fB0,1)}");
-  EXPECT_EQ(readAt("example2", "1.6438153161138815 -0.748273574086997 -3.2685081086007775 "
-                               "0.40530329195622483 2.280841503174582 1.292445343376403")
-                .cf,
-            "{(eA2-P-fB2,1),(vA2-P-fB2,1)}");
+  EXPECT_TRUE(readsAt("example2", "0.47088150235232334 -0.07518492226219879 4.884366969100652 "
+                                  "0.898220906155288 2.6770808514955022 -0.6888666709925817",
+                      "{(eA2-P-fB0,1)}"));
+  EXPECT_TRUE(readsAt("example2", "1.6438153161138815 -0.748273574086997 -3.2685081086007775 "
+                                  "0.40530329195622483 2.280841503174582 1.292445343376403",
+                      "{(eA2-P-fB2,1),(vA2-P-fB2,1)}"));
 }
 
 // Example 3's octant with its disc fA1 flat on the notch face fB2, its straight edge eA1 along fB1 and
