@@ -1060,6 +1060,11 @@ struct Analyser {
     return topologicallyPossible(m.a(), c.fa.element(), m.b(), c.fb.element(), c.type);
   }
 
+  // A vertex of A or of B is in the contact: a point, its vertex's (Def. 3.1).
+  static bool atVertex(const Candidate& c) {
+    return c.fa.element().kind == ElementKind::Vertex || c.fb.element().kind == ElementKind::Vertex;
+  }
+
   // A pair App. A rules out can still come within eps: Example 2's straight edge eA1, ending at the
   // vertex vA1 that touches the concave bowl fB0 and nearly tangent to it, stays within eps of the
   // bowl for 0.05 beyond the vertex (a chord's half-length grows as the square root of its depth).
@@ -1089,7 +1094,7 @@ struct Analyser {
     std::vector<bool> drop(kept.size(), false);
     for (size_t i = 0; i < kept.size(); ++i) {
       const Candidate& c = kept[i];
-      if (c.regionDim != 0 || c.fa.element().kind == ElementKind::Vertex || c.fb.element().kind == ElementKind::Vertex) continue;
+      if (c.regionDim != 0 || atVertex(c)) continue;
       for (size_t j = 0; j < kept.size() && !drop[i]; ++j)
         drop[i] = j != i && kept[j].sol.gap < c.sol.gap - 1e-3 * eps && relatedPairs(kept[j], c) && gapFallsTo(c, kept[j]);
     }
@@ -1109,9 +1114,6 @@ struct Analyser {
   // of the valley's faces, and a point of the edge on one of them does not. Apart by more than eps
   // somewhere between, the vertex stays a contact of its own.
   void dropVerticesJoinedToTheirContacts(std::vector<Candidate>& kept) const {
-    const auto atVertex = [](const Candidate& c) {
-      return c.fa.element().kind == ElementKind::Vertex || c.fb.element().kind == ElementKind::Vertex;
-    };
     std::vector<bool> drop(kept.size(), false);
     for (size_t i = 0; i < kept.size(); ++i) {
       const Candidate& c = kept[i];
@@ -1181,7 +1183,7 @@ struct Analyser {
       return i;
     };
     const auto curvedPoint = [](const Candidate& c) {
-      return c.regionDim == 0 && c.fa.element().kind != ElementKind::Vertex && c.fb.element().kind != ElementKind::Vertex;
+      return c.regionDim == 0 && !atVertex(c);
     };
     for (size_t i = 0; i < kept.size(); ++i)
       for (size_t j = i + 1; j < kept.size(); ++j) {
