@@ -440,6 +440,10 @@ PairSolution solvePair(const Feature& a, const Feature& b, const double* xa0, co
     if (P.da == 1 && P.db == 1) {
       const Vec3 c = ea.d[0].cross(eb.d[0]);
       if (c.norm() > 1e-6 * ea.d[0].norm() * eb.d[0].norm()) n = c.normalized();
+      // The common normal measures the gap only where the separation lies along it: closest points
+      // inside both edges. Pinned at their ends, two nearly parallel edges far apart can be almost
+      // level along it (Example 3: A's edge 0.214 above B's crease, tipped 4e-6, "gap" 1e-11).
+      if (!n.isZero() && r.norm() - std::abs(r.dot(n)) > 1e-6 * std::max(1.0, L)) n = Vec3::Zero();
     }
     s.normalFromSeparation = n.isZero();
     if (n.isZero() && r.norm() > 1e-12 * std::max(1.0, L)) n = r.normalized();

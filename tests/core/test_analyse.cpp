@@ -350,6 +350,17 @@ TEST(Analyse, AVertexBesideItsEdgesPointContactIsTheEdgesContact) {
                       "{(eA4-P-fB2,1),(fA0-P-fB1,1)}"));
 }
 
+// Two nearly parallel edges' ends far apart are no contact. Example 3's audit pose: A's face fA2 lies
+// on the notch face fB2 with its corner vA2 in the crease eB2, 0.214 above the notch's corner vB0, and
+// A's edge eA1 (ending at vA2) runs 0.214 above B's crease eB1 (ending at vB0), tipped by 4e-6 rad.
+// Measured along the two edges' common normal their gap was 1e-11, and the pinned solution's vertices
+// read as vA2-P-vB0, a vertex in two PCs, until 2026-12-25.
+TEST(Analyse, NearlyParallelEdgesFarApartAreNoContact) {
+  EXPECT_TRUE(readsAt("example3", "-5.7914502288398422e-16 -1.9999999999931912 0.2136293524411321 "
+                                  "-3.6930273605163896e-06 3.1940401339968301e-17 -1.7098596368007626e-16",
+                      "{(fA2-PL-fB2,1),(vA2-P-eB2,1)}"));
+}
+
 // A vertex in a crease presses on both of its faces, and its edge's point on one of them holds only
 // that one's normal: the vertex stays. Example 3's state 99 (the kept partial graph of 2026-12-24,
 // 18:10): the arc eA5 touches the notch face fB3 beside its end vA1, which lies in the crease eB1

@@ -7,6 +7,7 @@
 
 #include "contact/contact_model.h"
 #include "contact/pair_solver.h"
+#include "contact/pose.h"
 #include "test_helpers.h"
 
 namespace catlas {
@@ -53,6 +54,26 @@ TEST(PairSolver, ASlowGapSearchThatConvergesIsNotCutShort) {
   EXPECT_TRUE(sol.converged) << "residual " << sol.residual << " after " << sol.iterations << " iterations";
   EXPECT_NEAR(sol.gap, 0, 1e-9);
   EXPECT_GT(sol.iterations, 60);
+}
+
+// Two nearly parallel edges pinned at their ends: Example 3's A edge eA1 (fA2/fA3) lies 0.214 above B's
+// crease eB1 (fB2/fB3), tipped by 4e-6 rad about x, so their common normal is almost horizontal and the
+// separation, vertical, lies across it. Measured along that normal the gap was 1e-11, and analyse()
+// read the closest points' bounding vertices vA2 and vB0 as a contact 0.107 from each (an audit pose of
+// 2026-12-24). The gap is the distance between the ends.
+TEST(PairSolver, NearlyParallelEdgesPinnedAtTheirEndsAreAsFarApartAsTheEnds) {
+  const Scene s = test::loadSample("example3");
+  const ContactModel model(s.a, s.b);
+  const Pose pose = poseFromVector({-5.7914502288398422e-16, -1.9999999999931912, 0.2136293524411321,
+                                    -3.6930273605163896e-06, 3.1940401339968301e-17, -1.7098596368007626e-16});
+  const int eA1 = s.a.findElement("eA1")->index, eB1 = s.b.findElement("eB1")->index;
+  const Feature ea = Feature::edgePiece(s.a, eA1, 0, pose), eb = Feature::edgePiece(s.b, eB1, 0, Pose::Identity());
+  const double xa[1] = {1.9}, xb[1] = {0.1};
+  const PairSolution sol = solvePair(ea, eb, xa, xb, Vec3::UnitZ(), model.lengthScale());
+  EXPECT_FALSE(sol.inside);
+  EXPECT_NEAR((sol.pa - sol.pb).norm(), 0.2136, 1e-3);
+  EXPECT_NEAR(std::abs(sol.gap), (sol.pa - sol.pb).norm(), 1e-9);
+  EXPECT_TRUE(sol.normalFromSeparation);
 }
 
 }  // namespace
