@@ -4,7 +4,10 @@ significant digits, xz-compressed. States' poses stay exact. Rounding can move a
 contact into penetration or another CF, so the rounded graph is verified with catlas, and every arc
 verify names is stored exact; repeated until verify passes.
 
-  bench/pack_graph.py SCENE FULL.json OUT.json.xz [--digits D] [--catlas BIN] [--rounds R]
+  bench/pack_graph.py SCENE FULL.json OUT.json.xz [--digits D | --decimals D] [--catlas BIN] [--rounds R]
+
+--digits D rounds to D significant digits; --decimals D to D decimal places, whole numbers written
+as integers (shorter for a pose's many entries near 0 and its last row, 0 0 0 1).
 
 Prints the arcs kept exact and the packed size. Exit 1 when verify still fails after R rounds, or
 fails on a state (states are never rounded, so that is the full graph's own failure)."""
@@ -17,11 +20,18 @@ import sys
 import tempfile
 
 
-def rounded(x, digits):
-    return float(f"{x:.{digits}g}")
+def significant(digits):
+    return lambda x: float(f"{x:.{digits}g}")
 
 
-def pack(graph, digits, exact):
+def decimal_places(places):
+    def r(x):
+        y = round(x, places) + 0.0  # + 0.0: no -0.0
+        return int(y) if y == int(y) else y
+    return r
+
+
+def pack(graph, rounded, exact):
     out = dict(graph)
     arcs = []
     for a in graph["arcs"]:
@@ -29,7 +39,7 @@ def pack(graph, digits, exact):
             arcs.append(a)
             continue
         b = dict(a)
-        b["poses"] = [[rounded(x, digits) for x in p] for p in a["poses"]]
+        b["poses"] = [[rounded(x) for x in p] for p in a["poses"]]
         arcs.append(b)
     out["arcs"] = arcs
     return json.dumps(out, separators=(",", ":"))
@@ -57,14 +67,18 @@ def main():
     ap.add_argument("scene")
     ap.add_argument("full")
     ap.add_argument("out")
-    ap.add_argument("--digits", type=int, default=7)
+    how = ap.add_mutually_exclusive_group()
+    how.add_argument("--digits", type=int)
+    how.add_argument("--decimals", type=int)
     ap.add_argument("--catlas", default="build/app/catlas")
     ap.add_argument("--rounds", type=int, default=4)
     args = ap.parse_args()
     graph = json.load(open(args.full))
+    rounded = decimal_places(args.decimals) if args.decimals is not None else significant(args.digits or 7)
+    how = f"{args.decimals} decimal places" if args.decimals is not None else f"{args.digits or 7} significant digits"
     exact = set()
     for round_ in range(args.rounds):
-        text = pack(graph, args.digits, exact)
+        text = pack(graph, rounded, exact)
         code, arcs, states, lines = failures(args.catlas, args.scene, text)
         if states:
             print("verify fails on states (not rounded):", *states, sep="\n  ")
@@ -72,7 +86,7 @@ def main():
         if code == 0:
             data = lzma.compress(text.encode(), preset=9 | lzma.PRESET_EXTREME)
             open(args.out, "wb").write(data)
-            print(f"{args.out}: {len(data)} bytes, {len(graph['arcs'])} arcs, {args.digits} significant digits, "
+            print(f"{args.out}: {len(data)} bytes, {len(graph['arcs'])} arcs, {how}, "
                   f"exact: {sorted(exact) or 'none'}")
             return 0
         if not arcs:
