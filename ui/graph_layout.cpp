@@ -61,6 +61,11 @@ GraphLayout readPositions(Agraph_t* g, const std::vector<Agnode_t*>& nodes) {
 
 QStringList layoutEngines() { return {QStringLiteral("dot"), QStringLiteral("neato"), QStringLiteral("sfdp")}; }
 
+QString engineForSize(const QString& chosen, size_t states, size_t arcs) {
+  if (chosen == QStringLiteral("dot") && (states > kDotMaxStates || arcs > kDotMaxArcs)) return QStringLiteral("sfdp");
+  return chosen;
+}
+
 GraphLayout layoutGraph(const std::vector<QSizeF>& nodeSizes, const std::vector<std::pair<int, int>>& arcs,
                         const QString& engine) {
   if (nodeSizes.empty()) return {true, {}, {}, {}};

@@ -186,7 +186,13 @@ void GraphView::rebuildScene() {
   const std::vector<QSizeF> sizes = labelSizes();
   std::vector<std::pair<int, int>> arcs;
   for (const GraphArc& a : graph_->arcs) arcs.emplace_back(a.from, a.to);
-  GraphLayout layout = layoutGraph(sizes, arcs, layoutEngine());
+  const QString engine = engineForSize(layoutEngine(), sizes.size(), arcs.size());
+  if (engine != layoutEngine())
+    layoutMessage_ = tr("laid out with %1: %2 takes minutes above %3 states or %4 arcs")
+                         .arg(engine, layoutEngine())
+                         .arg(kDotMaxStates)
+                         .arg(kDotMaxArcs);
+  GraphLayout layout = layoutGraph(sizes, arcs, engine);
   if (!layout.ok) {
     layoutMessage_ = layout.message;
     layout = gridLayout(sizes);
@@ -194,10 +200,11 @@ void GraphView::rebuildScene() {
   addArcs(layout.centres);
   addNodes(layout.centres, sizes);
   scene_->setSceneRect(scene_->itemsBoundingRect().adjusted(-20, -20, 20, 20));
-  infoLabel_->setText(tr("%1 states, %2 arcs%3")
+  infoLabel_->setText(tr("%1 states, %2 arcs%3%4")
                           .arg(graph_->states.size())
                           .arg(graph_->arcs.size())
-                          .arg(graph_->partial ? tr(" (partial)") : QString()));
+                          .arg(graph_->partial ? tr(" (partial)") : QString())
+                          .arg(layoutMessage_.isEmpty() ? QString() : QStringLiteral("; ") + layoutMessage_));
   styleNodes();
   if (!canvas_->userZoomed()) fitGraph();
 }

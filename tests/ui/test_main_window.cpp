@@ -3,6 +3,7 @@
 // the 3D view), background generation with cancel, and the --screenshot path.
 #include <QApplication>
 #include <QDir>
+#include <QElapsedTimer>
 #include <QFileInfo>
 #include <QMessageBox>
 #include <QTemporaryDir>
@@ -127,6 +128,7 @@ class MainWindowTests : public QObject {
   void commandLineIsParsed();
   void graphvizLaysOutWithEveryEngine();
   void graphSearchHighlightsMatchingStates();
+  void largeGraphIsLaidOutWithSfdpAndSaysSo();
   void clickingGraphNodeShowsStateIn3DView();
   void generationRunsOnWorkerAndCancels();
   void completedGenerationRecordsItsSampling();
@@ -298,6 +300,36 @@ void MainWindowTests::graphvizLaysOutWithEveryEngine() {
     QCOMPARE(layout.centres.size(), size_t(4));
     QVERIFY(layout.centres[0] != layout.centres[1]);
   }
+}
+
+// dot took minutes on Example 3's complete graph (1 817 states) with the GUI frozen: above
+// kDotMaxStates states or kDotMaxArcs arcs a choice of dot is laid out with sfdp, and the view says so.
+void MainWindowTests::largeGraphIsLaidOutWithSfdpAndSaysSo() {
+  QCOMPARE(engineForSize(QStringLiteral("dot"), kDotMaxStates, kDotMaxArcs), QStringLiteral("dot"));
+  QCOMPARE(engineForSize(QStringLiteral("dot"), kDotMaxStates + 1, 0), QStringLiteral("sfdp"));
+  QCOMPARE(engineForSize(QStringLiteral("dot"), 10, kDotMaxArcs + 1), QStringLiteral("sfdp"));
+  QCOMPARE(engineForSize(QStringLiteral("neato"), 5000, 20000), QStringLiteral("neato"));
+  QVERIFY(window_->openScene(samplePath(QStringLiteral("sphere_in_corner"))));
+  auto graph = realisedGraph(*window_->document(), {{QStringLiteral("{(fA0-P-fB0,1)}"), {1, 1.5, 1.5, 0, 0, 0}}});
+  QCOMPARE(graph->states.size(), size_t(1));
+  // A chain of copies of the one state, with chords: the view lays out ids and arcs, not poses.
+  const int n = int(kDotMaxStates) + 50;
+  while (int(graph->states.size()) < n) {
+    GraphState s = graph->states.front();
+    s.id = int(graph->states.size());
+    s.seed = false;
+    graph->states.push_back(s);
+    graph->arcs.push_back({s.id - 1, s.id, "test", {}, {}});
+    if (s.id >= 7) graph->arcs.push_back({s.id - 7, s.id, "test", {}, {}});
+  }
+  QElapsedTimer clock;
+  clock.start();
+  window_->graphView()->setLayoutEngine(QStringLiteral("dot"));
+  window_->showGraph(graph);
+  GraphView* view = window_->graphView();
+  QCOMPARE(view->nodeCount(), n);
+  QVERIFY2(view->layoutMessage().contains(QStringLiteral("sfdp")), qPrintable(view->layoutMessage()));
+  qInfo() << n << "states laid out and drawn in" << clock.elapsed() << "ms";
 }
 
 void MainWindowTests::graphSearchHighlightsMatchingStates() {
