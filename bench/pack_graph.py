@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""Packs a large graph file for docs/results/: compact JSON, the arcs' motion poses rounded to a few
-significant digits, xz-compressed. States' poses stay exact. Rounding can move a pose that grazed a
+"""Packs a large graph file for docs/results/: compact JSON, the arcs' motion poses rounded (to
+significant digits or to decimal places), xz-compressed. States' poses stay exact. Rounding can move a pose that grazed a
 contact into penetration or another CF, so the rounded graph is verified with catlas, and every arc
 verify names is stored exact; repeated until verify passes.
 
@@ -14,6 +14,7 @@ fails on a state (states are never rounded, so that is the full graph's own fail
 import argparse
 import json
 import lzma
+import os
 import re
 import subprocess
 import sys
@@ -49,7 +50,10 @@ def failures(catlas, scene, text):
     with tempfile.NamedTemporaryFile("w", suffix=".json", delete=False) as f:
         f.write(text)
         path = f.name
-    r = subprocess.run([catlas, "verify", scene, path], capture_output=True, text=True)
+    try:
+        r = subprocess.run([catlas, "verify", scene, path], capture_output=True, text=True)
+    finally:
+        os.unlink(path)
     lines = (r.stdout + r.stderr).splitlines()
     arcs = set()
     states = []

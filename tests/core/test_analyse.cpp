@@ -354,7 +354,7 @@ TEST(Analyse, AVertexBesideItsEdgesPointContactIsTheEdgesContact) {
 // on the notch face fB2 with its corner vA2 in the crease eB2, 0.214 above the notch's corner vB0, and
 // A's edge eA1 (ending at vA2) runs 0.214 above B's crease eB1 (ending at vB0), tipped by 4e-6 rad.
 // Measured along the two edges' common normal their gap was 1e-11, and the pinned solution's vertices
-// read as vA2-P-vB0, a vertex in two PCs, until 2026-12-25.
+// read as vA2-P-vB0, a vertex in two PCs, until 2026-12-24.
 TEST(Analyse, NearlyParallelEdgesFarApartAreNoContact) {
   EXPECT_TRUE(readsAt("example3", "-5.7914502288398422e-16 -1.9999999999931912 0.2136293524411321 "
                                   "-3.6930273605163896e-06 3.1940401339968301e-17 -1.7098596368007626e-16",
