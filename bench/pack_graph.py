@@ -71,15 +71,17 @@ def main():
     ap.add_argument("scene")
     ap.add_argument("full")
     ap.add_argument("out")
-    how = ap.add_mutually_exclusive_group()
-    how.add_argument("--digits", type=int)
-    how.add_argument("--decimals", type=int)
+    rounding = ap.add_mutually_exclusive_group()
+    rounding.add_argument("--digits", type=int, default=7)
+    rounding.add_argument("--decimals", type=int)
     ap.add_argument("--catlas", default="build/app/catlas")
     ap.add_argument("--rounds", type=int, default=4)
     args = ap.parse_args()
     graph = json.load(open(args.full))
-    rounded = decimal_places(args.decimals) if args.decimals is not None else significant(args.digits or 7)
-    how = f"{args.decimals} decimal places" if args.decimals is not None else f"{args.digits or 7} significant digits"
+    if args.decimals is not None:
+        rounded, how = decimal_places(args.decimals), f"{args.decimals} decimal places"
+    else:
+        rounded, how = significant(args.digits), f"{args.digits} significant digits"
     exact = set()
     for round_ in range(args.rounds):
         text = pack(graph, rounded, exact)
