@@ -1004,6 +1004,31 @@ struct Analyser {
     return true;
   }
 
+  // From the smaller pair's contact y to the larger's x, A's element (the chord between them put
+  // back onto x's element of A) comes no farther from x's element of B than y is, nor beyond eps: y
+  // lies on the slope of x's region, not on a region of its own. Two contacts with a rise of the
+  // gap between them (a lens's cap touching the dish and its rim) are two, however small the rise.
+  bool slopesDownTo(const Candidate& x, const Candidate& y) const {
+    const ElementRef ea = x.fa.element(), eb = x.fb.element();
+    if (ea.kind == ElementKind::Vertex || eb.kind == ElementKind::Vertex) return false;
+    std::array<Vec3, kChordSteps - 1> onA;
+    if (!chordBackOnA(x, y.sol.pa, onA)) return false;
+    const double rise = y.sol.gap + 1e-9 * L;  // a hair for the projections' rounding
+    if (rise > eps) return false;
+    for (const Vec3& q : onA)
+      if (signedGapTo(eb, q) > rise) return false;
+    return true;
+  }
+
+  // q's distance from B's element eb, negative inside B across a face (the face's outward normal):
+  // contacts within eps may overlap B a little, and a slope rises from there.
+  double signedGapTo(const ElementRef& eb, const Vec3& q) const {
+    const Projection pr = project(false, eb, q);
+    if (eb.kind != ElementKind::Face || pr.onBoundary || pr.patch < 0) return pr.distance;
+    const bool inside = (q - pr.foot).dot(m.b().patches[size_t(pr.patch)].normal(pr.uv.x(), pr.uv.y())) < 0;
+    return inside ? -pr.distance : pr.distance;
+  }
+
   // Two line regions of the same pair that overlap are one: k becomes their union. Seeds along a
   // dome's disc lying against the slab's edge gave [3.0, 3.95], [4.03, 5.0] and [3.0, 5.0] of it,
   // and the widest, sorted last, was inside neither of the others: {(fA1-L-eB3,3)}.
@@ -1166,6 +1191,33 @@ struct Analyser {
       kept = {one};
       return;
     }
+  }
+
+  // A point contact on a face comes within eps of the face's own edge or vertex when it lies near
+  // them: an ellipsoid resting on the V-block's top 0.005 from its edge eB7 passes 1.6e-6 over the
+  // edge and read {(fA0-P-eB7,1),(fA0-P-fB2,1)}, though it touches in one region. The two contacts
+  // are one where the smaller pair lies in the larger's closure on both objects (Def. 2.2) and the
+  // gap only rises from the larger's contact to the smaller's (slopesDownTo): the region is the
+  // larger pair's, its lowest point's, as for two convex solids (oneRegionOfConvexObjects). Where
+  // the gap rises and falls again between them (a lens's cap touching the dish and its rim beside)
+  // both stay, and so does a contact in a valley (a vertex in a crease presses on the crease's other
+  // face too, which the face's contact does not).
+  void onePointRegionOverItsBoundingElements(std::vector<Candidate>& kept) const {
+    const auto point = [](const Candidate& c) { return c.regionDim == 0 && !c.alongCurve; };
+    const auto holds = [&](const Candidate& big, const Candidate& small) {
+      return !(big.fa.element() == small.fa.element() && big.fb.element() == small.fb.element()) &&
+             related(m.a(), big.fa.element(), small.fa.element()) && related(m.b(), big.fb.element(), small.fb.element());
+    };
+    std::vector<bool> drop(kept.size(), false);
+    for (size_t i = 0; i < kept.size(); ++i)
+      for (size_t j = 0; j < kept.size(); ++j)
+        if (i != j && !drop[i] && !drop[j] && point(kept[i]) && point(kept[j]) && holds(kept[i], kept[j]) &&
+            valleyNormals(kept[j]).empty() && slopesDownTo(kept[i], kept[j]))
+          drop[j] = true;
+    size_t out = 0;
+    for (size_t i = 0; i < kept.size(); ++i)
+      if (!drop[i]) kept[out++] = kept[i];
+    kept.resize(out);
   }
 
   // Point contacts of one element pair that lie on one curved region of contact are one PC (Def.
@@ -1475,6 +1527,7 @@ struct Analyser {
     dropSaddlesBesideTheirContacts(kept);
     dropVerticesJoinedToTheirContacts(kept);
     joinPointsAlongOneCurvedRegion(kept);
+    onePointRegionOverItsBoundingElements(kept);
     oneRegionOfConvexObjects(kept);
     for (const Candidate& c : kept) {
       ContactRegion r;

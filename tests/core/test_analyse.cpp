@@ -594,6 +594,34 @@ TEST(Analyse, TwoConvexSolidsTouchInOneRegion) {
   EXPECT_FALSE(ContactModel(ex2.a, ex2.b, ex2.tolerance).convexPair());
 }
 
+TEST(Analyse, APointContactNearItsFacesEdgeIsOneRegion) {
+  // The ellipsoid (semi-axes 2, 1, 0.5) upright on the V-block's top fB2 (z = 2), its lowest point d
+  // inside the edge eB7 (x = 4): over the edge its underside is d^2/16 high, within eps for d below
+  // 0.05. One region, on the face; at d = 0.005 it read {(fA0-P-eB7,1),(fA0-P-fB2,1)}. The V-block
+  // is no convex solid, so the rule for two convex solids does not apply.
+  const Scene s = test::loadSample("ellipsoid_in_vgroove");
+  const ContactModel model(s.a, s.b, s.tolerance);
+  ASSERT_FALSE(model.convexPair());
+  ASSERT_GT(model.epsilon(), 0.005 * 0.005 / 16);
+  for (double d : {0.005, 0.01, 0.03, 0.1}) {
+    const Analysis an = analyse(model, poseFromVector({4 - d, 3, 2.5, 0, 0, 0}));
+    ASSERT_FALSE(an.penetration) << d;
+    EXPECT_EQ(an.cf.text(s.a, s.b), "{(fA0-P-fB2,1)}") << d;
+  }
+  // Over the edge, or a hair from it (the face's solution not inside the face), the contact is the
+  // edge's (Def. 3.1).
+  for (double d : {0.0, 0.002})
+    EXPECT_EQ(analyse(model, poseFromVector({4 - d, 3, 2.5, 0, 0, 0})).cf.text(s.a, s.b), "{(fA0-P-eB7,1)}") << d;
+  // A settling audit's pose, tipped and 1.4e-6 into the top 0.0037 from the edge: the slope rises
+  // from inside the face.
+  EXPECT_EQ(analyse(model, poseFromVector({3.5211715305020963, 3.3668949595467197, 2.8001559747701381, 0.74245241445170362,
+                                           0.087710778195566191, -0.11697501632292859}))
+                .cf.text(s.a, s.b),
+            "{(fA0-P-fB2,1)}");
+  // The seed: one point on each wall, far apart.
+  EXPECT_EQ(analyse(model, poseFromVector(*s.seeds[0].pose)).cf.text(s.a, s.b), "{(fA0-P-fB0,1),(fA0-P-fB1,1)}");
+}
+
 TEST(Analyse, ADiscOverlappingASlabsCornerByAHairIsAPlaneContact) {
   // The dome standing on its disc (radius 1) in the slab's top plane, its centre (-5-s, -5-s) off the
   // corner vB0 = (-5, -5): the disc overlaps the top face in a curved triangle whose two straight
