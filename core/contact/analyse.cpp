@@ -1004,19 +1004,20 @@ struct Analyser {
     return true;
   }
 
-  // From the smaller pair's contact y to the larger's x, A's element (the chord between them put
-  // back onto x's element of A) comes no farther from x's element of B than y is, nor beyond eps: y
-  // lies on the slope of x's region, not on a region of its own. Two contacts with a rise of the
-  // gap between them (a lens's cap touching the dish and its rim) are two, however small the rise.
-  bool slopesDownTo(const Candidate& x, const Candidate& y) const {
+  // Between the larger pair's contact x and the smaller pair's y, A's element (the chord between
+  // them put back onto x's element of A) comes no farther from x's element of B than the higher of
+  // the two, nor beyond eps: the higher one lies on the lower one's slope, not on a region of its
+  // own. Two contacts with a rise of the gap between them (a lens's cap touching the dish and its
+  // rim) are two, however small the rise.
+  bool onOneSlope(const Candidate& x, const Candidate& y) const {
     const ElementRef ea = x.fa.element(), eb = x.fb.element();
     if (ea.kind == ElementKind::Vertex || eb.kind == ElementKind::Vertex) return false;
     std::array<Vec3, kChordSteps - 1> onA;
     if (!chordBackOnA(x, y.sol.pa, onA)) return false;
-    const double rise = y.sol.gap + 1e-9 * L;  // a hair for the projections' rounding
-    if (rise > eps) return false;
+    const double top = std::max(x.sol.gap, y.sol.gap) + 1e-9 * L;  // a hair for the projections' rounding
+    if (top > eps) return false;
     for (const Vec3& q : onA)
-      if (signedGapTo(eb, q) > rise) return false;
+      if (signedGapTo(eb, q) > top) return false;
     return true;
   }
 
@@ -1195,25 +1196,31 @@ struct Analyser {
 
   // A point contact on a face comes within eps of the face's own edge or vertex when it lies near
   // them: an ellipsoid resting on the V-block's top 0.005 from its edge eB7 passes 1.6e-6 over the
-  // edge and read {(fA0-P-eB7,1),(fA0-P-fB2,1)}, though it touches in one region. The two contacts
-  // are one where the smaller pair lies in the larger's closure on both objects (Def. 2.2) and the
-  // gap only rises from the larger's contact to the smaller's (slopesDownTo): the region is the
-  // larger pair's, its lowest point's, as for two convex solids (oneRegionOfConvexObjects). Where
-  // the gap rises and falls again between them (a lens's cap touching the dish and its rim beside)
-  // both stay, and so does a contact in a valley (a vertex in a crease presses on the crease's other
-  // face too, which the face's contact does not).
+  // edge and read {(fA0-P-eB7,1),(fA0-P-fB2,1)}, though it touches in one region. Two point contacts
+  // are one where one pair lies in the other's closure on both objects (Def. 2.2) and the gap only
+  // rises from one contact to the other (onOneSlope): the region is its lowest point's (the face's
+  // here). The same holds the other way round: the lens's cap between its rim on the dish and the
+  // dish's rim on the cap, 0.007 apart, has a stationary point of its gap 5e-8 up the slope between
+  // them, which read as a third contact, fA0-P-fB0. Where the gap rises and falls again between two
+  // contacts both stay, and so does a contact in a valley (a vertex in a crease presses on the
+  // crease's other face too, which the face's contact does not).
   void onePointRegionOverItsBoundingElements(std::vector<Candidate>& kept) const {
     const auto point = [](const Candidate& c) { return c.regionDim == 0 && !c.alongCurve; };
     const auto holds = [&](const Candidate& big, const Candidate& small) {
       return !(big.fa.element() == small.fa.element() && big.fb.element() == small.fb.element()) &&
              related(m.a(), big.fa.element(), small.fa.element()) && related(m.b(), big.fb.element(), small.fb.element());
     };
+    const double hair = 1e-9 * L;
     std::vector<bool> drop(kept.size(), false);
     for (size_t i = 0; i < kept.size(); ++i)
-      for (size_t j = 0; j < kept.size(); ++j)
-        if (i != j && !drop[i] && !drop[j] && point(kept[i]) && point(kept[j]) && holds(kept[i], kept[j]) &&
-            valleyNormals(kept[j]).empty() && slopesDownTo(kept[i], kept[j]))
-          drop[j] = true;
+      for (size_t j = 0; j < kept.size(); ++j) {
+        const Candidate &big = kept[i], &small = kept[j];
+        if (i == j || drop[i] || drop[j] || !point(big) || !point(small) || !holds(big, small) || !onOneSlope(big, small)) continue;
+        // The higher one goes, the smaller pair's when level; a contact in a valley stays.
+        const bool smallHigher = small.sol.gap >= big.sol.gap - hair;
+        const size_t higher = smallHigher ? j : i;
+        if (valleyNormals(kept[higher]).empty()) drop[higher] = true;
+      }
     size_t out = 0;
     for (size_t i = 0; i < kept.size(); ++i)
       if (!drop[i]) kept[out++] = kept[i];

@@ -622,6 +622,15 @@ TEST(Analyse, APointContactNearItsFacesEdgeIsOneRegion) {
   EXPECT_EQ(analyse(model, poseFromVector(*s.seeds[0].pose)).cf.text(s.a, s.b), "{(fA0-P-fB0,1),(fA0-P-fB1,1)}");
 }
 
+TEST(Analyse, AStationaryPointUpTheSlopeBetweenTwoContactsIsNoContact) {
+  // Example 1's settling audit pose (--seed 21): the lens's rim eA0 on the dish fB0 and the dish's
+  // rim eB0 on the cap fA0, 0.007 apart. Between them the cap's gap to the dish has a stationary
+  // point 5e-8 up the slope, which read as a third contact, {(eA0-P-fB0,1),(fA0-P-eB0,1),(fA0-P-fB0,1)}.
+  EXPECT_TRUE(readsAt("example1", "2.0561618935363679 0.034832876253823565 3.4091708913188001 "
+                                  "0.65212874058559067 0.5389828951714134 1.0114395781844183",
+                      "{(eA0-P-fB0,1),(fA0-P-eB0,1)}"));
+}
+
 TEST(Analyse, ADiscOverlappingASlabsCornerByAHairIsAPlaneContact) {
   // The dome standing on its disc (radius 1) in the slab's top plane, its centre (-5-s, -5-s) off the
   // corner vB0 = (-5, -5): the disc overlaps the top face in a curved triangle whose two straight
