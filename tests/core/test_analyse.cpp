@@ -631,6 +631,14 @@ TEST(Analyse, AStationaryPointUpTheSlopeBetweenTwoContactsIsNoContact) {
                       "{(eA0-P-fB0,1),(fA0-P-eB0,1)}"));
 }
 
+TEST(Analyse, TwoContactsWithARiseOfTheGapBetweenThemStayTwo) {
+  // Example 1 (b)'s node 43 (2026-12-25): the cap fA0 on the dish fB0 and on the dish's rim eB0,
+  // 0.03 apart, the gap rising and falling again between them: two regions, though related pairs.
+  EXPECT_TRUE(readsAt("example1", "1.9349209930127076 -0.5260476863385354 3.2157970278795402 "
+                                  "2.1596329198197797 -0.32684259447506514 0.05160112000884123",
+                      "{(fA0-P-eB0,1),(fA0-P-fB0,1)}"));
+}
+
 TEST(Analyse, ADiscOverlappingASlabsCornerByAHairIsAPlaneContact) {
   // The dome standing on its disc (radius 1) in the slab's top plane, its centre (-5-s, -5-s) off the
   // corner vB0 = (-5, -5): the disc overlaps the top face in a curved triangle whose two straight
