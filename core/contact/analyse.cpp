@@ -1221,10 +1221,7 @@ struct Analyser {
         const size_t higher = smallHigher ? j : i;
         if (valleyNormals(kept[higher]).empty()) drop[higher] = true;
       }
-    size_t out = 0;
-    for (size_t i = 0; i < kept.size(); ++i)
-      if (!drop[i]) kept[out++] = kept[i];
-    kept.resize(out);
+    eraseFlagged(kept, drop);
   }
 
   // Point contacts of one element pair that lie on one curved region of contact are one PC (Def.
