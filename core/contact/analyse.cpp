@@ -30,6 +30,15 @@ constexpr double kTangentEdgesSine = 1e-3;
 // angle of 1.4e-3): regions read within eps take the face's own normal, so they match exactly.
 constexpr double kValleyNormalMatch = 1e-6;
 
+// Two rulings (straight edges or ruled faces' straight lines) whose angle has a sine below this may lie
+// within eps of each other all along their common stretch though not parallel: the peg turned by
+// 4e-3 rad on the hole's wall, whose side then dips 0.3 eps below the wall at its two ends. Such a
+// pair reads as a line contact when the line through their stationary point stays within eps up to
+// where an element ends (endsAtElementEnds), as a tilted straight edge on a plane does; the bound
+// only keeps the line walk for pairs that can hold one (within eps over a stretch L long, rulings of
+// curvature radius L or more are within about 0.01 rad).
+constexpr double kNearlyParallelRulingsSine = 0.05;
+
 // ---------- candidates: A samples with a B sample near them, grouped into connected patches ----------
 
 struct NearPair {
@@ -289,6 +298,7 @@ struct Candidate {
   bool dropped = false;
   bool movedToBounding = false;  // its element pair's solution lay on a bounding element (Def. 3.1)
   bool alongCurve = false;       // stands for a curve of contact (joinPointsAlongOneCurvedRegion)
+  bool skewLine = false;         // a line of two nearly parallel rulings (kNearlyParallelRulingsSine)
 };
 
 // CATLAS_DEBUG_ANALYSE=1 prints every element pair's solution; read once (getenv scans the whole
@@ -452,8 +462,10 @@ struct Analyser {
     return (end1 - end0).norm() > 1e-3 * L;
   }
 
-  // The line direction two ruled elements could share at the contact, or zero.
-  Vec3 lineDirection(const Candidate& c) const {
+  // The line direction two ruled elements could share at the contact, or zero. *exactly says whether
+  // their rulings are parallel (to 1e-9 in the cosine) or only nearly (kNearlyParallelRulingsSine).
+  Vec3 lineDirection(const Candidate& c, bool* exactly = nullptr) const {
+    if (exactly) *exactly = true;
     Vec3 dirs[2];
     bool planar[2] = {false, false};
     const Feature* fs[2] = {&c.fa, &c.fb};
@@ -481,7 +493,26 @@ struct Analyser {
     if (planar[0] && planar[1]) return Vec3::Zero();
     if (planar[0]) return dirs[1];
     if (planar[1]) return dirs[0];
-    return std::abs(dirs[0].dot(dirs[1])) > 1 - 1e-9 ? dirs[0] : Vec3::Zero();
+    if (std::abs(dirs[0].dot(dirs[1])) > 1 - 1e-9) return dirs[0];
+    if (!exactly || dirs[0].cross(dirs[1]).norm() >= kNearlyParallelRulingsSine) return Vec3::Zero();
+    *exactly = false;
+    return dirs[0];
+  }
+
+  // Both ends of a followed line lie where one of the two elements ends (on one of its bounding
+  // elements within a few eps; followLine pulls an end back there): the line within eps all along the
+  // elements' common stretch, not a stretch of a crossing pair's gap that stays below eps near the
+  // point of contact and rises past it further on.
+  bool endsAtElementEnds(const Candidate& c, const Vec3& end0, const Vec3& end1) const {
+    auto atAnEnd = [&](const Vec3& q) {
+      for (const bool ofA : {true, false}) {
+        const ElementRef e = ofA ? c.fa.element() : c.fb.element();
+        for (const ElementRef& b : (ofA ? m.a() : m.b()).boundingElements(e))
+          if (onElement(ofA, b, q, 4 * eps)) return true;
+      }
+      return false;
+    };
+    return atAnEnd(end0) && atAnEnd(end1);
   }
 
   // The known points with their centroid and the points halfway from it to each, those of these
@@ -685,11 +716,13 @@ struct Analyser {
       }
       return true;
     }
-    const Vec3 d = lineDirection(c);
+    bool parallel = true;
+    const Vec3 d = lineDirection(c, &parallel);
     if (!d.isZero()) {
       Vec3 e0, e1;
-      if (followLine(c, d, e0, e1)) {
+      if (followLine(c, d, e0, e1) && (parallel || endsAtElementEnds(c, e0, e1))) {
         c.type = ContactType::Line, c.regionDim = 1, c.points = {e0, e1};
+        c.skewLine = !parallel;
         return true;
       }
       // A straight edge and a plane meet in a line or not at all (App. A): the point is a vertex's.
@@ -1071,6 +1104,23 @@ struct Analyser {
       if (back.distance > alongA) return false;
       onA[size_t(k - 1)] = pose * back.foot;
     }
+    return true;
+  }
+
+  // A point within eps of a skew line's two elements, joined to the line by a band within eps: the
+  // chord from the line's nearest point to q, put back onto A's element, stays within eps of B's.
+  // Two skew rulings' closest points drift sideways along their stretch, so the contacts at its ends
+  // (the peg's bottom rim on the wall, its side on the hole's mouth) lie beside the straight line's
+  // ends, 0.015 away at a turn of 4e-3 rad, yet in the one region of contact.
+  bool inSkewLinesBand(const Candidate& line, const Vec3& q) const {
+    const Vec3 a = line.points[0], b = line.points[1];
+    const double t = std::clamp((q - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+    const Vec3 nearest = a + t * (b - a);
+    if (!onElement(true, line.fa.element(), q, eps) || !onElement(false, line.fb.element(), q, eps)) return false;
+    std::array<Vec3, kChordSteps - 1> onA;
+    if (!chordBackOn(line.fa.element(), nearest, q, onA)) return false;
+    for (const Vec3& p : onA)
+      if (!onElement(false, line.fb.element(), p, eps)) return false;
     return true;
   }
 
@@ -1466,7 +1516,7 @@ struct Analyser {
       const bool relA = related(m.a(), k.fa.element(), c.fa.element()) || related(m.a(), c.fa.element(), k.fa.element());
       const bool relB = related(m.b(), k.fb.element(), c.fb.element()) || related(m.b(), c.fb.element(), k.fb.element());
       if (!relA || !relB) return false;
-      if (c.regionDim == 0) return withinRegion(k, c.points[0]);
+      if (c.regionDim == 0) return withinRegion(k, c.points[0]) || (k.skewLine && inSkewLinesBand(k, c.points[0]));
       for (const Vec3& p : c.points)
         if (!withinRegion(k, p)) return false;
       return true;

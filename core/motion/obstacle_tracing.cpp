@@ -108,11 +108,37 @@ StepOutcome tryPossibleStepMotions(const TraceProblem& pb, const TracePoint& p, 
   return out;
 }
 
+// Does CF_h hold the element pair of region reg with a type of fewer dimensions?
+static bool lowersTypeOf(const ContactRegion& reg, const ContactFormation& target) {
+  for (const auto& [pc, count] : target.entries())
+    if (pc.a == reg.pc.a && pc.b == reg.pc.b && int(pc.type) < int(reg.pc.type)) return true;
+  return false;
+}
+
+// Where CF_h turns a line contact of CF_i into a point contact of the same elements (a straight edge
+// along a cylinder's ruling, turned to cross it), the same holds: start turned by an angular step
+// about the contact normal through the line's middle, each way; the two rulings then cross there.
+static RealiseResult realiseTurnedOffLine(const TraceProblem& pb, const TracePoint& p, const RealiseOptions& opt) {
+  RealiseResult r;
+  for (const ContactRegion& reg : p.analysis.regions) {
+    if (reg.pc.type != ContactType::Line || reg.points.size() != 2 || !lowersTypeOf(reg, pb.target)) continue;
+    for (const double sense : {1.0, -1.0}) {
+      Twist turn;
+      turn.rotation = sense * pb.step.angular * reg.normal;
+      turn.pivot = reg.centre();
+      r = realise(*pb.model, pb.target, applyTwist(p.pose, turn), opt);
+      if (r.ok) return r;
+    }
+  }
+  return r;
+}
+
 // Where CF_h turns a plane contact of CF_i into a point or line contact of the same elements (a rim
 // lying in a plane, tipped onto one point of it), CF_h's conditions hold here already, so realise
 // stays put and analyse finds CF_i again. Start tipped by an angular step about the region's outline
 // at some of its points (the tangent there), the rest of the region rising off B.
 static RealiseResult realiseTipped(const TraceProblem& pb, const TracePoint& p, const RealiseOptions& opt) {
+  if (RealiseResult turned = realiseTurnedOffLine(pb, p, opt); turned.ok) return turned;
   RealiseResult r;
   for (const ContactRegion& reg : p.analysis.regions) {
     if (reg.pc.type != ContactType::Plane || reg.points.size() < 3) continue;

@@ -214,9 +214,10 @@ TEST(Analyse, ALineTiltedWithinTheToleranceIsALineContact) {
 // offset by d = 0.95 b along the wall at the two ends, sinks 2 d^2 deeper there than in the middle
 // (the circles' gap R - r - |c|, c the centre's offset). The bottom rim and the mouth's rim touch,
 // and the gap along the side between them has a saddle in the middle. For 2 d^2 within eps the
-// peg is not pushed at all: the middle touches, the ends overlap within eps, and the saddle read
-// as a third contact, fA0-P-fB2. It is no contact of its own: the gap falls from it to the two
-// ends' contacts. Upright, the peg touches along its one line.
+// peg is not pushed at all: the middle touches and the ends overlap within eps, so its side lies
+// within eps of the wall all along from the bottom rim to the mouth, a line contact, as a straight
+// edge tilted within eps on a plane is (the saddle once read as a third contact, fA0-P-fB2, and then
+// the two ends' contacts alone). Upright, the peg touches along its one line.
 Pose pegLeaningSkew(const ContactModel& model, double middleGap) {
   const double b = std::sqrt(middleGap / 2) / 0.95;
   const Vec3 pivot(1.25, 0, -0.95);
@@ -234,16 +235,45 @@ Pose pegLeaningSkew(const ContactModel& model, double middleGap) {
   return translated(start, Vec3(-hi, 0, 0));
 }
 
-TEST(Analyse, APegLeaningSkewOnTheWallTouchesAtTheTwoEndsAlone) {
+TEST(Analyse, APegLeaningSkewOnTheWallIsALineWithinEpsAndItsTwoEndsBeyond) {
   const Scene s = test::loadSample("peg_in_hole");
   const ContactModel model(s.a, s.b, s.tolerance);
   EXPECT_EQ(analyse(model, pegLeaningSkew(model, 0)).cf.text(s.a, s.b), "{(fA0-L-fB2,1)}");
   const Analysis within = analyse(model, pegLeaningSkew(model, 0.3 * model.epsilon()));
   ASSERT_FALSE(within.penetration);
-  EXPECT_EQ(within.cf.text(s.a, s.b), "{(eA0-P-fB2,1),(fA0-P-eB0,1)}");
+  EXPECT_EQ(within.cf.text(s.a, s.b), "{(fA0-L-fB2,1)}");
   const Analysis beyond = analyse(model, pegLeaningSkew(model, 3 * model.epsilon()));
   ASSERT_FALSE(beyond.penetration);
   EXPECT_EQ(beyond.cf.text(s.a, s.b), "{(eA0-P-fB2,1),(fA0-P-eB0,1)}");
+}
+
+// The cylinder of samples/cylinder_rims (radius 1, 4 long) lying on the drum (radius 2, 4 long), its
+// middle 0.5 along, turned by b about the vertical through its centre: the two axes are skew. A's
+// lowest ruling stays at height 2 and runs sideways by s sin b at s along it from the turn, so it
+// rises above the drum by sqrt(4 + (s sin b)^2) - 2, about (s b)^2 / 4, most at A's rim eA0 (s = -2):
+// b^2. Where that stays within eps the ruling lies within eps of the drum over the whole stretch both
+// hold, from eA0 to the drum's rim eB1: a line contact, however skew, as a straight edge tilted within
+// eps on a plane is. Beyond eps it is a point contact at the turn.
+TEST(Analyse, SkewCylindersWithinEpsAllAlongTouchAlongALine) {
+  const Scene s = test::loadSample("cylinder_rims");
+  const ContactModel model(s.a, s.b, s.tolerance);
+  auto turned = [&](double farGap) { return pose6(0.5, 0, 3, 0, 0, std::sqrt(farGap)); };
+  for (const double k : {1e-6, 0.01, 0.5, 0.95}) {
+    const Analysis a = analyse(model, turned(k * model.epsilon()));
+    ASSERT_FALSE(a.penetration) << k;
+    EXPECT_EQ(a.cf.text(s.a, s.b), "{(fA0-L-fB0,1)}") << "far end " << k << " eps up";
+    ASSERT_EQ(a.regions.size(), 1u);
+    ASSERT_EQ(a.regions[0].points.size(), 2u);
+    const double from = std::min(a.regions[0].points[0].x(), a.regions[0].points[1].x());
+    const double to = std::max(a.regions[0].points[0].x(), a.regions[0].points[1].x());
+    EXPECT_NEAR(from, -1.5, 1e-3) << k;  // A's rim eA0, turned by at most 0.013
+    EXPECT_NEAR(to, 2.0, 1e-3) << k;     // the drum's rim eB1
+  }
+  for (const double k : {1.1, 10.0}) {
+    const Analysis a = analyse(model, turned(k * model.epsilon()));
+    ASSERT_FALSE(a.penetration) << k;
+    EXPECT_EQ(a.cf.text(s.a, s.b), "{(fA0-P-fB0,1)}") << "far end " << k << " eps up";
+  }
 }
 
 TEST(Analyse, CubeVertexOnAPlaneIsAPointContact) {

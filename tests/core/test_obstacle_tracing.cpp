@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "contact/analyse.h"
 #include "contact/realise.h"
@@ -249,6 +250,36 @@ TEST(ChangeHereOnTheDishedCone, ARimLyingInAPlaneTipsOntoOnePointOfIt) {
   EXPECT_GT(tilt, 0.5 * pb.step.angular);
   EXPECT_LT(tilt, 1.5 * pb.step.angular);
   EXPECT_EQ(manifoldDof(m, p.analysis.cf, p.pose, &p.analysis), 5);
+}
+
+// The unit cube of cube_on_drum/ turned a quarter of a right angle about x, so that its edge eA4
+// lies along the drum's top ruling: a line contact. Turning the edge about the contact normal keeps
+// the same elements touching where it crosses the ruling, a point contact, whose conditions hold
+// where the edge lies already: realise alone stays put and reads the line again (and since the
+// twenty-seventh session a turn of up to about 0.01 rad still reads as the line, within eps all
+// along). The change is the turn, one angular step about the normal through the line's middle.
+TEST(ChangeHereOnTheDrum, AnEdgeAlongTheRulingTurnsToCrossIt) {
+  const Scene s = test::loadSample("cube_on_drum");
+  const ContactModel m(s.a, s.b, s.tolerance);
+  Pose along = Pose::Identity();
+  along.linear() = Eigen::AngleAxisd(std::numbers::pi / 4, Vec3::UnitX()).toRotationMatrix();
+  along.translation() = Vec3(0, 0, 2 + std::sqrt(0.5));
+  TracePoint p{along, analyse(m, along)};
+  ASSERT_EQ(p.analysis.cf.text(s.a, s.b), "{(eA4-L-fB0,1)}");
+  TraceProblem pb;
+  pb.model = &m;
+  pb.keep = p.analysis.cf;
+  pb.target = parseContactFormation("{(eA4-P-fB0,1)}", s.a, s.b);
+  pb.step = stepSizeFor(m, GenerationParameters{});
+  std::vector<Pose> path;
+  ASSERT_TRUE(changeHere(pb, p, path));
+  EXPECT_EQ(p.analysis.cf, pb.target);
+  EXPECT_FALSE(p.analysis.penetration);
+  const Vec3 edge = p.pose.linear() * Vec3::UnitX();  // eA4 runs along A's x
+  const double turn = std::atan2(std::abs(edge.y()), std::abs(edge.x()));
+  EXPECT_GT(turn, 0.5 * pb.step.angular);
+  EXPECT_LT(turn, 1.5 * pb.step.angular);
+  ASSERT_EQ(path.size(), 1u);
 }
 
 }  // namespace
