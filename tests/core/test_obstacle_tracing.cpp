@@ -225,6 +225,16 @@ TEST_F(ObstacleTracing, AChangeOntoTheFaceAnEdgeBoundsLandsInsideTheFace) {
 }
 
 
+// The change from the CF read at p into target, with the generator's default step.
+TraceProblem changeFrom(const ContactModel& m, const Scene& s, const TracePoint& p, const char* target) {
+  TraceProblem pb;
+  pb.model = &m;
+  pb.keep = p.analysis.cf;
+  pb.target = parseContactFormation(target, s.a, s.b);
+  pb.step = stepSizeFor(m, GenerationParameters{});
+  return pb;
+}
+
 // The dished cone's rim lying in the slab's plane (its base is hollow, so the rim alone touches): a
 // plane contact of the edge, 3 DOF like a disc lying flat. Tipping it onto one point of the rim keeps
 // the same elements in contact with another type, so the point contact's conditions hold already where
@@ -237,11 +247,7 @@ TEST(ChangeHereOnTheDishedCone, ARimLyingInAPlaneTipsOntoOnePointOfIt) {
   TracePoint p{flat, analyse(m, flat)};
   ASSERT_EQ(p.analysis.cf.text(s.a, s.b), "{(eA0-PL-fB0,1)}");
   EXPECT_EQ(manifoldDof(m, p.analysis.cf, flat, &p.analysis), 3);
-  TraceProblem pb;
-  pb.model = &m;
-  pb.keep = p.analysis.cf;
-  pb.target = parseContactFormation("{(eA0-P-fB0,1)}", s.a, s.b);
-  pb.step = stepSizeFor(m, GenerationParameters{});
+  const TraceProblem pb = changeFrom(m, s, p, "{(eA0-P-fB0,1)}");
   std::vector<Pose> path;
   ASSERT_TRUE(changeHere(pb, p, path));
   EXPECT_EQ(p.analysis.cf, pb.target);
@@ -266,11 +272,7 @@ TEST(ChangeHereOnTheDrum, AnEdgeAlongTheRulingTurnsToCrossIt) {
   along.translation() = Vec3(0, 0, 2 + std::sqrt(0.5));
   TracePoint p{along, analyse(m, along)};
   ASSERT_EQ(p.analysis.cf.text(s.a, s.b), "{(eA4-L-fB0,1)}");
-  TraceProblem pb;
-  pb.model = &m;
-  pb.keep = p.analysis.cf;
-  pb.target = parseContactFormation("{(eA4-P-fB0,1)}", s.a, s.b);
-  pb.step = stepSizeFor(m, GenerationParameters{});
+  const TraceProblem pb = changeFrom(m, s, p, "{(eA4-P-fB0,1)}");
   std::vector<Pose> path;
   ASSERT_TRUE(changeHere(pb, p, path));
   EXPECT_EQ(p.analysis.cf, pb.target);
