@@ -1113,10 +1113,10 @@ struct Analyser {
   // (the peg's bottom rim on the wall, its side on the hole's mouth) lie beside the straight line's
   // ends, 0.015 away at a turn of 4e-3 rad, yet in the one region of contact.
   bool inSkewLinesBand(const Candidate& line, const Vec3& q) const {
+    if (!onElement(true, line.fa.element(), q, eps) || !onElement(false, line.fb.element(), q, eps)) return false;
     const Vec3 a = line.points[0], b = line.points[1];
     const double t = std::clamp((q - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
     const Vec3 nearest = a + t * (b - a);
-    if (!onElement(true, line.fa.element(), q, eps) || !onElement(false, line.fb.element(), q, eps)) return false;
     std::array<Vec3, kChordSteps - 1> onA;
     if (!chordBackOn(line.fa.element(), nearest, q, onA)) return false;
     for (const Vec3& p : onA)

@@ -116,8 +116,9 @@ static bool lowersTypeOf(const ContactRegion& reg, const ContactFormation& targe
 }
 
 // Where CF_h turns a line contact of CF_i into a point contact of the same elements (a straight edge
-// along a cylinder's ruling, turned to cross it), the same holds: start turned by an angular step
-// about the contact normal through the line's middle, each way; the two rulings then cross there.
+// along a cylinder's ruling, turned to cross it), CF_h's conditions hold here already, so realise
+// stays put and analyse finds CF_i again. Start turned by an angular step about the contact normal
+// through the line's middle, each way: the two rulings then cross there.
 static RealiseResult realiseTurnedOffLine(const TraceProblem& pb, const TracePoint& p, const RealiseOptions& opt) {
   RealiseResult r;
   for (const ContactRegion& reg : p.analysis.regions) {
@@ -138,14 +139,9 @@ static RealiseResult realiseTurnedOffLine(const TraceProblem& pb, const TracePoi
 // stays put and analyse finds CF_i again. Start tipped by an angular step about the region's outline
 // at some of its points (the tangent there), the rest of the region rising off B.
 static RealiseResult realiseTipped(const TraceProblem& pb, const TracePoint& p, const RealiseOptions& opt) {
-  if (RealiseResult turned = realiseTurnedOffLine(pb, p, opt); turned.ok) return turned;
   RealiseResult r;
   for (const ContactRegion& reg : p.analysis.regions) {
-    if (reg.pc.type != ContactType::Plane || reg.points.size() < 3) continue;
-    bool typeChange = false;
-    for (const auto& [pc, count] : pb.target.entries())
-      typeChange |= pc.a == reg.pc.a && pc.b == reg.pc.b && pc.type != ContactType::Plane;
-    if (!typeChange) continue;
+    if (reg.pc.type != ContactType::Plane || reg.points.size() < 3 || !lowersTypeOf(reg, pb.target)) continue;
     const Vec3 centre = reg.centre();
     for (size_t k = 0; k < 4; ++k) {
       const Vec3 q = reg.points[k * reg.points.size() / 4], radial = q - centre;
@@ -182,8 +178,9 @@ bool changeHere(const TraceProblem& pb, TracePoint& p, std::vector<Pose>& path) 
     }
   }
   if (!r.ok && r.analysis.cf == pb.keep) {
-    const RealiseResult tipped = realiseTipped(pb, p, opt);
-    if (tipped.ok) r = tipped;
+    RealiseResult lowered = realiseTurnedOffLine(pb, p, opt);
+    if (!lowered.ok) lowered = realiseTipped(pb, p, opt);
+    if (lowered.ok) r = lowered;
   }
   if (!r.ok || stepDistance(p.pose, r.pose, pb.step) > 2.0) return false;
   p = {r.pose, r.analysis};
