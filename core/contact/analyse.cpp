@@ -1107,21 +1107,12 @@ struct Analyser {
     return true;
   }
 
-  // A point within eps of a skew line's two elements, joined to the line by a band within eps: the
-  // chord from the line's nearest point to q, put back onto A's element, stays within eps of B's.
-  // Two skew rulings' closest points drift sideways along their stretch, so the contacts at its ends
-  // (the peg's bottom rim on the wall, its side on the hole's mouth) lie beside the straight line's
-  // ends, 0.015 away at a turn of 4e-3 rad, yet in the one region of contact.
+  // A point within eps of a skew line's two elements, joined to the line by a band within eps
+  // (joinedToRegion). Two skew rulings' closest points drift sideways along their stretch, so the
+  // contacts at its ends (the peg's bottom rim on the wall, its side on the hole's mouth) lie beside
+  // the straight line's ends, 0.015 away at a turn of 4e-3 rad, yet in the one region of contact.
   bool inSkewLinesBand(const Candidate& line, const Vec3& q) const {
-    if (!onElement(true, line.fa.element(), q, eps) || !onElement(false, line.fb.element(), q, eps)) return false;
-    const Vec3 a = line.points[0], b = line.points[1];
-    const double t = std::clamp((q - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
-    const Vec3 nearest = a + t * (b - a);
-    std::array<Vec3, kChordSteps - 1> onA;
-    if (!chordBackOn(line.fa.element(), nearest, q, onA)) return false;
-    for (const Vec3& p : onA)
-      if (!onElement(false, line.fb.element(), p, eps)) return false;
-    return true;
+    return onElement(true, line.fa.element(), q, eps) && onElement(false, line.fb.element(), q, eps) && joinedToRegion(line, q);
   }
 
   // small is big or lies in big's closure: a face's edges and, through them, its vertices (Def. 2.2).
