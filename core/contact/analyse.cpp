@@ -462,6 +462,30 @@ struct Analyser {
     return (end1 - end0).norm() > 1e-3 * L;
   }
 
+  // A straight line in the plane of a planar face, tangent to the face's curved rim from outside (a
+  // straight edge beside a disc, in its plane): within eps of the face over 2 sqrt(2 r eps), 0.034
+  // for the unit disc, yet it meets the face only at the tangent point, which is the rim's (its own
+  // pair's point contact). No line of the face: the stretch's quarter points lie off the face
+  // (beyond a tenth of eps) against a curved bounding edge. A chord across the disc cutting deeper
+  // than a third of eps has them inside: a line.
+  bool besideACurvedRim(const Candidate& c, const Vec3& e0, const Vec3& e1) const {
+    for (const bool ofA : {true, false}) {
+      const ElementRef e = ofA ? c.fa.element() : c.fb.element();
+      const Object& o = ofA ? m.a() : m.b();
+      if (e.kind != ElementKind::Face || !o.faces[e.index].planar) continue;
+      bool off = true;
+      for (const double t : {0.25, 0.75}) {
+        const Vec3 q = e0 + t * (e1 - e0);
+        bool againstCurvedRim = false;
+        for (const ElementRef& b : o.boundingElements(e))
+          againstCurvedRim |= b.kind == ElementKind::Edge && !o.edges[b.index].straight && onElement(ofA, b, q, 2 * eps);
+        off &= againstCurvedRim && project(ofA, e, q).distance > 0.1 * eps;
+      }
+      if (off) return true;
+    }
+    return false;
+  }
+
   // The line direction two ruled elements could share at the contact, or zero. *exactly says whether
   // their rulings are parallel (to 1e-9 in the cosine) or only nearly (kNearlyParallelRulingsSine).
   Vec3 lineDirection(const Candidate& c, bool* exactly = nullptr) const {
@@ -613,6 +637,10 @@ struct Analyser {
   // line lies in a plane only if its own plane is that plane: tipped ever so little, it touches at
   // one point (a point contact), even where a stretch of it stays within eps of the plane. The first
   // sample off the plane ends the walk (the usual case: an edge touching at a point).
+  // In the plane, the edge must pass inside the face (a sample whose nearest point of the face is not
+  // pinned on its boundary): a disc inscribed in a square hole in the face's plane, its rim tangent
+  // to the hole's sides, meets the face only at the tangent points, which are the rim's point
+  // contacts with those sides' edges.
   std::vector<Vec3> edgeInPlane(const Candidate& c) const {
     const bool edgeOfA = c.fa.element().kind == ElementKind::Edge;
     const Feature& fe = edgeOfA ? c.fa : c.fb;
@@ -620,12 +648,16 @@ struct Analyser {
     const Vec3 n = ff.faceNormal(edgeOfA ? c.sol.xb.data() : c.sol.xa.data());
     const Vec3 p = edgeOfA ? c.sol.pb : c.sol.pa;
     std::vector<Vec3> on;
+    bool inside = false;
     const bool inPlane = forEachEdgeSample(fe, [&](const Vec3& q) {
       if (std::abs((q - p).dot(n)) > eps) return false;
-      if (onElement(!edgeOfA, ff.element(), q, eps)) on.push_back(q);
+      if (onElement(!edgeOfA, ff.element(), q, eps)) {
+        on.push_back(q);
+        inside = inside || !project(!edgeOfA, ff.element(), q).onBoundary;
+      }
       return true;
     });
-    if (!inPlane) on.clear();
+    if (!inPlane || !inside) on.clear();
     return on;
   }
 
@@ -721,6 +753,7 @@ struct Analyser {
     if (!d.isZero()) {
       Vec3 e0, e1;
       if (followLine(c, d, e0, e1) && (parallel || endsAtElementEnds(c, e0, e1))) {
+        if (besideACurvedRim(c, e0, e1)) return false;
         c.type = ContactType::Line, c.regionDim = 1, c.points = {e0, e1};
         c.skewLine = !parallel;
         return true;
@@ -1071,16 +1104,48 @@ struct Analyser {
     if (k.points.size() < 2 || c.points.size() < 2 || (k.points[1] - k.points[0]).squaredNorm() <= 0) return false;
     const bool overlap = withinRegion(k, c.points[0]) || withinRegion(k, c.points[1]) || withinRegion(c, k.points[0]) || withinRegion(c, k.points[1]);
     if (!overlap) return false;
+    extendLineOver(k, c);
+    return true;
+  }
+
+  // k's segment stretched along itself over c's points (the two are one line region): to those points,
+  // or with onKsLine to their feet on k's line (c lies beside it, within eps).
+  static void extendLineOver(Candidate& k, const Candidate& c, bool onKsLine = false) {
     const Vec3 a = k.points[0], d = k.points[1] - k.points[0];
     Vec3 lo = k.points[0], hi = k.points[1];
     double tLo = 0, tHi = 1;
     for (const Vec3& q : c.points) {
       const double t = (q - a).dot(d) / d.squaredNorm();
-      if (t < tLo) tLo = t, lo = q;
-      if (t > tHi) tHi = t, hi = q;
+      const Vec3 at = onKsLine ? Vec3(a + t * d) : q;
+      if (t < tLo) tLo = t, lo = at;
+      if (t > tHi) tHi = t, hi = at;
     }
     k.points[0] = lo, k.points[1] = hi;
     k.sol.gap = std::min(k.sol.gap, c.sol.gap);
+  }
+
+  // A line region of one pair going on past its face's end along that face's own bounding edge (of B,
+  // or of A): the cylinder lying on the corner's top along y, its lowest ruling 0.005 past the
+  // notch's rim eB2, lies on the top up to the notch and within eps of the rim beyond it. That is
+  // one line in the top's closure (Def. 3.1: the largest elements holding all of it), not the top's
+  // line and the rim's; 0.0001 past the rim it read so already. k takes c's stretch. Not where c is
+  // in a valley (a crease presses on its other face too: valleyNormals).
+  bool lineGoesOnAlongItsBoundary(Candidate& k, const Candidate& c) const {
+    if (k.regionDim != 1 || c.regionDim != 1 || k.points.size() < 2 || c.points.size() < 2) return false;
+    const bool sameA = k.fa.element() == c.fa.element(), sameB = k.fb.element() == c.fb.element();
+    if (sameA == sameB) return false;  // the same pair (overlappingLinesJoined), or two contacts
+    const bool inClosure = sameA ? related(m.b(), k.fb.element(), c.fb.element()) : related(m.a(), k.fa.element(), c.fa.element());
+    if (!inClosure || !valleyNormals(c).empty()) return false;
+    for (const Vec3& q : c.points)
+      if (!onElement(true, k.fa.element(), q, eps) || !onElement(false, k.fb.element(), q, eps)) return false;
+    if ((k.points[1] - k.points[0]).squaredNorm() <= 0) return false;
+    // c's end nearer k's segment is joined to it within eps (joinedToRegion).
+    const Vec3 near = (nearestOfRegion(k, c.points[0]) - c.points[0]).squaredNorm() <=
+                              (nearestOfRegion(k, c.points[1]) - c.points[1]).squaredNorm()
+                          ? c.points[0]
+                          : c.points[1];
+    if (!withinRegion(k, near) && !joinedToRegion(k, near)) return false;
+    extendLineOver(k, c, true);
     return true;
   }
 
@@ -1545,7 +1610,7 @@ struct Analyser {
           absorbed = true;
           break;
         }
-        if (overlappingLinesJoined(k, c)) {
+        if (overlappingLinesJoined(k, c) || lineGoesOnAlongItsBoundary(k, c)) {
           absorbed = true;
           break;
         }

@@ -276,6 +276,48 @@ TEST(Analyse, SkewCylindersWithinEpsAllAlongTouchAlongALine) {
   }
 }
 
+// The cylinder lying on the corner's top z = 2 along y, its lowest ruling at x = off: from y = -2 to
+// 0 on the top's front part, then over the notch (x, y in [0, 2]), past the notch's rim eB2 (x = 0,
+// z = 2) by off, where the cylinder is off^2 / 2 above the rim (within eps = 1.4e-4 for off up to
+// 0.016). It lies in the top's closure all along, one line from y = -2 to 2 (Def. 3.1), whichever
+// side of the rim it is on; farther off, the rim is out of reach and the line ends at the notch.
+TEST(Analyse, ALineGoingOnPastItsFaceAlongTheFacesRimIsOneLine) {
+  const Scene s = test::loadSample("cylinder_in_corner");
+  const ContactModel model(s.a, s.b, s.tolerance);
+  auto lyingAt = [](double off) { return pose6(off, 0, 3, 0, 0, M_PI / 2); };
+  auto stretch = [](const Analysis& a) {
+    const double y0 = a.regions.at(0).points.at(0).y(), y1 = a.regions.at(0).points.at(1).y();
+    return std::make_pair(std::min(y0, y1), std::max(y0, y1));
+  };
+  for (const double off : {-0.005, 0.0, 1e-4, 0.002, 0.005, 0.01}) {
+    const Analysis a = analyse(model, lyingAt(off));
+    ASSERT_FALSE(a.penetration) << off;
+    EXPECT_EQ(a.cf.text(s.a, s.b), "{(fA0-L-fB5,1)}") << "off " << off;
+    ASSERT_EQ(a.regions.size(), 1u) << off;
+    EXPECT_NEAR(stretch(a).first, -2, 1e-3) << off;
+    EXPECT_NEAR(stretch(a).second, 2, 1e-3) << off;
+  }
+  const Analysis beyond = analyse(model, lyingAt(0.1));
+  EXPECT_EQ(beyond.cf.text(s.a, s.b), "{(fA0-L-fB5,1)}");
+  ASSERT_EQ(beyond.regions.size(), 1u);
+  EXPECT_NEAR(stretch(beyond).first, -2, 1e-3);
+  EXPECT_NEAR(stretch(beyond).second, 0, 1e-3);
+}
+
+// The cylinder standing on its end disc fA2 over the notch's mouth (the square x, y in [0, 2] of the
+// top's plane z = 2), centred in it: the disc's rim eA1 lies in the top's plane but meets the top
+// only where it is tangent to the notch's rims eB2 (x = 0) and eB6 (y = 0), at (0, 1, 2) and
+// (1, 0, 2). Two point contacts of the rim with those edges: not the rim's plane contact with the
+// top (which needs a stretch of the rim on it, Fig. 7b), nor the disc's line contacts with the
+// edges, though each edge stays within eps of the disc over 2 sqrt(2 eps) = 0.034.
+TEST(Analyse, ARimInscribedInTheMouthOfANotchTouchesItsSidesAtPoints) {
+  const Scene s = test::loadSample("cylinder_in_corner");
+  const ContactModel model(s.a, s.b, s.tolerance);
+  const Analysis inscribed = analyse(model, pose6(1, 1, 4, 0, M_PI / 2, 0));
+  ASSERT_FALSE(inscribed.penetration);
+  EXPECT_EQ(inscribed.cf.text(s.a, s.b), "{(eA1-P-eB2,1),(eA1-P-eB6,1)}");
+}
+
 TEST(Analyse, CubeVertexOnAPlaneIsAPointContact) {
   // The diagonal (-1,-1,-1) turned to point straight down: vertex vA4 at (-.5,-.5,-.5) touches.
   const Vec3 axis = Vec3(1, -1, 0).normalized();
