@@ -473,15 +473,14 @@ struct Analyser {
       const ElementRef e = ofA ? c.fa.element() : c.fb.element();
       const Object& o = ofA ? m.a() : m.b();
       if (e.kind != ElementKind::Face || !o.faces[e.index].planar) continue;
-      bool off = true;
-      for (const double t : {0.25, 0.75}) {
-        const Vec3 q = e0 + t * (e1 - e0);
-        bool againstCurvedRim = false;
-        for (const ElementRef& b : o.boundingElements(e))
-          againstCurvedRim |= b.kind == ElementKind::Edge && !o.edges[b.index].straight && onElement(ofA, b, q, 2 * eps);
-        off &= againstCurvedRim && project(ofA, e, q).distance > 0.1 * eps;
-      }
-      if (off) return true;
+      const std::vector<ElementRef> bounds = o.boundingElements(e);
+      auto offAgainstCurvedRim = [&](const Vec3& q) {
+        const bool againstCurvedRim = std::any_of(bounds.begin(), bounds.end(), [&](const ElementRef& b) {
+          return b.kind == ElementKind::Edge && !o.edges[b.index].straight && onElement(ofA, b, q, 2 * eps);
+        });
+        return againstCurvedRim && project(ofA, e, q).distance > 0.1 * eps;
+      };
+      if (offAgainstCurvedRim(e0 + 0.25 * (e1 - e0)) && offAgainstCurvedRim(e0 + 0.75 * (e1 - e0))) return true;
     }
     return false;
   }
@@ -1132,13 +1131,13 @@ struct Analyser {
   // in a valley (a crease presses on its other face too: valleyNormals).
   bool lineGoesOnAlongItsBoundary(Candidate& k, const Candidate& c) const {
     if (k.regionDim != 1 || c.regionDim != 1 || k.points.size() < 2 || c.points.size() < 2) return false;
+    if ((k.points[1] - k.points[0]).squaredNorm() <= 0) return false;
     const bool sameA = k.fa.element() == c.fa.element(), sameB = k.fb.element() == c.fb.element();
     if (sameA == sameB) return false;  // the same pair (overlappingLinesJoined), or two contacts
     const bool inClosure = sameA ? related(m.b(), k.fb.element(), c.fb.element()) : related(m.a(), k.fa.element(), c.fa.element());
     if (!inClosure || !valleyNormals(c).empty()) return false;
     for (const Vec3& q : c.points)
       if (!onElement(true, k.fa.element(), q, eps) || !onElement(false, k.fb.element(), q, eps)) return false;
-    if ((k.points[1] - k.points[0]).squaredNorm() <= 0) return false;
     // c's end nearer k's segment is joined to it within eps (joinedToRegion).
     const Vec3 near = (nearestOfRegion(k, c.points[0]) - c.points[0]).squaredNorm() <=
                               (nearestOfRegion(k, c.points[1]) - c.points[1]).squaredNorm()
