@@ -614,6 +614,74 @@ struct Analyser {
     return convexOutline(inside, c.sol.normal);
   }
 
+  // The outline of flush planar faces' overlap, its corners exact: each face's boundary points that
+  // lie on the other face and the points where the boundaries cross; the outline found when they
+  // outline none wider than eps (an overlap narrower than the boundary's sample spacing). The faces' interior
+  // samples fall short of the overlap's corners by up to a sample spacing and stand up to eps past
+  // its sides (the unit cube face down, turned by 0.785 and hanging over the slab's edge, covered
+  // 0.977 of the overlap).
+  std::vector<Vec3> withBoundaryCorners(const Candidate& c, const std::vector<Vec3>& outline) const {
+    std::vector<Vec3> corners;
+    boundaryPointsOn(true, c.fa.element(), c.fb.element(), corners);
+    boundaryPointsOn(false, c.fb.element(), c.fa.element(), corners);
+    std::vector<Vec3> hull = convexOutline(std::move(corners), c.sol.normal), exact;
+    // A crossing found on both faces' boundaries comes twice, a hair apart.
+    for (const Vec3& q : hull)
+      if (exact.empty() || ((q - exact.back()).norm() > 1e-5 * L && (q - exact.front()).norm() > 1e-5 * L))
+        exact.push_back(q);
+    return exact.size() >= 3 && width(exact, c.sol.normal) > eps ? exact : outline;
+  }
+
+  // Appends the points of face's bounding edges (B frame) within eps of other's plane whose foot
+  // there lies on other (of the other object, to a hair): samples along each edge piece, and between
+  // a sample on it and the next off it, the crossing of other's boundary, by bisection.
+  void boundaryPointsOn(bool ofA, const ElementRef& face, const ElementRef& other, std::vector<Vec3>& out) const {
+    const Object& o = ofA ? m.a() : m.b();
+    const Face& F = (ofA ? m.b() : m.a()).faces[size_t(other.index)];
+    const Vec3 n = ofA ? F.planeNormal : Vec3(pose.linear() * F.planeNormal);
+    const double off = ofA ? F.planeOffset : F.planeOffset + n.dot(pose.translation());
+    Vec3 lo, hi;
+    faceBox(!ofA, other.index, lo, hi);
+    const Vec3 pad = Vec3::Constant(eps);
+    auto isOn = [&](const Vec3& q) {
+      const double d = n.dot(q) - off;
+      const Vec3 foot = q - d * n;
+      return std::abs(d) <= eps && (foot.array() >= (lo - pad).array()).all() &&
+             (foot.array() <= (hi + pad).array()).all() && onElement(!ofA, other, foot, 1e-7 * L);
+    };
+    for (const ElementRef& e : o.boundingElements(face)) {
+      if (e.kind != ElementKind::Edge) continue;
+      const Edge& edge = o.edges[size_t(e.index)];
+      const int steps = edge.straight ? 8 : 32;
+      for (int k = 0; k < int(edge.pieces.size()); ++k) {
+        const Feature piece = Feature::edgePiece(o, e.index, k, ofA ? pose : Pose::Identity());
+        const Interval range = piece.range(0);
+        double t0 = range.lo;
+        bool on0 = isOn(piece.point(&t0));
+        if (on0) out.push_back(piece.point(&t0));
+        for (int i = 1; i <= steps; ++i) {
+          const double t1 = range.lo + range.length() * i / steps;
+          const Vec3 q1 = piece.point(&t1);
+          const bool on1 = isOn(q1);
+          if (on1) out.push_back(q1);
+          if (on1 != on0) out.push_back(crossing(piece, on0 ? t0 : t1, on0 ? t1 : t0, isOn));
+          t0 = t1, on0 = on1;
+        }
+      }
+    }
+  }
+
+  // The point of an edge piece where it leaves a region: between the parameter tOn (on it) and tOff
+  // (off it), halved to a millionth of the step.
+  template <class IsOn>
+  static Vec3 crossing(const Feature& piece, double tOn, double tOff, IsOn isOn) {
+    for (int i = 0; i < 20; ++i) {
+      const double mid = 0.5 * (tOn + tOff);
+      (isOn(piece.point(&mid)) ? tOn : tOff) = mid;
+    }
+    return piece.point(&tOn);
+  }
+
   // Visits samples along a planar curved edge (B frame), each piece from end to end, until visit
   // returns false; a closed edge of one piece ends where it starts, so that point once. False when
   // stopped early.
@@ -730,7 +798,7 @@ struct Analyser {
     if (planarA && planarB) {
       const std::vector<Vec3> outline = sampledOverlap(c);
       if (outline.size() < 3 || area(outline, c.sol.normal) < 1e-6 * L * L) return false;
-      c.type = ContactType::Plane, c.regionDim = 2, c.points = outline;
+      c.type = ContactType::Plane, c.regionDim = 2, c.points = withBoundaryCorners(c, outline);
       return true;
     }
     const bool curvedEdgeA = ea.kind == ElementKind::Edge && !A.edges[ea.index].straight;
@@ -1015,21 +1083,33 @@ struct Analyser {
       return false;
     };
     if (farOver(true) || farOver(false)) return false;
-    const int patchA = FA.patches.front(), patchB = FB.patches.front();
-    out = Candidate{Feature::face(m.a(), patchA, pose), Feature::face(m.b(), patchB, Pose::Identity()), {}, ContactType::Plane, false, {}, 2, false};
-    out.sol.normal = nB;
+    out = planeCandidate(fa, fb);
     const std::vector<Vec3> outline = planeOverlap(out, [&] { return regionPointsWithin(typed, fa, fb); });
     if (outline.size() < 3 || area(outline, nB) < 1e-6 * L * L) return false;
-    out.points = outline;
-    // The region's centre on each face: its parameters and points, and the gap there.
+    placePlaneRegion(out, outline);
+    return true;
+  }
+
+  // The plane contact of face fa of A with face fb of B, its normal B's plane's, not placed yet.
+  Candidate planeCandidate(int fa, int fb) const {
+    const int patchA = m.a().faces[size_t(fa)].patches.front(), patchB = m.b().faces[size_t(fb)].patches.front();
+    Candidate out{Feature::face(m.a(), patchA, pose), Feature::face(m.b(), patchB, Pose::Identity()), {}, ContactType::Plane, false, {}, 2, false};
+    out.sol.normal = m.b().faces[size_t(fb)].planeNormal;
+    return out;
+  }
+
+  // A plane contact's outline (its corners made exact), and its centre's parameters and points on
+  // each face, and the gap there.
+  void placePlaneRegion(Candidate& out, const std::vector<Vec3>& outline) const {
+    const int fa = out.fa.element().index, fb = out.fb.element().index;
+    out.points = withBoundaryCorners(out, outline);
     const Vec3 centre = centroid(outline);
     const Projection onA = projectToFace(m.a(), fa, inv * centre), onB = projectToFace(m.b(), fb, centre);
     if (onA.patch >= 0) out.fa = Feature::face(m.a(), onA.patch, pose), out.sol.xa = {onA.uv.x(), onA.uv.y()};
     if (onB.patch >= 0) out.fb = Feature::face(m.b(), onB.patch, Pose::Identity()), out.sol.xb = {onB.uv.x(), onB.uv.y()};
     out.sol.pa = pose * onA.foot, out.sol.pb = onB.foot;
-    out.sol.gap = (out.sol.pa - out.sol.pb).dot(nB);
+    out.sol.gap = (out.sol.pa - out.sol.pb).dot(out.sol.normal);
     out.sol.converged = out.sol.inside = true;
-    return true;
   }
 
   // Is point q (B frame) within region r (its kind of set)?
@@ -1327,6 +1407,125 @@ struct Analyser {
         if (valleyNormals(kept[higher]).empty()) drop[higher] = true;
       }
     eraseFlagged(kept, drop);
+  }
+
+  // Planar faces that are not flush meet along one line at most, where their planes cross: the
+  // point and line contacts of the closure of a planar face F of A with the closure of a planar face
+  // G of B lie on one line, or F lies in G's plane. Contacts of such a pair off one line are
+  // therefore one of two readings within eps:
+  // - F flush with G over an overlap too small for the plane contact's test of area (1e-6 L^2): the
+  //   half cylinder's flat side lying on the V-block's top past its corner by a triangle of legs
+  //   0.012 and 0.017 read {(eA5-L-fB3,1),(fA1-L-eB12,1),(fA1-L-eB2,1)}, the triangle's sides;
+  //   the unit cube flush on the slab over its corner by a square of side 0.01 read four points,
+  //   the square's corners. They outline one region of F and G, a plane contact (Def. 3.1), where
+  //   it is wider than eps.
+  // - F tilted past a line of contact by less than eps over its extent: F's edges beside the line,
+  //   and F over G's other edges near it, stay within eps of G for a while. The unit cube face down
+  //   at the slab's edge, turned by 0.33 and tilted by 0.001 about the edge, read
+  //   {(eA5-L-fB0,1),(fA1-L-eB0,1)}, a bottom edge rising from the slab's edge across its top. The
+  //   contact nearest both planes (its point farthest from G's plane, taken on F's, the nearest) is
+  //   on the planes' line; the others, off that line and farther, are within eps only and go (also
+  //   those over no point of G: a disc pivoting on the corner's rim eB6, tilted by 0.0022, came
+  //   7e-5 below the top's plane at the notch's other rim eB2 and read that contact too).
+  void oneLineBetweenPlanarFaces(std::vector<Candidate>& kept) const {
+    std::map<std::pair<int, int>, std::vector<size_t>> byFaces;  // the point and line regions each face pair holds
+    std::set<std::pair<int, int>> planes;
+    for (size_t i = 0; i < kept.size(); ++i) {
+      const Candidate& c = kept[i];
+      if (c.regionDim == 2 && c.fa.element().kind == ElementKind::Face && c.fb.element().kind == ElementKind::Face)
+        planes.insert({c.fa.element().index, c.fb.element().index});
+      if (c.regionDim > 1 || c.alongCurve) continue;
+      for (int fa : planarFacesHolding(m.a(), c.fa.element()))
+        for (int fb : planarFacesHolding(m.b(), c.fb.element())) byFaces[{fa, fb}].push_back(i);
+    }
+    std::vector<bool> drop(kept.size(), false);
+    std::vector<Candidate> joined;
+    for (const auto& [faces, all] : byFaces) {
+      if (all.size() < 2 || planes.count(faces)) continue;
+      std::vector<size_t> members;
+      for (size_t i : all)
+        if (!drop[i]) members.push_back(i);
+      if (members.size() < 2) continue;
+      const auto [fa, fb] = faces;
+      std::vector<Vec3> points;
+      for (size_t i : members) points.insert(points.end(), kept[i].points.begin(), kept[i].points.end());
+      if (!offOneLine(points)) continue;
+      Candidate plane;
+      if (flushOver(points, fa, fb, plane)) {
+        for (size_t i : members) drop[i] = true;
+        joined.push_back(plane);
+        continue;
+      }
+      const Vec3 nA = pose.linear() * m.a().faces[size_t(fa)].planeNormal, nB = m.b().faces[size_t(fb)].planeNormal;
+      if (nA.cross(nB).norm() < 1e-9) continue;  // parallel planes: no line where they cross
+      const size_t nearest = *std::min_element(members.begin(), members.end(), [&](size_t x, size_t y) {
+        return offThePlanes(kept[x], fa, fb) < offThePlanes(kept[y], fa, fb);
+      });
+      for (size_t i : members)
+        if (!onPlanesLine(kept[i], kept[nearest], fa, fb) && offThePlanes(kept[i], fa, fb) > offThePlanes(kept[nearest], fa, fb) + 1e-9 * L)
+          drop[i] = true;
+    }
+    eraseFlagged(kept, drop);
+    kept.insert(kept.end(), joined.begin(), joined.end());
+  }
+
+  // Some of the points lie farther than eps from the line through the two farthest apart.
+  bool offOneLine(const std::vector<Vec3>& points) const {
+    Vec3 a = points.front(), b = a;
+    for (const Vec3& p : points)
+      for (const Vec3& q : points)
+        if ((p - q).squaredNorm() > (a - b).squaredNorm()) a = p, b = q;
+    if ((a - b).norm() <= eps) return false;
+    const Vec3 u = (b - a).normalized();
+    for (const Vec3& q : points)
+      if ((q - a).cross(u).norm() > eps) return true;
+    return false;
+  }
+
+  // The points outline the plane contact of faces fa (of A) and fb (of B): the faces' planes within
+  // a hundredth of eps of each other over the points' extent, and the outline wider than eps.
+  bool flushOver(const std::vector<Vec3>& points, int fa, int fb, Candidate& plane) const {
+    double extent = 0;
+    for (const Vec3& p : points)
+      for (const Vec3& q : points) extent = std::max(extent, (p - q).norm());
+    const Vec3 nA = pose.linear() * m.a().faces[size_t(fa)].planeNormal, nB = m.b().faces[size_t(fb)].planeNormal;
+    if (nA.dot(nB) > 0 || nA.cross(nB).norm() * extent > 0.01 * eps) return false;
+    const std::vector<Vec3> outline = convexOutline(points, nB);
+    if (outline.size() < 3 || width(outline, nB) <= eps) return false;
+    plane = planeCandidate(fa, fb);
+    placePlaneRegion(plane, outline);
+    return true;
+  }
+
+  // Every point of region c within eps of the line through the nearest region's farthest point along
+  // the line where faces fa's and fb's planes cross.
+  bool onPlanesLine(const Candidate& c, const Candidate& nearest, int fa, int fb) const {
+    const Vec3 nA = pose.linear() * m.a().faces[size_t(fa)].planeNormal, nB = m.b().faces[size_t(fb)].planeNormal;
+    const Vec3 u = nA.cross(nB).normalized();
+    Vec3 base = nearest.points.front();
+    for (const Vec3& q : nearest.points)
+      if (std::abs(gapOver(q, fa, fb)) > std::abs(gapOver(base, fa, fb))) base = q;
+    for (const Vec3& q : c.points)
+      if ((q - base).cross(u).norm() > eps) return false;
+    return true;
+  }
+
+  // The farthest of a region's points from face fb's plane (of B), each taken on face fa's plane
+  // (of A, posed).
+  double offThePlanes(const Candidate& c, int fa, int fb) const {
+    double farthest = 0;
+    for (const Vec3& q : c.points) farthest = std::max(farthest, std::abs(gapOver(q, fa, fb)));
+    return farthest;
+  }
+
+  // q's height over face fb's plane (of B), q taken on face fa's plane (of A, posed).
+  double gapOver(const Vec3& q, int fa, int fb) const {
+    const Face& FA = m.a().faces[size_t(fa)];
+    const Face& FB = m.b().faces[size_t(fb)];
+    const Vec3 nA = pose.linear() * FA.planeNormal;
+    const double offA = FA.planeOffset + nA.dot(pose.translation());
+    const Vec3 onA = q - (nA.dot(q) - offA) * nA;
+    return FB.planeNormal.dot(onA) - FB.planeOffset;
   }
 
   // Point contacts of one element pair that lie on one curved region of contact are one PC (Def.
@@ -1637,6 +1836,7 @@ struct Analyser {
     dropVerticesJoinedToTheirContacts(kept);
     joinPointsAlongOneCurvedRegion(kept);
     onePointRegionOverItsBoundingElements(kept);
+    oneLineBetweenPlanarFaces(kept);
     oneRegionOfConvexObjects(kept);
     for (const Candidate& c : kept) {
       ContactRegion r;

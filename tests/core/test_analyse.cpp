@@ -85,6 +85,103 @@ TEST(Analyse, CubeFaceOnAPlaneIsAPlaneContact) {
   expectCase({"cube_on_slab", pose6(1, 2, 0.5, 0, 0, 0.7), -Vec3::UnitZ(), "{(fA1-PL-fB0,1)}"});
 }
 
+// The area of a convex outline in the plane z = const (its points in order round it).
+double areaInXY(const std::vector<Vec3>& poly) {
+  double twice = 0;
+  for (size_t i = 0; i < poly.size(); ++i) {
+    const Vec3& p = poly[i];
+    const Vec3& q = poly[(i + 1) % poly.size()];
+    twice += p.x() * q.y() - q.x() * p.y();
+  }
+  return 0.5 * std::abs(twice);
+}
+
+// The area of the unit square centred at (cx, 0), turned by a about z, left of the line x = 5.
+double squareLeftOfFive(double cx, double a) {
+  std::vector<Vec3> sq, clipped;
+  for (const auto& [u, v] : {std::pair{-0.5, -0.5}, {0.5, -0.5}, {0.5, 0.5}, {-0.5, 0.5}})
+    sq.emplace_back(cx + u * std::cos(a) - v * std::sin(a), u * std::sin(a) + v * std::cos(a), 0);
+  for (size_t i = 0; i < sq.size(); ++i) {
+    const Vec3& p = sq[i];
+    const Vec3& q = sq[(i + 1) % sq.size()];
+    if (p.x() <= 5) clipped.push_back(p);
+    if ((p.x() - 5) * (q.x() - 5) < 0) clipped.push_back(p + (q - p) * ((5 - p.x()) / (q.x() - p.x())));
+  }
+  return areaInXY(clipped);
+}
+
+// A plane contact's outline is the two faces' overlap, its corners where the faces' boundaries are
+// or cross: the cube face down on the slab, turned by 0.3 and hanging 0.3 over the slab's edge
+// x = 5, outlined only by the faces' interior samples, covered 0.93 of the overlap's area.
+TEST(Analyse, APlaneContactsOutlineIsTheFacesOverlap) {
+  const Scene s = test::loadSample("cube_on_slab");
+  const ContactModel model(s.a, s.b, s.tolerance);
+  for (const auto& [cx, a] : {std::pair{0.0, 0.0}, {1.0, 0.7}, {4.8, 0.3}, {5.2, 0.0}, {4.9, 0.785}}) {
+    const Analysis an = analyse(model, pose6(cx, 0, 0.5, 0, 0, a));
+    ASSERT_EQ(an.cf.text(s.a, s.b), "{(fA1-PL-fB0,1)}") << cx << " " << a;
+    const std::vector<Vec3>& outline = an.regions.at(0).points;
+    EXPECT_NEAR(areaInXY(outline), squareLeftOfFive(cx, a), 1e-4) << cx << " " << a;
+    for (const Vec3& q : outline) {
+      EXPECT_NEAR(q.z(), 0, model.epsilon());
+      EXPECT_LE(q.x(), 5 + model.epsilon()) << cx << " " << a;
+      const double u = (q.x() - cx) * std::cos(a) + q.y() * std::sin(a), v = -(q.x() - cx) * std::sin(a) + q.y() * std::cos(a);
+      EXPECT_LE(std::max(std::abs(u), std::abs(v)), 0.5 + model.epsilon()) << cx << " " << a;
+    }
+  }
+}
+
+// A planar face tilted past a line of contact touches along that line alone: the unit cube face
+// down at the slab's corner vB0 = (-5, -5, 0), turned about z and tilted about the slab's edge eB0
+// (y = -5) so that it rises over the top. Its bottom edge beside eB0, or its face over the other
+// edge eB3 (x = -5), stays within eps of the top for a while: the readings were
+// {(eA5-L-fB0,1),(fA1-L-eB0,1)} and {(fA1-L-eB0,1),(fA1-L-eB3,1)}, which would hold only with the
+// faces flush (two lines of one plane on another plane).
+TEST(Analyse, APlanarFaceTiltedPastALineOfContactTouchesAlongThatLineAlone) {
+  const Scene s = test::loadSample("cube_on_slab");
+  const ContactModel model(s.a, s.b, s.tolerance);
+  const Vec3 pivot(0, -5, 0);
+  for (const auto& [cx, cy, turn, tilt] : {std::tuple{-4.7, -5.0, -0.33, 5e-4}, {-4.7, -5.1, -0.33, 1e-3}, {-4.9, -5.1, 0.5, 5e-4},
+                                           {-5.1, -5.1, 0.5, 5e-4}, {-4.7, -5.1, -0.33, 1e-2}}) {
+    Pose flat = Pose::Identity();
+    flat.linear() = Eigen::AngleAxisd(turn, Vec3::UnitZ()).toRotationMatrix();
+    flat.translation() = Vec3(cx, cy, 0.5);
+    const Analysis level = analyse(model, flat);
+    EXPECT_EQ(level.cf.text(s.a, s.b), "{(fA1-PL-fB0,1)}") << cx << " " << cy << " " << turn;
+    Pose tilted = Pose::Identity();
+    tilted.linear() = Eigen::AngleAxisd(tilt, Vec3::UnitX()).toRotationMatrix();
+    tilted.translation() = pivot - tilted.linear() * pivot;
+    const Analysis an = analyse(model, tilted * flat);
+    EXPECT_FALSE(an.penetration);
+    EXPECT_EQ(an.cf.text(s.a, s.b), "{(fA1-L-eB0,1)}") << cx << " " << cy << " " << turn << " " << tilt;
+  }
+  // The cylinder's end disc fA2 pivoting on the corner's rim eB6 (y = 0 on the top z = 2) along a
+  // chord 0.03 from its centre, tilted by 0.0022 down into the notch: its rim passes 7e-5 below the
+  // notch's other rim eB2 (x = 0), over no point of the top, and read as a second contact,
+  // {(eA1-P-eB2,1),(fA2-L-eB6,1)} (a state of the twenty-eighth session's unseen-scene graph).
+  EXPECT_TRUE(readsAt("cylinder_in_corner",
+                      "1.0000291483527408 0.03576660065455844 3.9999260152785165 "
+                      "-0.3702596894932346 1.5397202466489186 0.3668264698708848",
+                      "{(fA2-L-eB6,1)}"));
+}
+
+// Flush faces overlapping by less than the plane contact's test of area are still one region of the
+// two faces: the unit cube face down on the slab, its corner vA6 over the slab's corner vB0 by d
+// each way, read the square's four corners, {(eA5-P-eB0,1),(eA6-P-eB3,1),(fA1-P-vB0,1),(vA6-P-fB0,1)},
+// for d = 0.01 and 0.003 (local maxima of card(CF), which --auto-seeds picked). Narrower than eps
+// the overlap is a point: the slab's corner on the face, then the two corners on each other.
+TEST(Analyse, FacesFlushOverACornerTooSmallForTheirSamplesAreAPlaneContact) {
+  const Scene s = test::loadSample("cube_on_slab");
+  const ContactModel model(s.a, s.b, s.tolerance);
+  for (const auto& [d, cf] : {std::pair{0.01, "{(fA1-PL-fB0,1)}"}, {0.003, "{(fA1-PL-fB0,1)}"}, {3e-4, "{(fA1-P-vB0,1)}"},
+                              {1e-4, "{(vA6-P-vB0,1)}"}}) {
+    const Analysis an = analyse(model, pose6(-5.5 + d, -5.5 + d, 0.5, 0, 0, 0));
+    EXPECT_FALSE(an.penetration) << d;
+    EXPECT_EQ(an.cf.text(s.a, s.b), cf) << d;
+    if (an.regions.size() == 1 && an.regions[0].pc.type == ContactType::Plane)
+      EXPECT_NEAR(areaInXY(an.regions[0].points), d * d, 1e-3 * d * d) << d;
+  }
+}
+
 TEST(Analyse, CubeEdgeOnAPlaneIsALineContact) {
   expectCase({"cube_on_slab", pose6(0, 0, std::sqrt(0.5), M_PI / 4, 0, 0), -Vec3::UnitZ(), "{(eA4-L-fB0,1)}"});
 }

@@ -2,6 +2,7 @@
 // back a pose with the same CF for random first-contact poses.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <random>
 
 #include "contact/analyse.h"
@@ -14,6 +15,26 @@ namespace catlas {
 namespace {
 
 Pose seedPose(const Scene& s) { return poseFromVector(*s.seeds.at(0).pose); }
+
+// Every scene in samples/ loads, and each of its seeds holds at its pose or is realised from there
+// (as generate does): a sample whose seed no longer reads as written would start its graph elsewhere.
+TEST(Realise, EverySamplesSeedsHoldOrAreRealisedFromTheirPoses) {
+  int scenes = 0;
+  for (const auto& dir : std::filesystem::directory_iterator(test::samplePath(""))) {
+    const std::filesystem::path file = dir.path() / "scene.yaml";
+    if (!std::filesystem::exists(file)) continue;
+    ++scenes;
+    const Scene s = loadSceneFile(file.string());
+    const ContactModel model(s.a, s.b, s.tolerance);
+    for (const SeedSpec& seed : s.seeds) {
+      const ContactFormation cf = parseContactFormation(seed.cf, s.a, s.b);
+      const RealiseResult r = seed.pose ? realiseKeepingHeldPose(model, cf, poseFromVector(*seed.pose)) : realiseAnywhere(model, cf);
+      EXPECT_TRUE(r.ok) << file << " " << seed.cf << ": " << r.message;
+      EXPECT_EQ(r.analysis.cf, cf) << file << " " << seed.cf;
+    }
+  }
+  EXPECT_GE(scenes, 28);
+}
 
 TEST(Realise, Example2SeedHasTwoSeparatePoints) {
   const Scene s = test::loadSample("example2");
