@@ -837,11 +837,18 @@ struct Analyser {
   // length read as its two end vertices, the cylinder's bottom line as its two rims' points. Two such
   // point contacts of elements bounding one line element make the pair a line-contact candidate,
   // followed as an exact line contact is (followLine); when the line holds both points, they are
-  // absorbed by it as at an exact line contact.
+  // absorbed by it as at an exact line contact. A pair is tried again with other points where it
+  // failed: the prism's bottom edge lying on the corner's top across the notch's mouth, from the
+  // block's corner vB11 to the notch's far side, failed between its crossings of the mouth's two
+  // rims (the line over the mouth is on no face) and was not tried between vB11 and the nearer rim.
   void addLinesWithinEps(std::vector<Candidate>& typed) const {
     const size_t n = typed.size();
-    std::set<std::pair<ElementRef, ElementRef>> tried;
     std::vector<Candidate> found;
+    auto foundHolding = [&](const ElementRef& ea, const ElementRef& eb, const Vec3& q1, const Vec3& q2) {
+      for (const Candidate& l : found)
+        if (l.fa.element() == ea && l.fb.element() == eb && withinRegion(l, q1) && withinRegion(l, q2)) return true;
+      return false;
+    };
     for (size_t i = 0; i < n; ++i)
       for (size_t j = i + 1; j < n; ++j) {
         const Candidate& c1 = typed[i];
@@ -858,7 +865,7 @@ struct Analyser {
               if (related(po, {ElementKind::Face, f}, p2)) {
                 const ElementRef ea = lineOnA ? x : ElementRef{ElementKind::Face, f};
                 const ElementRef eb = lineOnA ? ElementRef{ElementKind::Face, f} : x;
-                if (!tried.insert({ea, eb}).second || hasRegion(typed, ea, eb)) continue;
+                if (hasRegion(typed, ea, eb) || foundHolding(ea, eb, c1.points[0], c2.points[0])) continue;
                 Candidate line;
                 if (lineWithinEps(ea, eb, c1.points[0], c2.points[0], line)) found.push_back(line);
               }

@@ -177,9 +177,23 @@ TEST(Analyse, FacesFlushOverACornerTooSmallForTheirSamplesAreAPlaneContact) {
     const Analysis an = analyse(model, pose6(-5.5 + d, -5.5 + d, 0.5, 0, 0, 0));
     EXPECT_FALSE(an.penetration) << d;
     EXPECT_EQ(an.cf.text(s.a, s.b), cf) << d;
-    if (an.regions.size() == 1 && an.regions[0].pc.type == ContactType::Plane)
+    if (an.regions.size() == 1 && an.regions[0].pc.type == ContactType::Plane) {
       EXPECT_NEAR(areaInXY(an.regions[0].points), d * d, 1e-3 * d * d) << d;
+    }
   }
+}
+
+// A straight edge lying in a face's plane across a hole in the face touches it along a line on each
+// side: the prism's bottom edge eA1 on the corner's top z = 2, from the block's corner vB11 across
+// the notch's mouth to 0.019 past its far rim. It read the four ends, {(eA1-P-eB2,1),(eA1-P-eB6,1),
+// (vA1-P-vB11,1),(vA2-P-fB5,1)} (a pose --auto-seeds picked): the line between the two rims'
+// crossings, over the mouth, is on no face, and the pair was not tried again between other ends.
+TEST(Analyse, AnEdgeLyingAcrossAHoleInAFaceTouchesItOnEachSide) {
+  const Reading r = readAt("prism_in_corner",
+                           "-1.2639277238214586 0.57789605525493759 2.8281412769464742 "
+                           "-0.93002708078446594 0.35839124262256072 -0.67524120486434391");
+  EXPECT_FALSE(r.an.penetration);
+  EXPECT_EQ(r.cf, "{(eA1-L-fB5,2)}");
 }
 
 TEST(Analyse, CubeEdgeOnAPlaneIsALineContact) {
