@@ -63,6 +63,33 @@ struct Seed {
 // on the exact face when the nearest point is inside the face (where the plane's side is the solid's).
 // With firstBeyondEps it stops at the first confirmed depth beyond eps: analyse() wants only the
 // verdict (half the poses a search analyses penetrate), analyseDeepest() the deepest.
+// q is behind one face of a valley edge of B (a concave crease) that is its nearest point of B's
+// surface: the solid there is behind either face, so q is inside, as deep as it is from the crease.
+// A face of A lying in the floor's plane and reaching across the crease into the wall has its
+// samples in the floor's plane: nearest the crease, level with the floor and behind the wall, which
+// the faces' own sides do not decide (each foot is on its face's boundary), nor the stationary
+// points of the coplanar elements (the prism flush on the corner's floor, turned by 0.014 into the
+// wall, read {(eA3-L-eB4,1),(fA0-PL-fB2,1),(vA0-P-eB4,1)} 0.007 deep in it).
+bool behindAValley(const ContactModel& m, const Vec3& q, const std::vector<std::pair<int, Projection>>& feet, const Projection& nearest) {
+  const Object& B = m.b();
+  const double hair = 1e-9 * B.size();
+  for (size_t i = 0; i < feet.size(); ++i)
+    for (size_t j = i + 1; j < feet.size(); ++j) {
+      const auto& [fi, pi] = feet[i];
+      const auto& [fj, pj] = feet[j];
+      if (!pi.onBoundary || !pj.onBoundary || pi.distance > nearest.distance + hair || pj.distance > nearest.distance + hair ||
+          (pi.foot - pj.foot).norm() > m.epsilon())
+        continue;
+      bool valley = false;
+      for (const Edge& e : B.edges)
+        valley |= !e.hump && ((e.faces[0] == fi && e.faces[1] == fj) || (e.faces[0] == fj && e.faces[1] == fi));
+      if (!valley) continue;
+      for (const Projection* pr : {&pi, &pj})
+        if ((q - pr->foot).dot(B.patches[size_t(pr->patch)].normal(pr->uv.x(), pr->uv.y())) < -m.epsilon()) return true;
+    }
+  return false;
+}
+
 double sampledDepth(const ContactModel& m, const Pose& pose, std::span<const NearPair> suspects, bool firstBeyondEps) {
   double depth = 0;
   const auto& SA = m.samples(true);
@@ -77,13 +104,18 @@ double sampledDepth(const ContactModel& m, const Pose& pose, std::span<const Nea
       if ((e.p - q).norm() <= r) faces.try_emplace(m.b().patchFace[e.patch], &SB[e.sample]);  // no node unless new
     });
     Projection best;
+    std::vector<std::pair<int, Projection>> feet;
     for (const auto& [face, smp] : faces) {
       const Projection pr = projectToFace(m.b(), face, q, smp->patch, &smp->uv);
+      feet.emplace_back(face, pr);
       if (pr.distance < best.distance) best = pr;
     }
-    if (best.patch < 0 || best.onBoundary) continue;
-    const double sd = (q - best.foot).dot(m.b().patches[best.patch].normal(best.uv.x(), best.uv.y()));
-    depth = std::max(depth, -sd);
+    if (best.patch < 0) continue;
+    if (best.onBoundary) {
+      if (behindAValley(m, q, feet, best)) depth = std::max(depth, best.distance);
+    } else {
+      depth = std::max(depth, -(q - best.foot).dot(m.b().patches[best.patch].normal(best.uv.x(), best.uv.y())));
+    }
     if (firstBeyondEps && depth > m.epsilon()) break;
   }
   return depth;
@@ -173,8 +205,15 @@ std::vector<Seed> findSeeds(const ContactModel& m, const Pose& pose, std::vector
         if (np.dist < slot.dist) slot = np;
       }
       // The nearest B sample's tangent plane estimates the signed distance; deep ones are suspects.
-      if (nearest >= 0 && (q - SB[nearest].p).dot(SB[nearest].n) < -m.epsilon())
-        suspects.push_back({i, nearest, std::sqrt(nd)});
+      // Where two patches' samples are as near (a crease: both faces' boundary samples at one
+      // point), behind either one's.
+      int behind = -1;
+      for (int pb : touched) {
+        const NearPair& best = bestPerPatch[pb];
+        if (best.dist <= nd * (1 + 1e-9) && (q - SB[best.sb].p).dot(SB[best.sb].n) < -m.epsilon() && (behind < 0 || best.sb < behind))
+          behind = best.sb;
+      }
+      if (behind >= 0) suspects.push_back({i, behind, std::sqrt(nd)});
     }
     if (earlyDepth && suspects.size() > confirmed) {
       const std::span<const NearPair> fresh(suspects.data() + confirmed, suspects.size() - confirmed);

@@ -196,6 +196,22 @@ TEST(Analyse, AnEdgeLyingAcrossAHoleInAFaceTouchesItOnEachSide) {
   EXPECT_EQ(r.cf, "{(eA1-L-fB5,2)}");
 }
 
+// A face of A flush on B's floor, reaching across the floor's concave crease into the wall, is
+// inside B: the prism on the corner's floor, turned by 0.0142 so that its bottom edge eA3 runs from
+// the crease eB4 at x = 1.51 to 0.007 into the wall at x = 2. Its samples there lie in the floor's
+// plane, nearest the crease, and read as no penetration: {(eA3-L-eB4,1),(fA0-PL-fB2,1),(vA0-P-eB4,1)}
+// (a pose --auto-seeds picked as a local maximum of card(CF)). 0.01 away from the wall it is clear.
+TEST(Analyse, AFaceFlushOnAFloorReachingIntoTheWallPenetrates) {
+  const Scene s = test::loadSample("prism_in_corner");
+  const ContactModel model(s.a, s.b, s.tolerance);
+  const Analysis into = analyseDeepest(model, pose6(3.0247080468115826, 0.97857511294115429, 0, 0, 0, -0.01421636964744636));
+  EXPECT_TRUE(into.penetration) << into.cf.text(s.a, s.b);
+  EXPECT_TRUE(analyse(model, pose6(3.0247080468115826, 0.97857511294115429, 0, 0, 0, -0.01421636964744636)).penetration);
+  const Analysis clear = analyse(model, pose6(3.0247080468115826, 0.98857511294115429, 0, 0, 0, -0.01421636964744636));
+  EXPECT_FALSE(clear.penetration);
+  EXPECT_EQ(clear.cf.text(s.a, s.b), "{(fA0-PL-fB2,1)}");
+}
+
 TEST(Analyse, CubeEdgeOnAPlaneIsALineContact) {
   expectCase({"cube_on_slab", pose6(0, 0, std::sqrt(0.5), M_PI / 4, 0, 0), -Vec3::UnitZ(), "{(eA4-L-fB0,1)}"});
 }
