@@ -63,16 +63,17 @@ struct Seed {
 // on the exact face when the nearest point is inside the face (where the plane's side is the solid's).
 // With firstBeyondEps it stops at the first confirmed depth beyond eps: analyse() wants only the
 // verdict (half the poses a search analyses penetrate), analyseDeepest() the deepest.
-// q is behind one face of a valley edge of B (a concave crease) that is its nearest point of B's
-// surface: the solid there is behind either face, so q is inside, as deep as it is from the crease.
+// How far q is behind one face of a valley edge of B (a concave crease) that is its nearest point of
+// B's surface (0 when in front of both): the solid there is behind either face, so q is inside.
 // A face of A lying in the floor's plane and reaching across the crease into the wall has its
 // samples in the floor's plane: nearest the crease, level with the floor and behind the wall, which
 // the faces' own sides do not decide (each foot is on its face's boundary), nor the stationary
 // points of the coplanar elements (the prism flush on the corner's floor, turned by 0.014 into the
 // wall, read {(eA3-L-eB4,1),(fA0-PL-fB2,1),(vA0-P-eB4,1)} 0.007 deep in it).
-bool behindAValley(const ContactModel& m, const Vec3& q, const std::vector<std::pair<int, Projection>>& feet, const Projection& nearest) {
+double behindAValley(const ContactModel& m, const Vec3& q, const std::vector<std::pair<int, Projection>>& feet, const Projection& nearest) {
   const Object& B = m.b();
   const double hair = 1e-9 * B.size();
+  double behind = 0;
   for (size_t i = 0; i < feet.size(); ++i)
     for (size_t j = i + 1; j < feet.size(); ++j) {
       const auto& [fi, pi] = feet[i];
@@ -80,14 +81,11 @@ bool behindAValley(const ContactModel& m, const Vec3& q, const std::vector<std::
       if (!pi.onBoundary || !pj.onBoundary || pi.distance > nearest.distance + hair || pj.distance > nearest.distance + hair ||
           (pi.foot - pj.foot).norm() > m.epsilon())
         continue;
-      bool valley = false;
-      for (const Edge& e : B.edges)
-        valley |= !e.hump && ((e.faces[0] == fi && e.faces[1] == fj) || (e.faces[0] == fj && e.faces[1] == fi));
-      if (!valley) continue;
+      if (!m.valleyBetween(fi, fj)) continue;
       for (const Projection* pr : {&pi, &pj})
-        if ((q - pr->foot).dot(B.patches[size_t(pr->patch)].normal(pr->uv.x(), pr->uv.y())) < -m.epsilon()) return true;
+        behind = std::max(behind, -(q - pr->foot).dot(B.patches[size_t(pr->patch)].normal(pr->uv.x(), pr->uv.y())));
     }
-  return false;
+  return behind;
 }
 
 double sampledDepth(const ContactModel& m, const Pose& pose, std::span<const NearPair> suspects, bool firstBeyondEps) {
@@ -112,7 +110,7 @@ double sampledDepth(const ContactModel& m, const Pose& pose, std::span<const Nea
     }
     if (best.patch < 0) continue;
     if (best.onBoundary) {
-      if (behindAValley(m, q, feet, best)) depth = std::max(depth, best.distance);
+      depth = std::max(depth, behindAValley(m, q, feet, best));
     } else {
       depth = std::max(depth, -(q - best.foot).dot(m.b().patches[best.patch].normal(best.uv.x(), best.uv.y())));
     }
@@ -205,12 +203,15 @@ std::vector<Seed> findSeeds(const ContactModel& m, const Pose& pose, std::vector
         if (np.dist < slot.dist) slot = np;
       }
       // The nearest B sample's tangent plane estimates the signed distance; deep ones are suspects.
-      // Where two patches' samples are as near (a crease: both faces' boundary samples at one
-      // point), behind either one's.
-      int behind = -1;
+      // Where a valley's other face has a sample as near (its crease: both faces' boundary samples
+      // at one point), behind either one's (behindAValley).
+      auto behindIts = [&](int sb) { return (q - SB[sb].p).dot(SB[sb].n) < -m.epsilon(); };
+      int behind = nearest >= 0 && behindIts(nearest) ? nearest : -1;
       for (int pb : touched) {
+        if (behind >= 0) break;
         const NearPair& best = bestPerPatch[pb];
-        if (best.dist <= nd * (1 + 1e-9) && (q - SB[best.sb].p).dot(SB[best.sb].n) < -m.epsilon() && (behind < 0 || best.sb < behind))
+        if (best.sb != nearest && best.dist <= nd * (1 + 1e-9) && behindIts(best.sb) &&
+            m.valleyBetween(m.b().patchFace[SB[nearest].patch], m.b().patchFace[SB[best.sb].patch]))
           behind = best.sb;
       }
       if (behind >= 0) suspects.push_back({i, behind, std::sqrt(nd)});

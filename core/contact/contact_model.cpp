@@ -214,6 +214,12 @@ int ContactModel::usableThreads(int wanted) const {
   return std::max(1, wanted > 0 ? wanted : int(std::thread::hardware_concurrency()));
 }
 
+bool ContactModel::valleyBetween(int f, int g) const {
+  for (const Edge& e : b().edges)
+    if (!e.hump && ((e.faces[0] == f && e.faces[1] == g) || (e.faces[0] == g && e.faces[1] == f))) return true;
+  return false;
+}
+
 bool ContactModel::insideSolid(bool ofA, const Vec3& p) const {
   // An odd number of crossings along a fixed, generic direction: inside.
   const Vec3 dir = Vec3(0.5773502691896258, 0.5773502691896258 + 1e-3, 0.5773502691896258 - 2e-3).normalized();

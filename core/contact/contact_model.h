@@ -89,6 +89,8 @@ class ContactModel {
   // Is the point (in the object's own frame) inside the solid? Ray parity on its tessellation; meant
   // for points far from the surface (when no surfaces are near, one solid may hold the other).
   bool insideSolid(bool ofA, const Vec3& p) const;
+  // B's faces f and g meet in a valley edge (a concave crease), where B's solid is behind either face.
+  bool valleyBetween(int f, int g) const;
 
   // B samples whose grid cell meets the ball of the candidate radius about p (B frame): every sample
   // within that radius and some beyond it, which callers filter by distance. f gets the sample's

@@ -33,7 +33,7 @@ TEST(Realise, EverySamplesSeedsHoldOrAreRealisedFromTheirPoses) {
       EXPECT_EQ(r.analysis.cf, cf) << file << " " << seed.cf;
     }
   }
-  EXPECT_GE(scenes, 28);
+  EXPECT_GE(scenes, 29);
 }
 
 TEST(Realise, Example2SeedHasTwoSeparatePoints) {
