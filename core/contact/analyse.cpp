@@ -59,10 +59,6 @@ struct Seed {
   int sa, sb;
 };
 
-// A samples that look deeper than eps inside B by their nearest B sample's tangent plane; confirmed
-// on the exact face when the nearest point is inside the face (where the plane's side is the solid's).
-// With firstBeyondEps it stops at the first confirmed depth beyond eps: analyse() wants only the
-// verdict (half the poses a search analyses penetrate), analyseDeepest() the deepest.
 // How far q is behind one face of a valley edge of B (a concave crease) that is its nearest point of
 // B's surface (0 when in front of both): the solid there is behind either face, so q is inside.
 // A face of A lying in the floor's plane and reaching across the crease into the wall has its
@@ -88,6 +84,11 @@ double behindAValley(const ContactModel& m, const Vec3& q, const std::vector<std
   return behind;
 }
 
+// A samples that look deeper than eps inside B by their nearest B sample's tangent plane; confirmed
+// on the exact face when the nearest point is inside the face (where the plane's side is the solid's),
+// or behind a face of a valley edge it is nearest (behindAValley).
+// With firstBeyondEps it stops at the first confirmed depth beyond eps: analyse() wants only the
+// verdict (half the poses a search analyses penetrate), analyseDeepest() the deepest.
 double sampledDepth(const ContactModel& m, const Pose& pose, std::span<const NearPair> suspects, bool firstBeyondEps) {
   double depth = 0;
   const auto& SA = m.samples(true);
