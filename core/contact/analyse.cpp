@@ -1494,7 +1494,7 @@ struct Analyser {
       for (size_t i : all)
         if (!drop[i]) members.push_back(i);
       if (members.size() < 2) continue;
-      const auto [fa, fb] = faces;
+      const int fa = faces.first, fb = faces.second;  // named: a lambda below uses them
       std::vector<Vec3> points;
       for (size_t i : members) points.insert(points.end(), kept[i].points.begin(), kept[i].points.end());
       if (!offOneLine(points)) continue;
