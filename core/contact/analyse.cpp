@@ -599,6 +599,26 @@ struct Analyser {
     return inner;
   }
 
+  // A planar face's plane in B's frame (A's posed): n . x = off.
+  struct FacePlane {
+    Vec3 n;
+    double off;
+  };
+  FacePlane planeOf(bool ofA, int f) const {
+    const Face& F = (ofA ? m.a() : m.b()).faces[size_t(f)];
+    if (!ofA) return {F.planeNormal, F.planeOffset};
+    const Vec3 n = pose.linear() * F.planeNormal;
+    return {n, F.planeOffset + n.dot(pose.translation())};
+  }
+
+  // The largest distance between two of the points.
+  static double extentOf(const std::vector<Vec3>& points) {
+    double extent = 0;
+    for (const Vec3& p : points)
+      for (const Vec3& q : points) extent = std::max(extent, (p - q).norm());
+    return extent;
+  }
+
   // Points of a planar face of one object that lie on a planar face of the other, as an outline.
   // Known points on both faces' boundaries (the regions of elements bounding the two faces) outline
   // an overlap too small for the faces' samples, used only when the samples outline none. They
@@ -614,11 +634,8 @@ struct Analyser {
     std::vector<Vec3> inside = overlapBetween(c, knownPoints());
     if (inside.empty()) return outline;
     inside.insert(inside.end(), outline.begin(), outline.end());
-    const Vec3 nA = pose.linear() * m.a().faces[size_t(c.fa.element().index)].planeNormal;
-    double extent = 0;
-    for (const Vec3& p : inside)
-      for (const Vec3& q : inside) extent = std::max(extent, (p - q).norm());
-    if (nA.cross(c.sol.normal).norm() * extent > eps) return outline;  // sol.normal: B's plane's normal
+    const Vec3 nA = planeOf(true, c.fa.element().index).n;
+    if (nA.cross(c.sol.normal).norm() * extentOf(inside) > eps) return outline;  // sol.normal: B's plane's normal
     return convexOutline(inside, c.sol.normal);
   }
 
@@ -678,9 +695,9 @@ struct Analyser {
   // a sample on it and the next off it, the crossing of other's boundary, by bisection.
   void boundaryPointsOn(bool ofA, const ElementRef& face, const ElementRef& other, std::vector<Vec3>& out) const {
     const Object& o = ofA ? m.a() : m.b();
-    const Face& F = (ofA ? m.b() : m.a()).faces[size_t(other.index)];
-    const Vec3 n = ofA ? F.planeNormal : Vec3(pose.linear() * F.planeNormal);
-    const double off = ofA ? F.planeOffset : F.planeOffset + n.dot(pose.translation());
+    const FacePlane plane = planeOf(!ofA, other.index);
+    const Vec3 n = plane.n;
+    const double off = plane.off;
     Vec3 lo, hi;
     faceBox(!ofA, other.index, lo, hi);
     const Vec3 pad = Vec3::Constant(eps);
@@ -1096,11 +1113,10 @@ struct Analyser {
   // for the samples (a disc lying over a slab's corner by 0.03 holds none of them, only the two
   // edges' lines).
   bool facesWithinEps(int fa, int fb, const std::vector<Candidate>& typed, Candidate& out) const {
-    const Face& FA = m.a().faces[size_t(fa)];
-    const Face& FB = m.b().faces[size_t(fb)];
-    const Vec3 nA = pose.linear() * FA.planeNormal, nB = FB.planeNormal;
+    const FacePlane planeA = planeOf(true, fa), planeB = planeOf(false, fb);
+    const Vec3 nA = planeA.n, nB = planeB.n;
     if (nA.dot(nB) > -0.5) return false;
-    const double offA = FA.planeOffset + nA.dot(pose.translation()), offB = FB.planeOffset;
+    const double offA = planeA.off, offB = planeB.off;
     // Each face's box (B frame), padded: a foot outside the other's box is on no point of it, and
     // faces whose boxes are apart do not overlap (the usual case: opposite faces far apart, whose
     // samples would each cost a projection).
@@ -1504,8 +1520,7 @@ struct Analyser {
         joined.push_back(plane);
         continue;
       }
-      const Vec3 nA = pose.linear() * m.a().faces[size_t(fa)].planeNormal, nB = m.b().faces[size_t(fb)].planeNormal;
-      if (nA.cross(nB).norm() < 1e-9) continue;  // parallel planes: no line where they cross
+      if (planeOf(true, fa).n.cross(planeOf(false, fb).n).norm() < 1e-9) continue;  // parallel planes: no line where they cross
       const size_t nearest = *std::min_element(members.begin(), members.end(), [&](size_t x, size_t y) {
         return offThePlanes(kept[x], fa, fb) < offThePlanes(kept[y], fa, fb);
       });
@@ -1533,11 +1548,8 @@ struct Analyser {
   // The points outline the plane contact of faces fa (of A) and fb (of B): the faces' planes within
   // a hundredth of eps of each other over the points' extent, and the outline wider than eps.
   bool flushOver(const std::vector<Vec3>& points, int fa, int fb, Candidate& plane) const {
-    double extent = 0;
-    for (const Vec3& p : points)
-      for (const Vec3& q : points) extent = std::max(extent, (p - q).norm());
-    const Vec3 nA = pose.linear() * m.a().faces[size_t(fa)].planeNormal, nB = m.b().faces[size_t(fb)].planeNormal;
-    if (nA.dot(nB) > 0 || nA.cross(nB).norm() * extent > 0.01 * eps) return false;
+    const Vec3 nA = planeOf(true, fa).n, nB = planeOf(false, fb).n;
+    if (nA.dot(nB) > 0 || nA.cross(nB).norm() * extentOf(points) > 0.01 * eps) return false;
     const std::vector<Vec3> outline = convexOutline(points, nB);
     if (outline.size() < 3 || width(outline, nB) <= eps) return false;
     plane = planeCandidate(fa, fb);
@@ -1548,8 +1560,7 @@ struct Analyser {
   // Every point of region c within eps of the line through the nearest region's farthest point along
   // the line where faces fa's and fb's planes cross.
   bool onPlanesLine(const Candidate& c, const Candidate& nearest, int fa, int fb) const {
-    const Vec3 nA = pose.linear() * m.a().faces[size_t(fa)].planeNormal, nB = m.b().faces[size_t(fb)].planeNormal;
-    const Vec3 u = nA.cross(nB).normalized();
+    const Vec3 u = planeOf(true, fa).n.cross(planeOf(false, fb).n).normalized();
     Vec3 base = nearest.points.front();
     for (const Vec3& q : nearest.points)
       if (std::abs(gapOver(q, fa, fb)) > std::abs(gapOver(base, fa, fb))) base = q;
@@ -1568,12 +1579,8 @@ struct Analyser {
 
   // q's height over face fb's plane (of B), q taken on face fa's plane (of A, posed).
   double gapOver(const Vec3& q, int fa, int fb) const {
-    const Face& FA = m.a().faces[size_t(fa)];
-    const Face& FB = m.b().faces[size_t(fb)];
-    const Vec3 nA = pose.linear() * FA.planeNormal;
-    const double offA = FA.planeOffset + nA.dot(pose.translation());
-    const Vec3 onA = q - (nA.dot(q) - offA) * nA;
-    return FB.planeNormal.dot(onA) - FB.planeOffset;
+    const FacePlane onA = planeOf(true, fa), ofB = planeOf(false, fb);
+    return ofB.n.dot(q - (onA.n.dot(q) - onA.off) * onA.n) - ofB.off;
   }
 
   // Point contacts of one element pair that lie on one curved region of contact are one PC (Def.
