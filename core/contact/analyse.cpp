@@ -889,8 +889,8 @@ struct Analyser {
     return true;
   }
 
-  // A straight edge or a ruled face of one object lying within eps of a planar face of the other all
-  // along a line, though tilted too much for their pair solve (which needs the tangent in the plane
+  // A straight edge or a ruled face of one object lying within eps of a planar face or a straight
+  // edge of the other all along a line, though tilted too much for their pair solve (which needs the tangent in the plane
   // to 1e-6): its ends read as their own point contacts. The cube's edge tipped by 5e-5 along its
   // length read as its two end vertices, the cylinder's bottom line as its two rims' points. Two such
   // point contacts of elements bounding one line element make the pair a line-contact candidate,
@@ -919,14 +919,12 @@ struct Analyser {
           const ElementRef l1 = lineOnA ? c1.fa.element() : c1.fb.element(), l2 = lineOnA ? c2.fa.element() : c2.fb.element();
           const ElementRef p1 = lineOnA ? c1.fb.element() : c1.fa.element(), p2 = lineOnA ? c2.fb.element() : c2.fa.element();
           for (const ElementRef& x : lineElementsHolding(lo, l1, l2))
-            for (int f : planarFacesHolding(po, p1))
-              if (related(po, {ElementKind::Face, f}, p2)) {
-                const ElementRef ea = lineOnA ? x : ElementRef{ElementKind::Face, f};
-                const ElementRef eb = lineOnA ? ElementRef{ElementKind::Face, f} : x;
-                if (hasRegion(typed, ea, eb) || foundHolding(ea, eb, c1.points[0], c2.points[0])) continue;
-                Candidate line;
-                if (lineWithinEps(ea, eb, c1.points[0], c2.points[0], line)) found.push_back(line);
-              }
+            for (const ElementRef& y : supportsHolding(!lineOnA, p1, p2, c1.points[0], c2.points[0])) {
+              const ElementRef ea = lineOnA ? x : y, eb = lineOnA ? y : x;
+              if (hasRegion(typed, ea, eb) || foundHolding(ea, eb, c1.points[0], c2.points[0])) continue;
+              Candidate line;
+              if (lineWithinEps(ea, eb, c1.points[0], c2.points[0], line)) found.push_back(line);
+            }
         }
       }
     typed.insert(typed.end(), found.begin(), found.end());  // after the loops: c1, c2 refer into typed
@@ -1016,6 +1014,27 @@ struct Analyser {
     return out;
   }
 
+  // Elements of A (ofA) or B that a line of the other object through q1 (on e1) and q2 (on e2) can
+  // lie along: planar faces whose closure holds e1 and e2, and straight edges beside both elements
+  // (bounding them or bounded by them) within eps of both points. The cone lying along the slab's
+  // edge eB1, tilted by 5e-5 about the normal across its ruling, read as its apex and its rim on the
+  // edge, {(eA0-P-eB1,1),(vA0-P-eB1,1)}, and the cube's edge along it, its far end 1e-4 off, as its
+  // two end vertices on the edge: two points of one straight edge hold the ruling or the edge
+  // between them, CFs no configuration has.
+  std::vector<ElementRef> supportsHolding(bool ofA, const ElementRef& e1, const ElementRef& e2, const Vec3& q1, const Vec3& q2) const {
+    const Object& o = ofA ? m.a() : m.b();
+    std::vector<ElementRef> out;
+    for (int f : planarFacesHolding(o, e1))
+      if (related(o, {ElementKind::Face, f}, e2)) out.push_back({ElementKind::Face, f});
+    const auto beside = [&](const ElementRef& edge, const ElementRef& e) { return related(o, edge, e) || related(o, e, edge); };
+    for (int k = 0; k < int(o.edges.size()); ++k) {
+      const ElementRef edge{ElementKind::Edge, k};
+      if (o.edges[k].straight && beside(edge, e1) && beside(edge, e2) && onElement(ofA, edge, q1, eps) && onElement(ofA, edge, q2, eps))
+        out.push_back(edge);
+    }
+    return out;
+  }
+
   static bool hasRegion(const std::vector<Candidate>& typed, const ElementRef& ea, const ElementRef& eb) {
     for (const Candidate& t : typed)
       if (t.regionDim > 0 && t.fa.element() == ea && t.fb.element() == eb) return true;
@@ -1037,17 +1056,27 @@ struct Analyser {
     Feature fa, fb;
     PairSolution sol;
     if (!featureAt(true, ea, mid, fa, sol.xa, sol.pa) || !featureAt(false, eb, mid, fb, sol.xb, sol.pb)) return false;
-    sol.normal = eb.kind == ElementKind::Face ? fb.faceNormal(sol.xb.data()) : Vec3(-fa.faceNormal(sol.xa.data()));
+    if (ea.kind == ElementKind::Edge && eb.kind == ElementKind::Edge) {
+      // Two straight edges along each other (e-e touch): a normal in both edges' cones, as their pair's.
+      const LocalCone ca = coneAt(fa, sol.xa.data(), m.stars(true)), cb = coneAt(fb, sol.xb.data(), m.stars(false));
+      if (!tangentEdgesNormal(fa, fb, sol, ca, cb, sol.normal)) return false;
+    } else {
+      sol.normal = eb.kind == ElementKind::Face ? fb.faceNormal(sol.xb.data()) : Vec3(-fa.faceNormal(sol.xa.data()));
+    }
     sol.gap = (sol.pa - sol.pb).dot(sol.normal);
     sol.converged = sol.inside = true;
     // A line on a bounding edge of either element is that edge's (Def. 3.1), whose own pair reads it:
     // Example 2's straight edge eA1 along the wall fB1 is eA1-L-fB1, not a line of the faces beside it.
     if (onBoundaryOf(ea, eb, sol)) return false;
     out = Candidate{fa, fb, sol, ContactType::Line, false, {}, 1, false};
-    const Vec3 d = lineDirection(out);
+    // A ruling along a straight edge, tilted: nearly parallel, its line followed as classify does.
+    bool parallel = true;
+    const Vec3 d = lineDirection(out, &parallel);
     Vec3 e0, e1;
     if (d.isZero() || std::abs(d.dot((q2 - q1).normalized())) < 1 - 1e-6 || !followLine(out, d, e0, e1)) return false;
+    if (!parallel && !endsAtElementEnds(out, e0, e1)) return false;
     out.points = {e0, e1};
+    out.skewLine = !parallel;
     return withinRegion(out, q1) && withinRegion(out, q2);
   }
 

@@ -334,6 +334,81 @@ TEST(Analyse, ALineTiltedWithinTheToleranceIsALineContact) {
   EXPECT_EQ(analyse(cyl, tipped(2 * cyl.epsilon() / 4)).cf.text(cylScene.a, cylScene.b), "{(eA1-P-fB0,1)}");
 }
 
+// A ruled face's ruling or a straight edge along a straight edge of the other object, tilted within
+// eps along it: a line contact, as a ruling tilted within eps on a plane is. The cone of samples/cone_on_slab lies along
+// the slab's edge eB1 (x = 5, z = 0) from outside, its ruling from the rim point (1, 0, 0) to the apex
+// on the edge and its outward normal there the bisector (-1, 0, -1)/sqrt(2) of the slab's two faces,
+// then turned by a about the axis through the apex across the ruling (in the plane of the edge's
+// normals): its rim end rises (or sinks) by a sqrt(5). Within eps, it read as the ruling's two ends on
+// the edge, {(eA0-P-eB1,1),(vA0-P-eB1,1)}, a CF no configuration has: two points of one straight
+// edge hold the ruling between them. The cylinder of samples/cylinder_on_slab along the edge, its
+// axis along y and tipped across the edge: its two rims' points read so too.
+TEST(Analyse, ALineTiltedWithinTheToleranceAlongAStraightEdgeIsALineContact) {
+  const Scene coneScene = test::loadSample("cone_on_slab");
+  const ContactModel cone(coneScene.a, coneScene.b, coneScene.tolerance);
+  auto coneAlongEdge = [](double a) {
+    const Vec3 d = Vec3(-1, 0, 2).normalized(), n = Vec3(2, 0, 1).normalized();
+    const Vec3 d2 = Vec3::UnitY(), n2 = Vec3(-1, 0, -1).normalized();
+    Eigen::Matrix3d from, to;
+    from << d, n, d.cross(n);
+    to << d2, n2, d2.cross(n2);
+    Pose p = Pose::Identity();
+    p.linear() = to * from.transpose();
+    p.translation() = Vec3(5, 0, 0) - p.linear() * Vec3(0.5, 0, 1);  // the ruling's middle on the edge
+    const Vec3 apex = p * Vec3(0, 0, 2);
+    Pose tilt = Pose::Identity();
+    tilt.linear() = Eigen::AngleAxisd(a, d2.cross(n2)).toRotationMatrix();
+    tilt.translation() = apex - tilt.linear() * apex;
+    return Pose(tilt * p);
+  };
+  const Scene cylScene = test::loadSample("cylinder_on_slab");
+  const ContactModel cyl(cylScene.a, cylScene.b, cylScene.tolerance);
+  // The axis along y through (5, 0, 0) + (1, 0, 1)/sqrt(2), tipped by b about (-1, 0, 1)/sqrt(2)
+  // through the line's middle (5, 0, 0): the rims' ends leave the edge by 2 b, one each way.
+  auto cylinderAlongEdge = [](double b) {
+    Pose p = Pose::Identity();
+    p.linear() = Eigen::AngleAxisd(M_PI / 2, Vec3::UnitZ()).toRotationMatrix();
+    p.translation() = Vec3(5, 0, 0) + Vec3(1, 0, 1).normalized();
+    Pose tilt = Pose::Identity();
+    tilt.linear() = Eigen::AngleAxisd(b, Vec3(-1, 0, 1).normalized()).toRotationMatrix();
+    tilt.translation() = Vec3(5, 0, 0) - tilt.linear() * Vec3(5, 0, 0);
+    return Pose(tilt * p);
+  };
+  for (double off : {0.0, 0.4, -0.4, 0.8, -0.8}) {
+    const Analysis c = analyse(cone, coneAlongEdge(off * cone.epsilon() / std::sqrt(5.0)));
+    EXPECT_FALSE(c.penetration) << off;
+    EXPECT_EQ(c.cf.text(coneScene.a, coneScene.b), "{(fA0-L-eB1,1)}") << "rim end " << off << " eps off the edge";
+    const Analysis y = analyse(cyl, cylinderAlongEdge(off * cyl.epsilon() / 4));
+    EXPECT_FALSE(y.penetration) << off;
+    EXPECT_EQ(y.cf.text(cylScene.a, cylScene.b), "{(fA0-L-eB1,1)}") << "rims " << off / 2 << " eps off the edge";
+  }
+  // Farther, the apex alone touches (the rim end 2 eps off).
+  EXPECT_EQ(analyse(cone, coneAlongEdge(2 * cone.epsilon() / std::sqrt(5.0))).cf.text(coneScene.a, coneScene.b), "{(vA0-P-eB1,1)}");
+  // The unit cube's edge eA7 (x = z = -0.5) along the slab's edge, turned by 0.35 about it, and its
+  // end vA7 moved off the edge by a (about (-1, 0, 1)/sqrt(2) through vA4's end at y = -0.5): it read
+  // {(vA4-P-eB1,1),(vA7-P-eB1,1)}; the edges touch along their line (e-e touch).
+  const Scene cubeScene = test::loadSample("cube_on_slab");
+  const ContactModel cube(cubeScene.a, cubeScene.b, cubeScene.tolerance);
+  auto cubeEdgeAlongEdge = [](double a) {
+    Pose p = Pose::Identity();
+    p.linear() = Eigen::AngleAxisd(0.35, Vec3::UnitY()).toRotationMatrix();
+    p.translation() = Vec3(5, 0, 0) - p.linear() * Vec3(-0.5, 0, -0.5);
+    const Vec3 end(5, -0.5, 0);
+    Pose tilt = Pose::Identity();
+    tilt.linear() = Eigen::AngleAxisd(a, Vec3(-1, 0, 1).normalized()).toRotationMatrix();
+    tilt.translation() = end - tilt.linear() * end;
+    return Pose(tilt * p);
+  };
+  for (double off : {0.0, 0.4, -0.4, 0.7, -0.7}) {
+    const Analysis e = analyse(cube, cubeEdgeAlongEdge(off * cube.epsilon()));
+    EXPECT_FALSE(e.penetration) << off;
+    EXPECT_EQ(e.cf.text(cubeScene.a, cubeScene.b), "{(eA7-L-eB1,1)}") << "far end " << off << " eps off the edge";
+    ASSERT_EQ(e.regions.size(), 1u);
+    EXPECT_FALSE(e.regions[0].cross);
+  }
+  EXPECT_EQ(analyse(cube, cubeEdgeAlongEdge(-2 * cube.epsilon())).cf.text(cubeScene.a, cubeScene.b), "{(vA4-P-eB1,1)}");
+}
+
 // The peg of samples/peg_in_hole leaning on the hole's wall (radius 1.25) along a generator from
 // its bottom rim at z = -1.9 to the mouth's rim, turned by b about the wall's normal through the
 // middle of that stretch, and pushed out of the wall as far as it then penetrates (by more than

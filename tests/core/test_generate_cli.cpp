@@ -144,12 +144,14 @@ TEST(GenerateCli, ASeedWithAnAuditsPoseIsRealisedFromThere) {
   EXPECT_EQ(seedStates(), 0) << "realised without a pose: the test no longer shows what the pose adds";
   ASSERT_EQ(generate(cf + " " + pose), 0);
   EXPECT_EQ(seedStates(), 1);
-  // A CF only within tolerance (the straight edge on the lower rim, its end vertex on the wall): realise
-  // from its pose lands where analyse reads one PC, so the audit's pose itself, where it holds, is
-  // the seed state's.
-  const std::string thin = "{(eA1-P-eB1,1),(vA1-P-fB1,1)}";
-  const std::string exact = thin + " at pose 2.8797266613493351 0.83881274314717613 -5.3884626224920513 "
-                                   "0.0014146828428055094 0.00057087621434286724 0.0006283687612206447";  // as audit printed it
+  // A thin CF (the flat face fA2 on the upper rim, its curved edge eA2 on the wall: state 62 of the
+  // audit-seeded graph) that realise finds neither from its generic starts nor from its pose: the
+  // audit's pose itself, where it holds, is the seed state's. (This test's CF until the thirtieth
+  // session, the straight edge eA1 on the lower rim with its end vertex on the wall, now reads as the
+  // edge's line along the wall, which it lies within eps of.)
+  const std::string thin = "{(eA2-P-fB1,1),(fA2-P-eB0,1)}";
+  const std::string exact = thin + " at pose 3.1016847576302853 -0.95134323112172603 6.4931784285799381 "
+                                   "0.19568646334015918 0.0087122720436108633 0.093430784207890055";
   ASSERT_EQ(generate(exact), 0);
   {
     const nlohmann::json g = written();
