@@ -421,7 +421,8 @@ int generateCommand(std::vector<std::string> args) {
       seeds.push_back({cf.cf, cf.pose, true});
     }
   }
-  if (seeds.empty()) return usage("no seeds: the scene has none and no --seed was given");
+  // A resumed graph has its seeds already (the scene's, --seed's or automatic ones of its first run).
+  if (seeds.empty() && !partial) return usage("no seeds: the scene has none and no --seed was given");
   catlas::GenerationControl control;
   if (verbose)
     control.progress = [](const catlas::GenerationProgress& p, const catlas::ContactGraph&) {

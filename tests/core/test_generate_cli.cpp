@@ -168,6 +168,30 @@ TEST(GenerateCli, ASeedWithAnAuditsPoseIsRealisedFromThere) {
 
 // `catlas classify` at the torus lying flat: one PC, said to stand for a curve of contact, in the
 // text and the JSON; tilted it is an ordinary point contact, with no such word.
+// A graph grown from automatic seeds on a scene with none resumes without seeds: its states hold
+// them (it was refused with "no seeds", the thirtieth session's cone in the V-groove).
+TEST(GenerateCli, AGraphFromAutomaticSeedsResumesWithoutSeeds) {
+  const std::string dir = ::testing::TempDir() + "catlas_resume_auto_test";
+  std::filesystem::create_directories(dir);
+  const std::string scene = dir + "/scene.yaml", first = dir + "/g.json", resumed = dir + "/g2.json";
+  {
+    std::ofstream out(scene);
+    out << "name: sphere on a slab, no seeds\nA: " << test::samplePath("sphere_on_slab/sphere.yaml")
+        << "\nB: " << test::samplePath("sphere_on_slab/slab.yaml") << "\n";
+  }
+  const std::string cli = std::string("\"") + CATLAS_CLI + "\" generate \"" + scene + "\" --threads 1 ";
+  ASSERT_EQ(runShell(cli + "> /dev/null 2>&1"), 2) << "a scene without seeds and no --seed is refused";
+  ASSERT_EQ(runShell(cli + "--auto-seeds 1 --time-limit 1 --out \"" + first + "\" > /dev/null 2>&1"), 0);
+  ASSERT_EQ(runShell(cli + "--resume \"" + first + "\" --out \"" + resumed + "\" > /dev/null 2>&1"), 0);
+  std::ifstream a(first), b(resumed);
+  const nlohmann::json g = nlohmann::json::parse(a), h = nlohmann::json::parse(b);
+  ASSERT_FALSE(g["states"].empty());
+  EXPECT_GE(h["states"].size(), g["states"].size());
+  EXPECT_FALSE(h["stats"].value("cancelled", true));
+  EXPECT_EQ(h["states"][0]["cf"], g["states"][0]["cf"]);
+  EXPECT_TRUE(h["states"][0].value("seed", false));
+}
+
 TEST(ClassifyCli, SaysWhenAContactIsACurve) {
   const std::string dir = ::testing::TempDir() + "catlas_classify_test";
   std::filesystem::create_directories(dir);
