@@ -472,8 +472,9 @@ struct Analyser {
   }
 
   // Follows the line through c along d while it stays on both elements and within eps: true when the
-  // contact runs all the way to the elements' ends (a line contact), with the segment's ends.
-  bool followLine(const Candidate& c, const Vec3& d, Vec3& end0, Vec3& end1) const {
+  // contact runs all the way to the elements' ends (a line contact) and is longer than shortest
+  // (1e-3 L unless given), with the segment's ends.
+  bool followLine(const Candidate& c, const Vec3& d, Vec3& end0, Vec3& end1, double shortest = -1) const {
     const Vec3 c0 = 0.5 * (c.sol.pa + c.sol.pb);
     const double step = 0.01 * L;
     const ElementRef ea = c.fa.element(), eb = c.fb.element();
@@ -500,7 +501,7 @@ struct Analyser {
       }
     }
     end0 = ends[0], end1 = ends[1];
-    return (end1 - end0).norm() > 1e-3 * L;
+    return (end1 - end0).norm() > (shortest < 0 ? 1e-3 * L : shortest);
   }
 
   // A straight line in the plane of a planar face, tangent to the face's curved rim from outside (a
@@ -876,8 +877,14 @@ struct Analyser {
     bool parallel = true;
     const Vec3 d = lineDirection(c, &parallel);
     if (!d.isZero()) {
+      // A straight edge's pair with a planar face has a point inside both only with the edge in the
+      // plane (its tangent to 1e-6): the stretch followed is the edge lying on the face, a line
+      // however short beyond a few eps. The prism's edge in the drum's disc, over its rim by 0.0066
+      // (just under 1e-3 L), read as its vertex on the disc and its crossing of the rim, two PCs of
+      // one region. Elsewhere a stretch within eps but shorter than 1e-3 L is a point's.
+      const bool edgeInPlane = (ea.kind == ElementKind::Edge && planarB) || (eb.kind == ElementKind::Edge && planarA);
       Vec3 e0, e1;
-      if (followLine(c, d, e0, e1) && (parallel || endsAtElementEnds(c, e0, e1))) {
+      if (followLine(c, d, e0, e1, edgeInPlane ? 4 * eps : -1) && (parallel || endsAtElementEnds(c, e0, e1))) {
         if (besideACurvedRim(c, e0, e1)) return false;
         c.type = ContactType::Line, c.regionDim = 1, c.points = {e0, e1};
         c.skewLine = !parallel;

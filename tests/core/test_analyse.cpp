@@ -334,6 +334,44 @@ TEST(Analyse, ALineTiltedWithinTheToleranceIsALineContact) {
   EXPECT_EQ(analyse(cyl, tipped(2 * cyl.epsilon() / 4)).cf.text(cylScene.a, cylScene.b), "{(eA1-P-fB0,1)}");
 }
 
+// A straight edge lying in a face's plane over the face's edge by less than 1e-3 L (the shortest line
+// a stretch within eps makes elsewhere) but more than a few eps: the unit cube edge down (eA4 along
+// x, its faces at 45 degrees), its end vA4 at x = 5 - s on the slab's top, the rest past the slab's
+// edge eB1. It read {(eA4-P-eB1,1),(vA4-P-fB0,1)} for s from 0.006 to 0.014, the stretch's two ends
+// as two PCs of one region; it is the edge's line on the top. (The prism's edge in the drum's disc,
+// over its rim by 0.0066, read so in the thirtieth session's audit.) Across the top's corner, the
+// same.
+TEST(Analyse, AShortStretchOfAStraightEdgeOnAFaceIsItsLineContact) {
+  const Scene sc = test::loadSample("cube_on_slab");
+  const ContactModel model(sc.a, sc.b, sc.tolerance);
+  ASSERT_LT(0.012, 1e-3 * model.lengthScale());
+  for (double over : {0.002, 0.006, 0.012}) {
+    Pose p = Pose::Identity();
+    p.linear() = Eigen::AngleAxisd(M_PI / 4, Vec3::UnitX()).toRotationMatrix();
+    p.translation() = Vec3(5.5 - over, 0, std::sqrt(0.5));
+    const Analysis an = analyse(model, p);
+    ASSERT_FALSE(an.penetration) << over;
+    EXPECT_EQ(an.cf.text(sc.a, sc.b), "{(eA4-L-fB0,1)}") << over;
+    ASSERT_EQ(an.regions.size(), 1u) << over;
+    ASSERT_EQ(an.regions[0].points.size(), 2u) << over;
+    const double lo = std::min(an.regions[0].points[0].x(), an.regions[0].points[1].x());
+    const double hi = std::max(an.regions[0].points[0].x(), an.regions[0].points[1].x());
+    EXPECT_NEAR(lo, 5 - over, 2 * model.epsilon()) << over;
+    EXPECT_NEAR(hi, 5, 2 * model.epsilon()) << over;
+  }
+  // The same edge turned by 45 degrees about z, across the top's corner vB1 = (5, -5, 0) from
+  // (5 - a, -5) to (5, -5 + a): it read as its crossings of the corner's two edges,
+  // {(eA4-P-eB0,1),(eA4-P-eB1,1)}, for a up to 0.01.
+  for (double a : {0.002, 0.005, 0.009}) {
+    Pose p = Pose::Identity();
+    p.linear() = (Eigen::AngleAxisd(M_PI / 4, Vec3::UnitZ()) * Eigen::AngleAxisd(M_PI / 4, Vec3::UnitX())).toRotationMatrix();
+    p.translation() = Vec3(5 - a / 2, -5 + a / 2, std::sqrt(0.5));
+    const Analysis an = analyse(model, p);
+    ASSERT_FALSE(an.penetration) << a;
+    EXPECT_EQ(an.cf.text(sc.a, sc.b), "{(eA4-L-fB0,1)}") << a;
+  }
+}
+
 // A ruled face's ruling or a straight edge along a straight edge of the other object, tilted within
 // eps along it: a line contact, as a ruling tilted within eps on a plane is. The cone of samples/cone_on_slab lies along
 // the slab's edge eB1 (x = 5, z = 0) from outside, its ruling from the rim point (1, 0, 0) to the apex
