@@ -879,12 +879,12 @@ struct Analyser {
     if (!d.isZero()) {
       // A straight edge's pair with a planar face has a point inside both only with the edge in the
       // plane (its tangent to 1e-6): the stretch followed is the edge lying on the face, a line
-      // however short beyond a few eps. The prism's edge in the drum's disc, over its rim by 0.0066
+      // however short, once longer than a point region's tolerance (withinRegion's). The prism's edge in the drum's disc, over its rim by 0.0066
       // (just under 1e-3 L), read as its vertex on the disc and its crossing of the rim, two PCs of
       // one region. Elsewhere a stretch within eps but shorter than 1e-3 L is a point's.
       const bool edgeInPlane = (ea.kind == ElementKind::Edge && planarB) || (eb.kind == ElementKind::Edge && planarA);
       Vec3 e0, e1;
-      if (followLine(c, d, e0, e1, edgeInPlane ? 4 * eps : -1) && (parallel || endsAtElementEnds(c, e0, e1))) {
+      if (followLine(c, d, e0, e1, edgeInPlane ? pointTolerance() : -1) && (parallel || endsAtElementEnds(c, e0, e1))) {
         if (besideACurvedRim(c, e0, e1)) return false;
         c.type = ContactType::Line, c.regionDim = 1, c.points = {e0, e1};
         c.skewLine = !parallel;
@@ -918,7 +918,7 @@ struct Analyser {
       for (size_t j = i + 1; j < n; ++j) {
         const Candidate& c1 = typed[i];
         const Candidate& c2 = typed[j];
-        if (c1.regionDim != 0 || c2.regionDim != 0 || (c1.points[0] - c2.points[0]).norm() < 1e-3 * L) continue;
+        if (c1.regionDim != 0 || c2.regionDim != 0 || (c1.points[0] - c2.points[0]).norm() < pointTolerance()) continue;
         if (inOneLineRegion(typed, c1.points[0], c2.points[0])) continue;
         for (int lineOnA = 0; lineOnA < 2; ++lineOnA) {
           const Object& lo = lineOnA ? m.a() : m.b();
@@ -1080,7 +1080,11 @@ struct Analyser {
     bool parallel = true;
     const Vec3 d = lineDirection(out, &parallel);
     Vec3 e0, e1;
-    if (d.isZero() || std::abs(d.dot((q2 - q1).normalized())) < 1 - 1e-6 || !followLine(out, d, e0, e1)) return false;
+    // A straight edge within eps of a plane between two points is a line however short (classify).
+    const bool edgeOnPlane = (ea.kind == ElementKind::Edge && eb.kind == ElementKind::Face && m.b().faces[eb.index].planar) ||
+                             (eb.kind == ElementKind::Edge && ea.kind == ElementKind::Face && m.a().faces[ea.index].planar);
+    if (d.isZero() || std::abs(d.dot((q2 - q1).normalized())) < 1 - 1e-6 || !followLine(out, d, e0, e1, edgeOnPlane ? pointTolerance() : -1))
+      return false;
     if (!parallel && !endsAtElementEnds(out, e0, e1)) return false;
     out.points = {e0, e1};
     out.skewLine = !parallel;
@@ -1213,8 +1217,11 @@ struct Analyser {
   }
 
   // Is point q (B frame) within region r (its kind of set)?
+  // How far a point may lie from a region and be in it; a stretch shorter is a point's region.
+  double pointTolerance() const { return std::max(10 * eps, 1e-6 * L); }
+
   bool withinRegion(const Candidate& r, const Vec3& q) const {
-    const double tol = std::max(10 * eps, 1e-6 * L);
+    const double tol = pointTolerance();
     if (r.regionDim == 1) {
       const Vec3 a = r.points[0], b = r.points[1];
       const double t = std::clamp((q - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
@@ -1753,6 +1760,24 @@ struct Analyser {
   }
 
   // On both sides one element is the other or lies in its closure.
+  // A point contact c of an element that shares a vertex with line region k's element on that side
+  // (A's, ofA), the point within a line region's tolerance of that vertex: the two are one region
+  // round the vertex. The prism's triangular end face over the drum's disc by a corner 0.0029 across
+  // read its edge eA4 lying on the disc from the corner vA1 and the other edge eA0's crossing of the
+  // rim 1.2 eps from vA1 as two PCs, {(eA0-P-eB1,1),(eA4-L-fB2,1)}.
+  bool besideALineAtItsVertex(bool ofA, const Candidate& k, const Candidate& c) const {
+    if (k.regionDim != 1 || c.regionDim != 0) return false;
+    const Object& o = ofA ? m.a() : m.b();
+    const ElementRef line = ofA ? k.fa.element() : k.fb.element(), point = ofA ? c.fa.element() : c.fb.element();
+    if (line.kind != ElementKind::Edge || point.kind != ElementKind::Edge) return false;
+    const Pose& at = ofA ? pose : Pose::Identity();
+    for (const ElementRef& v : o.boundingElements(line))
+      if (v.kind == ElementKind::Vertex && related(o, point, v) &&
+          (at * o.vertices[size_t(v.index)].position - c.points[0]).norm() <= pointTolerance())
+        return true;
+    return false;
+  }
+
   bool relatedPairs(const Candidate& k, const Candidate& c) const {
     const auto rel = [this](const Object& o, const ElementRef& x, const ElementRef& y) { return related(o, x, y) || related(o, y, x); };
     return rel(m.a(), k.fa.element(), c.fa.element()) && rel(m.b(), k.fb.element(), c.fb.element());
@@ -1858,8 +1883,10 @@ struct Analyser {
     // was vA2-P-fB1's before the corner went to the crease (Def. 3.1), so it must go with it.
     std::vector<const Candidate*> absorbedOnes;
     auto absorbs = [&](const Candidate& k, const Candidate& c) {
-      const bool relA = related(m.a(), k.fa.element(), c.fa.element()) || related(m.a(), c.fa.element(), k.fa.element());
-      const bool relB = related(m.b(), k.fb.element(), c.fb.element()) || related(m.b(), c.fb.element(), k.fb.element());
+      const bool relA = related(m.a(), k.fa.element(), c.fa.element()) || related(m.a(), c.fa.element(), k.fa.element()) ||
+                        besideALineAtItsVertex(true, k, c);
+      const bool relB = related(m.b(), k.fb.element(), c.fb.element()) || related(m.b(), c.fb.element(), k.fb.element()) ||
+                        besideALineAtItsVertex(false, k, c);
       if (!relA || !relB) return false;
       if (c.regionDim == 0) return withinRegion(k, c.points[0]) || (k.skewLine && inSkewLinesBand(k, c.points[0]));
       for (const Vec3& p : c.points)

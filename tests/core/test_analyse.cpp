@@ -2,6 +2,7 @@
 // every case the penetration verdict 1e-3 lower and the empty CF 1e-3 higher.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <random>
 #include <string>
@@ -335,7 +336,7 @@ TEST(Analyse, ALineTiltedWithinTheToleranceIsALineContact) {
 }
 
 // A straight edge lying in a face's plane over the face's edge by less than 1e-3 L (the shortest line
-// a stretch within eps makes elsewhere) but more than a few eps: the unit cube edge down (eA4 along
+// a stretch within eps makes elsewhere) but more than a point region's tolerance (10 eps): the unit cube edge down (eA4 along
 // x, its faces at 45 degrees), its end vA4 at x = 5 - s on the slab's top, the rest past the slab's
 // edge eB1. It read {(eA4-P-eB1,1),(vA4-P-fB0,1)} for s from 0.006 to 0.014, the stretch's two ends
 // as two PCs of one region; it is the edge's line on the top. (The prism's edge in the drum's disc,
@@ -345,7 +346,8 @@ TEST(Analyse, AShortStretchOfAStraightEdgeOnAFaceIsItsLineContact) {
   const Scene sc = test::loadSample("cube_on_slab");
   const ContactModel model(sc.a, sc.b, sc.tolerance);
   ASSERT_LT(0.012, 1e-3 * model.lengthScale());
-  for (double over : {0.002, 0.006, 0.012}) {
+  ASSERT_LT(10 * model.epsilon(), 0.004);  // longer than a point region's tolerance
+  for (double over : {0.004, 0.006, 0.012}) {
     Pose p = Pose::Identity();
     p.linear() = Eigen::AngleAxisd(M_PI / 4, Vec3::UnitX()).toRotationMatrix();
     p.translation() = Vec3(5.5 - over, 0, std::sqrt(0.5));
@@ -362,13 +364,42 @@ TEST(Analyse, AShortStretchOfAStraightEdgeOnAFaceIsItsLineContact) {
   // The same edge turned by 45 degrees about z, across the top's corner vB1 = (5, -5, 0) from
   // (5 - a, -5) to (5, -5 + a): it read as its crossings of the corner's two edges,
   // {(eA4-P-eB0,1),(eA4-P-eB1,1)}, for a up to 0.01.
-  for (double a : {0.002, 0.005, 0.009}) {
+  for (double a : {0.003, 0.005, 0.009}) {
     Pose p = Pose::Identity();
     p.linear() = (Eigen::AngleAxisd(M_PI / 4, Vec3::UnitZ()) * Eigen::AngleAxisd(M_PI / 4, Vec3::UnitX())).toRotationMatrix();
     p.translation() = Vec3(5 - a / 2, -5 + a / 2, std::sqrt(0.5));
     const Analysis an = analyse(model, p);
     ASSERT_FALSE(an.penetration) << a;
     EXPECT_EQ(an.cf.text(sc.a, sc.b), "{(eA4-L-fB0,1)}") << a;
+  }
+}
+
+// The prism on the drum (samples/prism_on_drum, a settling audit's poses of the thirtieth session):
+// its edges lying in a disc's plane over the rim by less than 1e-3 L (0.0069). Its edge eA2 from the
+// corner vA2 on the disc fB1 to its crossing of the rim, 0.0066 (the edge exactly in the plane, and
+// tilted 1e-5 out of it), read {(eA2-P-eB0,1),(vA2-P-fB1,1)}: one region, the line of the edge
+// lying on the disc. The end face fA3's corner vA1 over the other disc, its edge eA4 on the disc for
+// 0.0029 (21 eps) and its other edge eA0 crossing the rim 1.2 eps from the corner, read as the two
+// edges' crossings of the rim, and with short lines as eA4's line and eA0's crossing: one region,
+// eA4's line. The end face fA4's corner vA3 over the disc by 0.00075 (5.4 eps, within a point's
+// tolerance) is one point contact, eA2's crossing of the rim.
+TEST(Analyse, APrismsEdgeOverTheDrumsRimByAHairIsOneLine) {
+  const Scene sc = test::loadSample("prism_on_drum");
+  const ContactModel model(sc.a, sc.b, sc.tolerance);
+  const std::pair<std::array<double, 6>, const char*> cases[] = {
+      {{-3.1528521385424892, 3.1389069784295529, -0.53681748200970003, 2.4829696063131554, -0.23993747086196932, -0.89819809227740233},
+       "{(eA2-L-fB1,1)}"},
+      {{-3.1528346266836613, 3.1391357085326486, -0.53625353172732737, 2.4833921545626616, -0.23977234755197957, -0.8983579319469327},
+       "{(eA2-L-fB1,1)}"},
+      {{-3.5000000000001257, 2.6779353873297849, -1.2808736538500125, -0.24111127872209095, 7.2642477923557714e-14, 2.4762250206469785e-14},
+       "{(eA2-P-eB0,1)}"},
+      {{3.5000000000000004, -2.4991519440187497, -1.4347536457102803, 0.11953799304875891, -1.9065048116301486e-16, 3.9224535419317667e-17},
+       "{(eA4-L-fB2,1)}"},
+  };
+  for (const auto& [pose, cf] : cases) {
+    const Analysis an = analyse(model, poseFromVector(pose));
+    EXPECT_FALSE(an.penetration) << cf;
+    EXPECT_EQ(an.cf.text(sc.a, sc.b), cf);
   }
 }
 
