@@ -879,9 +879,10 @@ struct Analyser {
     if (!d.isZero()) {
       // A straight edge's pair with a planar face has a point inside both only with the edge in the
       // plane (its tangent to 1e-6): the stretch followed is the edge lying on the face, a line
-      // however short, once longer than a point region's tolerance (withinRegion's). The prism's edge in the drum's disc, over its rim by 0.0066
-      // (just under 1e-3 L), read as its vertex on the disc and its crossing of the rim, two PCs of
-      // one region. Elsewhere a stretch within eps but shorter than 1e-3 L is a point's.
+      // however short, once longer than a point region's tolerance (withinRegion's). The prism's
+      // edge in the drum's disc, over its rim by 0.0066 (just under 1e-3 L), read as its vertex on
+      // the disc and its crossing of the rim, two PCs of one region. Elsewhere a stretch within eps
+      // but shorter than 1e-3 L is a point's.
       const bool edgeInPlane = (ea.kind == ElementKind::Edge && planarB) || (eb.kind == ElementKind::Edge && planarA);
       Vec3 e0, e1;
       if (followLine(c, d, e0, e1, edgeInPlane ? pointTolerance() : -1) && (parallel || endsAtElementEnds(c, e0, e1))) {
@@ -897,10 +898,11 @@ struct Analyser {
   }
 
   // A straight edge or a ruled face of one object lying within eps of a planar face or a straight
-  // edge of the other all along a line, though tilted too much for their pair solve (which needs the tangent in the plane
-  // to 1e-6): its ends read as their own point contacts. The cube's edge tipped by 5e-5 along its
-  // length read as its two end vertices, the cylinder's bottom line as its two rims' points. Two such
-  // point contacts of elements bounding one line element make the pair a line-contact candidate,
+  // edge of the other all along a line, though tilted too much for their pair solve (which needs
+  // the tangent in the plane to 1e-6): its ends read as their own point contacts. The cube's edge
+  // tipped by 5e-5 along its length read as its two end vertices, the cylinder's bottom line as its
+  // two rims' points. Two such point contacts of elements bounding one line element (a pointTolerance
+  // or more apart) make the pair a line-contact candidate,
   // followed as an exact line contact is (followLine); when the line holds both points, they are
   // absorbed by it as at an exact line contact. A pair is tried again with other points where it
   // failed: the prism's bottom edge lying on the corner's top across the notch's mouth, from the
@@ -1080,7 +1082,8 @@ struct Analyser {
     bool parallel = true;
     const Vec3 d = lineDirection(out, &parallel);
     Vec3 e0, e1;
-    // A straight edge within eps of a plane between two points is a line however short (classify).
+    // A straight edge within eps of a plane between two points is a line however short, once longer
+    // than a point region's tolerance (as in classify).
     const bool edgeOnPlane = (ea.kind == ElementKind::Edge && eb.kind == ElementKind::Face && m.b().faces[eb.index].planar) ||
                              (eb.kind == ElementKind::Edge && ea.kind == ElementKind::Face && m.a().faces[ea.index].planar);
     if (d.isZero() || std::abs(d.dot((q2 - q1).normalized())) < 1 - 1e-6 || !followLine(out, d, e0, e1, edgeOnPlane ? pointTolerance() : -1))
@@ -1216,10 +1219,10 @@ struct Analyser {
     out.sol.converged = out.sol.inside = true;
   }
 
-  // Is point q (B frame) within region r (its kind of set)?
   // How far a point may lie from a region and be in it; a stretch shorter is a point's region.
   double pointTolerance() const { return std::max(10 * eps, 1e-6 * L); }
 
+  // Is point q (B frame) within region r (its kind of set)?
   bool withinRegion(const Candidate& r, const Vec3& q) const {
     const double tol = pointTolerance();
     if (r.regionDim == 1) {
@@ -1759,7 +1762,6 @@ struct Analyser {
     return true;
   }
 
-  // On both sides one element is the other or lies in its closure.
   // A point contact c of an element that shares a vertex with line region k's element on that side
   // (A's, ofA), the point within a line region's tolerance of that vertex: the two are one region
   // round the vertex. The prism's triangular end face over the drum's disc by a corner 0.0029 across
@@ -1778,6 +1780,7 @@ struct Analyser {
     return false;
   }
 
+  // On both sides one element is the other or lies in its closure.
   bool relatedPairs(const Candidate& k, const Candidate& c) const {
     const auto rel = [this](const Object& o, const ElementRef& x, const ElementRef& y) { return related(o, x, y) || related(o, y, x); };
     return rel(m.a(), k.fa.element(), c.fa.element()) && rel(m.b(), k.fb.element(), c.fb.element());
