@@ -883,9 +883,8 @@ struct Analyser {
       // edge in the drum's disc, over its rim by 0.0066 (just under 1e-3 L), read as its vertex on
       // the disc and its crossing of the rim, two PCs of one region. Elsewhere a stretch within eps
       // but shorter than 1e-3 L is a point's.
-      const bool edgeInPlane = (ea.kind == ElementKind::Edge && planarB) || (eb.kind == ElementKind::Edge && planarA);
       Vec3 e0, e1;
-      if (followLine(c, d, e0, e1, edgeInPlane ? pointTolerance() : -1) && (parallel || endsAtElementEnds(c, e0, e1))) {
+      if (followLine(c, d, e0, e1, edgeAndPlanarFace(ea, eb) ? pointTolerance() : -1) && (parallel || endsAtElementEnds(c, e0, e1))) {
         if (besideACurvedRim(c, e0, e1)) return false;
         c.type = ContactType::Line, c.regionDim = 1, c.points = {e0, e1};
         c.skewLine = !parallel;
@@ -1084,9 +1083,8 @@ struct Analyser {
     Vec3 e0, e1;
     // A straight edge within eps of a plane between two points is a line however short, once longer
     // than a point region's tolerance (as in classify).
-    const bool edgeOnPlane = (ea.kind == ElementKind::Edge && eb.kind == ElementKind::Face && m.b().faces[eb.index].planar) ||
-                             (eb.kind == ElementKind::Edge && ea.kind == ElementKind::Face && m.a().faces[ea.index].planar);
-    if (d.isZero() || std::abs(d.dot((q2 - q1).normalized())) < 1 - 1e-6 || !followLine(out, d, e0, e1, edgeOnPlane ? pointTolerance() : -1))
+    if (d.isZero() || std::abs(d.dot((q2 - q1).normalized())) < 1 - 1e-6 ||
+        !followLine(out, d, e0, e1, edgeAndPlanarFace(ea, eb) ? pointTolerance() : -1))
       return false;
     if (!parallel && !endsAtElementEnds(out, e0, e1)) return false;
     out.points = {e0, e1};
@@ -1217,6 +1215,12 @@ struct Analyser {
     out.sol.pa = pose * onA.foot, out.sol.pb = onB.foot;
     out.sol.gap = (out.sol.pa - out.sol.pb).dot(out.sol.normal);
     out.sol.converged = out.sol.inside = true;
+  }
+
+  // One element an edge (of A, ea, or of B, eb) and the other a planar face.
+  bool edgeAndPlanarFace(const ElementRef& ea, const ElementRef& eb) const {
+    const auto planar = [](const Object& o, const ElementRef& e) { return e.kind == ElementKind::Face && o.faces[size_t(e.index)].planar; };
+    return (ea.kind == ElementKind::Edge && planar(m.b(), eb)) || (eb.kind == ElementKind::Edge && planar(m.a(), ea));
   }
 
   // How far a point may lie from a region and be in it; a stretch shorter is a point's region.
