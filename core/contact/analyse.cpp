@@ -504,6 +504,19 @@ struct Analyser {
     return (end1 - end0).norm() > (shortest < 0 ? 1e-3 * L : shortest);
   }
 
+  // The ends of c's line region along d: followed to the elements' ends (followLine), and where the
+  // rulings are only nearly parallel, ending where an element ends. A straight edge's pair with a
+  // planar face reaches a line only with the edge in the plane (the pair solve's tangent to 1e-6,
+  // or two of its points within eps): the stretch is the edge lying on the face, a line however
+  // short, once longer than a point region's tolerance (withinRegion's). The prism's edge in the
+  // drum's disc, over its rim by 0.0066 (just under 1e-3 L), read as its vertex on the disc and its
+  // crossing of the rim, two PCs of one region. Elsewhere a stretch within eps but shorter than
+  // 1e-3 L is a point's.
+  bool lineRegion(const Candidate& c, const Vec3& d, bool parallel, Vec3& e0, Vec3& e1) const {
+    const double shortest = edgeAndPlanarFace(c.fa.element(), c.fb.element()) ? pointTolerance() : -1;
+    return followLine(c, d, e0, e1, shortest) && (parallel || endsAtElementEnds(c, e0, e1));
+  }
+
   // A straight line in the plane of a planar face, tangent to the face's curved rim from outside (a
   // straight edge beside a disc, in its plane): within eps of the face over 2 sqrt(2 r eps), 0.034
   // for the unit disc, yet it meets the face only at the tangent point, which is the rim's (its own
@@ -877,14 +890,8 @@ struct Analyser {
     bool parallel = true;
     const Vec3 d = lineDirection(c, &parallel);
     if (!d.isZero()) {
-      // A straight edge's pair with a planar face has a point inside both only with the edge in the
-      // plane (its tangent to 1e-6): the stretch followed is the edge lying on the face, a line
-      // however short, once longer than a point region's tolerance (withinRegion's). The prism's
-      // edge in the drum's disc, over its rim by 0.0066 (just under 1e-3 L), read as its vertex on
-      // the disc and its crossing of the rim, two PCs of one region. Elsewhere a stretch within eps
-      // but shorter than 1e-3 L is a point's.
       Vec3 e0, e1;
-      if (followLine(c, d, e0, e1, edgeAndPlanarFace(ea, eb) ? pointTolerance() : -1) && (parallel || endsAtElementEnds(c, e0, e1))) {
+      if (lineRegion(c, d, parallel, e0, e1)) {
         if (besideACurvedRim(c, e0, e1)) return false;
         c.type = ContactType::Line, c.regionDim = 1, c.points = {e0, e1};
         c.skewLine = !parallel;
@@ -1034,10 +1041,9 @@ struct Analyser {
     std::vector<ElementRef> out;
     for (int f : planarFacesHolding(o, e1))
       if (related(o, {ElementKind::Face, f}, e2)) out.push_back({ElementKind::Face, f});
-    const auto beside = [&](const ElementRef& edge, const ElementRef& e) { return related(o, edge, e) || related(o, e, edge); };
     for (int k = 0; k < int(o.edges.size()); ++k) {
       const ElementRef edge{ElementKind::Edge, k};
-      if (o.edges[k].straight && beside(edge, e1) && beside(edge, e2) && onElement(ofA, edge, q1, eps) && onElement(ofA, edge, q2, eps))
+      if (o.edges[k].straight && nested(o, edge, e1) && nested(o, edge, e2) && onElement(ofA, edge, q1, eps) && onElement(ofA, edge, q2, eps))
         out.push_back(edge);
     }
     return out;
@@ -1081,12 +1087,7 @@ struct Analyser {
     bool parallel = true;
     const Vec3 d = lineDirection(out, &parallel);
     Vec3 e0, e1;
-    // A straight edge within eps of a plane between two points is a line however short, once longer
-    // than a point region's tolerance (as in classify).
-    if (d.isZero() || std::abs(d.dot((q2 - q1).normalized())) < 1 - 1e-6 ||
-        !followLine(out, d, e0, e1, edgeAndPlanarFace(ea, eb) ? pointTolerance() : -1))
-      return false;
-    if (!parallel && !endsAtElementEnds(out, e0, e1)) return false;
+    if (d.isZero() || std::abs(d.dot((q2 - q1).normalized())) < 1 - 1e-6 || !lineRegion(out, d, parallel, e0, e1)) return false;
     out.points = {e0, e1};
     out.skewLine = !parallel;
     return withinRegion(out, q1) && withinRegion(out, q2);
@@ -1380,6 +1381,9 @@ struct Analyser {
       if (r == small || (r.kind != ElementKind::Vertex && related(o, r, small))) return true;
     return false;
   }
+
+  // One element is the other or lies in its closure, either way round.
+  bool nested(const Object& o, const ElementRef& x, const ElementRef& y) const { return related(o, x, y) || related(o, y, x); }
 
   bool possible(const Candidate& c) const {
     return topologicallyPossible(m.a(), c.fa.element(), m.b(), c.fb.element(), c.type);
@@ -1786,8 +1790,7 @@ struct Analyser {
 
   // On both sides one element is the other or lies in its closure.
   bool relatedPairs(const Candidate& k, const Candidate& c) const {
-    const auto rel = [this](const Object& o, const ElementRef& x, const ElementRef& y) { return related(o, x, y) || related(o, y, x); };
-    return rel(m.a(), k.fa.element(), c.fa.element()) && rel(m.b(), k.fb.element(), c.fb.element());
+    return nested(m.a(), k.fa.element(), c.fa.element()) && nested(m.b(), k.fb.element(), c.fb.element());
   }
 
   Analysis run() {
@@ -1890,10 +1893,8 @@ struct Analyser {
     // was vA2-P-fB1's before the corner went to the crease (Def. 3.1), so it must go with it.
     std::vector<const Candidate*> absorbedOnes;
     auto absorbs = [&](const Candidate& k, const Candidate& c) {
-      const bool relA = related(m.a(), k.fa.element(), c.fa.element()) || related(m.a(), c.fa.element(), k.fa.element()) ||
-                        besideALineAtItsVertex(true, k, c);
-      const bool relB = related(m.b(), k.fb.element(), c.fb.element()) || related(m.b(), c.fb.element(), k.fb.element()) ||
-                        besideALineAtItsVertex(false, k, c);
+      const bool relA = nested(m.a(), k.fa.element(), c.fa.element()) || besideALineAtItsVertex(true, k, c);
+      const bool relB = nested(m.b(), k.fb.element(), c.fb.element()) || besideALineAtItsVertex(false, k, c);
       if (!relA || !relB) return false;
       if (c.regionDim == 0) return withinRegion(k, c.points[0]) || (k.skewLine && inSkewLinesBand(k, c.points[0]));
       for (const Vec3& p : c.points)
